@@ -1,0 +1,22 @@
+# CrossVolCore: the VTK-free algorithm core (namespace crossvol). Depends on Eigen and TetGen only.
+set(crossvol_core_sources
+  ExactPredicates.cxx
+  TetMesh.cxx
+  CellComplex.cxx
+  DecompositionValidator.cxx
+  SurfaceMesh.cxx
+  AnchorSet.cxx
+  TetGenMeshing.cxx
+)
+add_library(CrossVolCore ${crossvol_core_sources})
+add_library(CrossVol::Core ALIAS CrossVolCore)
+target_include_directories(CrossVolCore PUBLIC
+  "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"
+  "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/crossvol>")
+target_link_libraries(CrossVolCore PUBLIC Eigen3::Eigen PRIVATE CrossVolTetGen)
+target_compile_options(CrossVolCore PRIVATE -Wall -Wextra)
+set_target_properties(CrossVolCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
+install(TARGETS CrossVolCore EXPORT CrossVolCore
+  LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"
+  RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")
