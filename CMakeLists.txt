@@ -44,14 +44,27 @@ endif ()
 add_subdirectory(Filters/Core)
 if (CROSSVOL_CORE_ONLY)
   if (CROSSVOL_BUILD_TESTING)
+    include(cmake/CrossVolTestData.cmake)
     add_subdirectory(Testing/Core)
   endif ()
   return ()
 endif ()
 
+# ParaView's vtkmodules live in Debian's /usr/bin/python3; another python3 first on PATH has no VTK.
+if (NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "Python with ParaView's vtkmodules")
+endif ()
 # No components: asking for the Qt client would pull in Qt5 development files.
 find_package(ParaView 5.11 REQUIRED COMPONENTS RemotingCore RemotingServerManager VTKExtensionsCore)
 find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
+# ParaView only loads the VTK modules it needs itself; ask for ours so that their own
+# dependencies (X11, GLEW, ...) are found as well. This resolves to ParaView's bundled VTK.
+find_package(VTK REQUIRED COMPONENTS
+  CommonCore CommonDataModel CommonExecutionModel CommonMisc CommonSystem
+  FiltersCore FiltersExtraction FiltersGeneral FiltersGeometry FiltersSources
+  IOCore IOGeometry IOImage IOLegacy IOPLY IOXML
+  InteractionStyle RenderingCore RenderingOpenGL2 TestingCore TestingRendering
+  WrappingPythonCore)
 
 # The VTK module CrossVol::Filters.
 vtk_module_scan(

@@ -20,4 +20,8 @@ struct Anchor
 /// fields, negative or duplicate ids; the message names the line. Empty string on success.
 std::string readAnchorsCsv(const std::string& path, std::vector<Anchor>& anchors);
 std::string writeAnchorsCsv(const std::string& path, const std::vector<Anchor>& anchors);
+
+/// Empty when every id is non-negative and unique and every position finite; else a message
+/// naming the first offending anchor. Writers and meshers check their anchors with it.
+std::string validateAnchors(const std::vector<Anchor>& anchors);
 } // namespace crossvol

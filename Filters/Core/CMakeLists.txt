@@ -4,9 +4,18 @@ set(crossvol_core_sources
   TetMesh.cxx
   CellComplex.cxx
   DecompositionValidator.cxx
+  CyclicOrder.cxx
+  FaceSetTopology.cxx
   SurfaceMesh.cxx
   AnchorSet.cxx
   TetGenMeshing.cxx
+  AnchorAttachment.cxx
+  SurfaceGeometry.cxx
+  MeshQuality.cxx
+  TemplateBuilder.cxx
+  BoundaryDecomposition.cxx
+  SurfaceLayout.cxx
+  SurfacePathNetwork.cxx
 )
 add_library(CrossVolCore ${crossvol_core_sources})
 add_library(CrossVol::Core ALIAS CrossVolCore)
@@ -16,7 +25,7 @@ target_include_directories(CrossVolCore PUBLIC
 target_link_libraries(CrossVolCore PUBLIC Eigen3::Eigen PRIVATE CrossVolTetGen)
 target_compile_options(CrossVolCore PRIVATE -Wall -Wextra)
 set_target_properties(CrossVolCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
-install(TARGETS CrossVolCore EXPORT CrossVolCore
+install(TARGETS CrossVolCore EXPORT CrossVol
   LIBRARY DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   ARCHIVE DESTINATION "${CMAKE_INSTALL_LIBDIR}"
   RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

@@ -59,6 +59,19 @@ struct TemplateComplex
   bool isBoundaryEdge(Id e) const;
   /// Template point index of an anchor id (InvalidId when the anchor is not in the template).
   Id pointOfAnchor(Id anchorId) const;
+  /// Position of an anchor (which must be in the template).
+  const Vec3& anchorPosition(Id anchorId) const { return positions[pointOfAnchor(anchorId)]; }
+  /// Anchors on a boundary face of the template (surface anchors).
+  bool isBoundaryAnchor(Id anchorId) const;
+  /// Mean of cell c's corner positions (inside the cell for tets and convex polyhedra).
+  Vec3 cellCentroid(Id c) const;
+
+  /// Anchor ids of boundary face f, counter-clockwise seen from outside the template.
+  Triangle orientedBoundaryFace(Id f) const;
+  /// The boundary edges at a surface anchor in counter-clockwise order seen from outside (the
+  /// order the boundary curves must have around that anchor on a model's surface). Empty for an
+  /// interior anchor or a non-manifold boundary there.
+  std::vector<Id> boundaryEdgesAroundAnchor(Id anchorId) const;
 
   /// Faces containing edge e in their cyclic order around e, oriented by the right-hand rule
   /// about the direction edges[e][0] -> edges[e][1]. For a boundary edge the order starts at a
@@ -69,8 +82,14 @@ struct TemplateComplex
   std::map<EdgeVertices, Id> EdgeLookup;
   std::map<Triangle, Id> FaceLookup;
   std::vector<std::vector<Id>> FaceCells; ///< per face: the one or two cells containing it
-  std::vector<std::vector<Id>> cellTets;  ///< per cell: its tets as template point indices
-  /// Recomputes the lookups from edges/faces/cellFaces (after editing them by hand).
+  std::vector<std::vector<Id>> EdgeFaces; ///< per edge: the faces containing it, ascending
+  std::map<Id, Id> AnchorLookup;          ///< anchor id -> template point
+  /// per cell: its tets as template point indices, flattened (4 consecutive ids per tet, positively
+  /// oriented)
+  std::vector<std::vector<Id>> cellTets;
+  /// Recomputes the lookups from anchorIds/edges/faces/cellFaces (after editing them by hand).
+  /// cellTets is kept when it has one entry per cell; otherwise it is derived for cells with four
+  /// faces (a tet, oriented positively) and left empty for merged polyhedra.
   void finalize();
 };
 } // namespace crossvol

@@ -13,7 +13,8 @@ namespace crossvol
 /// TetGen's orient3d() has the opposite sign convention (positive when d lies below the plane of
 /// a, b, c seen counter-clockwise); this wrapper hides that. It also does not depend on the static
 /// filter that tetrahedralize() sets up for its own bounding box, so it stays exact whatever TetGen
-/// ran before.
+/// ran before. Cost: a floating-point determinant with Shewchuk's error bound; only near-degenerate
+/// inputs take the adaptive exact stage. Thread-safe.
 int orientation(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 
 /// Signed volume (floating point, not exact) of tet (a, b, c, d): positive for VTK orientation.

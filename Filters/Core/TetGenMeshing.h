@@ -19,6 +19,9 @@ struct MeshingOptions
   bool preserveSurface = false; ///< TetGen `Y`: no Steiner points on the boundary
   /// An anchor within this distance (relative to the surface's bounding-box diagonal) of the
   /// surface is a surface anchor; farther inside the solid it is an interior anchor; outside, an error.
+  /// A surface anchor this close to a surface vertex moves that vertex onto itself (so the
+  /// anchor stays exact and the vertex moves by at most this distance); this close to an edge it
+  /// splits the edge; otherwise it splits its nearest triangle. Values below 1e-12 act as 1e-12.
   double surfaceTolerance = 1e-6;
 };
 
@@ -33,7 +36,8 @@ struct MeshingResult
 /// Checks the surface (closed, manifold, finite, no self-intersection via TetGen's detector,
 /// because tetrahedralize() crashes on self-intersecting input), places each surface anchor as a
 /// surface vertex at exactly its given position and each interior anchor as an interior vertex,
-/// then runs TetGen. The input surface's points are the first points of the mesh, in order.
+/// then runs TetGen. The input surface's points are the first points of the mesh, in order (a
+/// vertex that a surface anchor took is at the anchor's position, see surfaceTolerance).
 MeshingResult tetrahedralizeSurface(const SurfaceMesh& surface, const std::vector<Anchor>& anchors,
   const MeshingOptions& options, const ProgressCallback& progress = {});
 
@@ -48,6 +52,7 @@ struct AttachResult
 /// Attaches anchors to an existing tet mesh: an anchor within `snapTolerance` (relative to the
 /// bounding-box diagonal) of a vertex takes that vertex; otherwise it is inserted at its exact
 /// position by splitting the containing tet (or face / edge when it lies on one). Anchors outside
-/// the mesh are an error.
+/// the mesh are an error, as are two anchors taking one vertex. On an error, the anchors before
+/// the failing one stay inserted (the mesh remains valid).
 AttachResult attachAnchors(TetMesh& mesh, const std::vector<Anchor>& anchors, double snapTolerance);
 } // namespace crossvol

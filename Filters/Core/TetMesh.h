@@ -18,10 +18,16 @@
 #include "Types.h"
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace crossvol
 {
+namespace detail
+{
+class StarSplitter; // implements the three splits, in TetMesh.cxx
+}
+
 /// Local numbering used throughout: face i of a tet is the face opposite its vertex i; the six
 /// edges are (0,1) (0,2) (0,3) (1,2) (1,3) (2,3), in this order.
 inline constexpr int TetEdgeVertices[6][2] = { { 0, 1 }, { 0, 2 }, { 0, 3 }, { 1, 2 }, { 1, 3 },
@@ -50,7 +56,9 @@ public:
 
   /// Takes points and tets and derives all adjacency in O(n). Returns an empty string on
   /// success, else a message naming the problem (index out of range, repeated vertex in a tet,
-  /// non-positive tet, a face shared by more than two tets).
+  /// non-positive tet, a face shared by more than two tets, two tets on the same side of their
+  /// shared face); the mesh is then empty. Face and edge ids are canonical: ordered by their
+  /// sorted vertex ids. Points used by no tet are allowed (they have no adjacency).
   std::string build(std::vector<Vec3> points, std::vector<Tet> tets);
 
   Id numberOfPoints() const { return static_cast<Id>(Points.size()); }
@@ -101,7 +109,20 @@ public:
   std::vector<Id> boundaryFaces() const;
   std::vector<Id> boundaryVertices() const;
 
+  // ---- Moving points (no connectivity change). ----
+  /// Moves point v to p without any check: tests use it to build broken meshes, and callers that
+  /// must keep tets positive use tryMovePoint.
+  void setPoint(Id v, const Vec3& p) { Points[v] = p; }
+  /// Moves point v to p only if every tet around v stays positive (exact orientation); returns
+  /// whether it moved. This is the guard of the stretching operators (paper section 4).
+  bool tryMovePoint(Id v, const Vec3& p);
+
   // ---- Local refinement. Adjacency, ids and orientation stay valid after each call. ----
+  // All three are one operation: each tet around the split simplex S (an edge, a face or a tet,
+  // with vertices s0 < s1 < ...) is replaced by the tets obtained by putting the new point in place
+  // of one vertex of S; the child without s0 keeps the old tet id, and likewise for the split
+  // faces and the split edge (the piece without s0 keeps the id). Cost: O(size of S's star).
+  // Invalid ids or a point that would make a child non-positive give ok = false, mesh unchanged.
   /// Splits edge e at p (every tet around e becomes two). p must make all children positive.
   SplitResult splitEdge(Id e, const Vec3& p);
   /// Splits face f at p (each of its one or two tets becomes three).
@@ -114,6 +135,16 @@ public:
   std::vector<std::string> checkConsistency() const;
 
 private:
+  friend class detail::StarSplitter;
+
+  // build() steps, in this order.
+  std::string buildFaces(); ///< returns an error message or ""
+  void buildEdges();
+  void buildVertexIncidence();
+  bool isValidPoint(Id v) const;
+  /// Local index (0..3) of face f in tet t, -1 when absent.
+  int localIndexOfFace(Id t, Id f) const;
+
   std::vector<Vec3> Points;
   std::vector<Tet> Tets;
   std::vector<std::array<Id, 4>> TetNeighbors;

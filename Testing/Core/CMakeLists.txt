@@ -1,5 +1,5 @@
 # GoogleTest unit tests of the VTK-free core. One executable per source file.
-include("${PROJECT_SOURCE_DIR}/cmake/CrossVolTestData.cmake")
+# (CrossVolTestData.cmake is included by the caller: Testing/ or the core-only build.)
 
 add_library(CrossVolCoreTestSupport STATIC TestMeshes.cxx)
 target_link_libraries(CrossVolCoreTestSupport PUBLIC CrossVol::Core CrossVolTetGen GTest::GTest)
@@ -13,6 +13,7 @@ set(crossvol_core_tests
   TestAnchorSet
   TestTetGenMeshing
   TestDecompositionValidator
+  TestBoundaryDecomposition
 )
 foreach (test_name IN LISTS crossvol_core_tests)
   add_executable(${test_name} ${test_name}.cxx)

@@ -1,0 +1,2 @@
+# Examples: the `crossvol` command-line application (C++), a Python pipeline and a pvbatch script.
+add_subdirectory(Cli)

@@ -1,0 +1,16 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The subcommands of the `crossvol` app. Each takes the arguments after its name and returns the
+// process exit code; user errors are thrown as CliError.
+#pragma once
+
+#include <string>
+#include <vector>
+
+namespace crossvol::cli
+{
+int meshCommand(const std::vector<std::string>& args);
+int checkCommand(const std::vector<std::string>& args);
+
+extern const char* const MeshUsage;
+extern const char* const CheckUsage;
+} // namespace crossvol::cli

@@ -1,0 +1,39 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Consistent boundary decomposition (paper section 2.1) and the surface layout that defines the
+// template (section 2.4): curves of mesh edges on the boundary surface between surface anchors,
+// non-crossing, in the right cyclic order around every anchor, refining the mesh where they need
+// room; then every boundary triangle labelled with its patch.
+#pragma once
+
+#include "CellComplex.h"
+#include "TemplateBuilder.h"
+
+#include <string>
+
+namespace crossvol
+{
+struct BoundaryDecompositionResult
+{
+  std::string error; ///< empty on success; else which template edge / face failed and why
+  Id splits = 0;     ///< mesh refinements made to give paths room
+};
+
+/// Traces every boundary edge of psi on the model's boundary surface and labels every boundary
+/// face with its patch (model.curveEdges / model.patchFaces for boundary entities are replaced).
+/// Refinement appends points (anchorOfPoint gets InvalidId for them) and keeps tet labels.
+BoundaryDecompositionResult decomposeBoundary(ModelComplex& model, const TemplateComplex& psi,
+  const ProgressCallback& progress = {});
+
+struct SurfaceLayoutResult
+{
+  std::string error;
+  AnchorLayout layout; ///< triangles on the surface anchors + the anchors' positions
+  Id splits = 0;
+};
+
+/// Builds a triangle layout linking the model's surface anchors by non-crossing shortest surface
+/// paths (greedy insertion with crossing and blocking checks, for any genus), until every patch is
+/// a disk with three anchor corners. The model is refined where paths need room. Interior
+/// anchors are passed through to the layout.
+SurfaceLayoutResult buildSurfaceLayout(ModelComplex& model, const ProgressCallback& progress = {});
+} // namespace crossvol

@@ -1,0 +1,81 @@
+<ServerManagerConfiguration>
+  <ProxyGroup name="filters">
+    <SourceProxy name="CrossVolTetGenMesher" class="vtkCrossVolTetGenMesher" label="CrossVol TetGen Mesher">
+      <Documentation short_help="TetGen meshing; anchors become mesh vertices.">
+        Tetrahedralizes a closed surface with TetGen. Surface anchors become surface vertices at exactly their
+        position, interior anchors interior vertices. Output: a CrossVol model grid (AnchorId, DomainId).
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPolyData"/></DataTypeDomain>
+        <Documentation>The closed surface.</Documentation>
+      </InputProperty>
+      <InputProperty name="Anchors" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPointSet"/></DataTypeDomain>
+        <Documentation>Anchors: points with point data AnchorId (optional).</Documentation>
+        <Hints><Optional/></Hints>
+      </InputProperty>
+      <IdTypeVectorProperty name="TargetNumberOfTets" command="SetTargetNumberOfTets" number_of_elements="1" default_values="0">
+        <IntRangeDomain name="range" min="0"/>
+        <Documentation>Aim at about this many tets (0: use MaximumVolume).</Documentation>
+      </IdTypeVectorProperty>
+      <DoubleVectorProperty name="MaximumVolume" command="SetMaximumVolume" number_of_elements="1" default_values="0">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Largest tet volume (0: no bound).</Documentation>
+      </DoubleVectorProperty>
+      <DoubleVectorProperty name="RadiusEdgeRatio" command="SetRadiusEdgeRatio" number_of_elements="1" default_values="1.5">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>Radius-edge ratio quality bound (0: none).</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="PreserveSurface" command="SetPreserveSurface" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Keep the surface triangles (no Steiner points on the boundary).</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="SurfaceTolerance" command="SetSurfaceTolerance" number_of_elements="1" default_values="1e-6">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Distance (relative to the bounding-box diagonal) within which an anchor is on the surface.</Documentation>
+      </DoubleVectorProperty>
+    </SourceProxy>
+
+    <SourceProxy name="CrossVolAnchorAttacher" class="vtkCrossVolAnchorAttacher" label="CrossVol Attach Anchors">
+      <Documentation short_help="Makes anchors vertices of an existing tet mesh.">
+        Snaps each anchor to a vertex within the tolerance, or inserts it by splitting the containing tet, face or edge.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid"/></DataTypeDomain>
+        <Documentation>The tetrahedral mesh.</Documentation>
+      </InputProperty>
+      <InputProperty name="Anchors" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPointSet"/></DataTypeDomain>
+        <Documentation>Anchors: points with point data AnchorId.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="SnapTolerance" command="SetSnapTolerance" number_of_elements="1" default_values="1e-6">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Snap distance relative to the bounding-box diagonal.</Documentation>
+      </DoubleVectorProperty>
+    </SourceProxy>
+
+    <SourceProxy name="CrossVolDecompositionValidator" class="vtkCrossVolDecompositionValidator" label="CrossVol Validate Decomposition">
+      <Documentation short_help="Checks a decomposed model against its template.">
+        Runs the decomposition oracle; the output carries field data Violations and NumberOfViolations.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid"/></DataTypeDomain>
+        <Documentation>The model grid.</Documentation>
+      </InputProperty>
+      <InputProperty name="Template" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid"/></DataTypeDomain>
+        <Documentation>The template grid.</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="BoundaryOnly" command="SetBoundaryOnly" number_of_elements="1" default_values="0">
+        <BooleanDomain name="bool"/>
+        <Documentation>Check only the boundary decomposition.</Documentation>
+      </IntVectorProperty>
+    </SourceProxy>
+  </ProxyGroup>
+</ServerManagerConfiguration>

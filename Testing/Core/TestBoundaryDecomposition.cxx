@@ -1,0 +1,203 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Surface layout and consistent boundary decomposition on real meshes, judged by the oracle's
+// boundary mode.
+#include "TestMeshes.h"
+
+#include "BoundaryDecomposition.h"
+#include "DecompositionValidator.h"
+#include "ExactPredicates.h"
+#include "SurfaceMesh.h"
+#include "TetGenMeshing.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+
+using namespace crossvol;
+
+namespace
+{
+/// Farthest-point sampling of surface vertices (Euclidean), from vertex 0.
+std::vector<Anchor> farthestAnchors(const SurfaceMesh& surface, size_t count)
+{
+  std::vector<Anchor> anchors;
+  std::vector<double> nearest(surface.points.size(), 1e300);
+  Id next = 0;
+  for (size_t k = 0; k < count; ++k)
+  {
+    anchors.push_back({ static_cast<Id>(k), surface.points[next] });
+    for (size_t i = 0; i < surface.points.size(); ++i)
+    {
+      nearest[i] = std::min(nearest[i], distance(surface.points[i], surface.points[next]));
+    }
+    next = static_cast<Id>(std::max_element(nearest.begin(), nearest.end()) - nearest.begin());
+  }
+  return anchors;
+}
+
+ModelComplex meshModel(const SurfaceMesh& surface, const std::vector<Anchor>& anchors, double maxVolume)
+{
+  MeshingOptions options;
+  options.maxVolume = maxVolume;
+  MeshingResult meshed = tetrahedralizeSurface(surface, anchors, options);
+  EXPECT_EQ(meshed.error, "");
+  ModelComplex model;
+  model.mesh = std::move(meshed.mesh);
+  model.anchorOfPoint = std::move(meshed.anchorOfPoint);
+  model.tetDomain.assign(static_cast<size_t>(model.mesh.numberOfTets()), InvalidId);
+  return model;
+}
+
+/// A template from a layout by coning every layout triangle to one interior anchor (valid when
+/// the layout is star-shaped around it), independent of TetGen.
+TemplateComplex starTemplate(const AnchorLayout& layout, const Anchor& centre)
+{
+  std::vector<Id> ids;
+  std::vector<Vec3> positions;
+  for (const Anchor& a : layout.surfaceAnchors)
+  {
+    ids.push_back(a.id);
+    positions.push_back(a.position);
+  }
+  ids.push_back(centre.id);
+  positions.push_back(centre.position);
+  auto point = [&](Id anchor) { return static_cast<Id>(std::find(ids.begin(), ids.end(), anchor) - ids.begin()); };
+  std::vector<Tet> tets;
+  for (const Triangle& t : layout.triangles)
+  {
+    // Outward triangle (a, b, c) seen from outside: (a, c, b, centre)... choose the positive order.
+    Tet tet{ point(t[0]), point(t[1]), point(t[2]), static_cast<Id>(ids.size() - 1) };
+    if (orientation(positions[tet[0]], positions[tet[1]], positions[tet[2]], positions[tet[3]]) < 0)
+    {
+      std::swap(tet[1], tet[2]);
+    }
+    tets.push_back(tet);
+  }
+  TemplateComplex psi;
+  EXPECT_EQ(psi.buildFromTets(ids, positions, tets), "");
+  return psi;
+}
+
+void expectBoundaryDecomposed(ModelComplex model, const TemplateComplex& psi)
+{
+  const BoundaryDecompositionResult result = decomposeBoundary(model, psi);
+  ASSERT_EQ(result.error, "");
+  const auto violations = validateDecomposition(model, psi, ValidationScope::BoundaryOnly);
+  EXPECT_TRUE(violations.empty()) << formatViolations(violations);
+  size_t boundaryFaces = model.mesh.boundaryFaces().size();
+  EXPECT_EQ(model.patchFaces.size(), boundaryFaces);
+}
+} // namespace
+
+TEST(BoundaryLayout, SphereWithFourAnchorsIsATetrahedron)
+{
+  SurfaceMesh sphere;
+  ASSERT_EQ(readOff(test::meshPath("sphere.off"), sphere), "");
+  const auto anchors = farthestAnchors(sphere, 4);
+  ModelComplex model = meshModel(sphere, anchors, 0.0);
+  ModelComplex base = model;
+  const SurfaceLayoutResult layout = buildSurfaceLayout(base);
+  ASSERT_EQ(layout.error, "");
+  EXPECT_EQ(layout.layout.triangles.size(), 4u);
+  // The layout's own decomposition of the base model is valid against its template.
+  Vec3 centre{ 0, 0, 0 };
+  for (const Anchor& a : anchors)
+  {
+    centre = centre + 0.25 * a.position;
+  }
+  // Cone to the centroid of the four anchors: a tet split into four, itself a fine template for
+  // the check; the one-tet template needs TetGen (TestTemplateBuilder).
+  const TemplateComplex psi = starTemplate(layout.layout, { 99, centre });
+  expectBoundaryDecomposed(model, psi);
+}
+
+TEST(BoundaryLayout, CubeAndSphereWithEightCornerAnchors)
+{
+  SurfaceMesh cube;
+  SurfaceMesh sphere;
+  ASSERT_EQ(readOff(test::meshPath("cube.off"), cube), "");
+  ASSERT_EQ(readOff(test::meshPath("larger_sphere.off"), sphere), "");
+  std::vector<Anchor> cubeAnchors;
+  std::vector<Anchor> sphereAnchors;
+  // Cube corners and their radial images on the sphere (both centred at the origin).
+  double radius = 0;
+  for (const Vec3& p : sphere.points)
+  {
+    radius = std::max(radius, norm(p));
+  }
+  for (size_t i = 0; i < cube.points.size(); ++i)
+  {
+    const Vec3& c = cube.points[i];
+    cubeAnchors.push_back({ static_cast<Id>(i), c });
+    sphereAnchors.push_back({ static_cast<Id>(i), (radius * 0.999 / norm(c)) * c });
+  }
+  ModelComplex cubeModel = meshModel(cube, cubeAnchors, 0.01);
+  ModelComplex base = cubeModel;
+  const SurfaceLayoutResult layout = buildSurfaceLayout(base);
+  ASSERT_EQ(layout.error, "");
+  EXPECT_EQ(layout.layout.triangles.size(), 12u);
+  const TemplateComplex psi = starTemplate(layout.layout, { 8, { 0, 0, 0 } });
+  expectBoundaryDecomposed(cubeModel, psi);
+  // Sphere anchors slightly inside the surface would be interior: put them on the surface by
+  // using the surface tolerance generously, as a user with approximate picks would.
+  MeshingOptions options;
+  options.surfaceTolerance = 0.01;
+  options.maxVolume = 0.01;
+  MeshingResult meshed = tetrahedralizeSurface(sphere, sphereAnchors, options);
+  ASSERT_EQ(meshed.error, "");
+  ModelComplex sphereModel;
+  sphereModel.mesh = std::move(meshed.mesh);
+  sphereModel.anchorOfPoint = std::move(meshed.anchorOfPoint);
+  expectBoundaryDecomposed(sphereModel, psi);
+}
+
+TEST(BoundaryLayout, HandWithTwentyOneAnchorsIsAClosedTriangulation)
+{
+  SurfaceMesh hand;
+  ASSERT_EQ(readOff(test::meshPath("hand.off"), hand), "");
+  const auto anchors = farthestAnchors(hand, 21);
+  ModelComplex model = meshModel(hand, anchors, 0.0);
+  const SurfaceLayoutResult layout = buildSurfaceLayout(model);
+  ASSERT_EQ(layout.error, "");
+  // Genus 0: F = 2V - 4 triangles, and the triangles form a closed manifold on the anchors.
+  EXPECT_EQ(layout.layout.triangles.size(), 2 * 21 - 4u);
+  SurfaceMesh straight;
+  for (const Anchor& a : layout.layout.surfaceAnchors)
+  {
+    straight.points.push_back(a.position);
+  }
+  auto index = [&](Id anchor) {
+    return static_cast<Id>(std::find_if(layout.layout.surfaceAnchors.begin(), layout.layout.surfaceAnchors.end(),
+      [&](const Anchor& a) { return a.id == anchor; }) - layout.layout.surfaceAnchors.begin());
+  };
+  for (const Triangle& t : layout.layout.triangles)
+  {
+    straight.triangles.push_back({ index(t[0]), index(t[1]), index(t[2]) });
+  }
+  const auto problems = checkClosedManifold(straight);
+  EXPECT_TRUE(problems.empty()) << problems.front();
+  EXPECT_EQ(eulerCharacteristic(straight), 2);
+}
+
+TEST(BoundaryLayout, GenusTwoWithTwelveAnchors)
+{
+  SurfaceMesh eight;
+  ASSERT_EQ(readOff(test::meshPath("eight.off"), eight), "");
+  ModelComplex model = meshModel(eight, farthestAnchors(eight, 12), 0.0);
+  const SurfaceLayoutResult layout = buildSurfaceLayout(model);
+  ASSERT_EQ(layout.error, "");
+  // Genus 2: V - E + F = -2 with 3F = 2E gives F = 2V + 4.
+  EXPECT_EQ(layout.layout.triangles.size(), 2 * 12 + 4u);
+  EXPECT_GT(layout.splits, 0);
+}
+
+TEST(BoundaryLayout, TooFewAnchorsForTheGenusIsExplained)
+{
+  SurfaceMesh eight;
+  ASSERT_EQ(readOff(test::meshPath("eight.off"), eight), "");
+  ModelComplex model = meshModel(eight, farthestAnchors(eight, 8), 0.0);
+  const SurfaceLayoutResult layout = buildSurfaceLayout(model);
+  EXPECT_NE(layout.error.find("genus-2"), std::string::npos) << layout.error;
+  EXPECT_NE(layout.error.find("at least 10"), std::string::npos) << layout.error;
+  EXPECT_TRUE(layout.layout.triangles.empty());
+}

@@ -1,0 +1,21 @@
+# Python tests: pytest suites run by /usr/bin/python3 against the build's `crossvol` package
+# (label "python"), and a VTK image regression test using vtkmodules.test.Testing (label "image").
+set(crossvol_python_env
+  "PYTHONPATH=${CROSSVOL_PYTHONPATH}"
+  "CROSSVOL_TEST_MESH_DIR=${CROSSVOL_TEST_MESH_DIR}"
+  "CROSSVOL_EXAMPLE_DATA_DIR=${PROJECT_SOURCE_DIR}/Examples/Data"
+  "CROSSVOL_CLI=$<TARGET_FILE:crossvol>")
+
+foreach (suite IN ITEMS test_pipeline test_cli)
+  add_test(NAME "Python.${suite}"
+    COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/${suite}.py")
+  set_tests_properties("Python.${suite}" PROPERTIES LABELS "python" ENVIRONMENT "${crossvol_python_env}")
+endforeach ()
+
+# The image test goes through VTK's own test machinery (settings in Testing/CMakeLists.txt).
+# Debian's /usr/bin/python3 has ParaView's vtkmodules but rejects vtkpython's --enable-bt.
+set(_vtk_testing_python_exe "${Python3_EXECUTABLE}")
+set(_vtk_testing_python_exe_supports_bt 0)
+vtk_add_test_python(TestMesherRenderingPython.py NO_RT)
+set_tests_properties("CrossVol::FiltersPython-TestMesherRenderingPython"
+  PROPERTIES ENVIRONMENT "${crossvol_python_env}")
