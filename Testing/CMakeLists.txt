@@ -1,5 +1,5 @@
 # All tests, run by ctest. Labels: unit (core), filters (C++ VTK pipelines), cli, python, plugin, image.
-include("${PROJECT_SOURCE_DIR}/cmake/CrossVolTestData.cmake")
+include("${CMAKE_CURRENT_SOURCE_DIR}/CrossVolTestData.cmake")
 # Image regression tests go through VTK's own machinery (vtk_add_test_cxx / vtk_add_test_python):
 # they compare against Testing/Data/Baseline/<name>.png through ExternalData. The baselines are
 # committed, so ExternalData only stages them from the source tree.

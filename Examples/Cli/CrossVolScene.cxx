@@ -87,6 +87,7 @@ void addModel(vtkRenderer* renderer, vtkUnstructuredGrid* model)
   renderer->ResetCamera();
   renderer->GetActiveCamera()->Azimuth(30.0);
   renderer->GetActiveCamera()->Elevation(20.0);
+  renderer->GetActiveCamera()->Zoom(1.4); // ResetCamera frames the bounding sphere: too loose
   renderer->ResetCameraClippingRange();
 }
 

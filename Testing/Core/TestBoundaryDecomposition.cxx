@@ -7,11 +7,13 @@
 #include "DecompositionValidator.h"
 #include "ExactPredicates.h"
 #include "SurfaceMesh.h"
+#include "MeshQuality.h"
 #include "TetGenMeshing.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 
 using namespace crossvol;
 
@@ -76,6 +78,67 @@ TemplateComplex starTemplate(const AnchorLayout& layout, const Anchor& centre)
   TemplateComplex psi;
   EXPECT_EQ(psi.buildFromTets(ids, positions, tets), "");
   return psi;
+}
+
+/// A smooth bend: points rotate about the axis through `pivot` along z by an angle that grows
+/// linearly with their x coordinate (up to `maxAngle` radians over the bounding box). Vertices
+/// stay vertices, so anchors on vertices stay on the deformed surface.
+Vec3 bend(const Vec3& p, double xMin, double xMax, double maxAngle)
+{
+  const double t = (p[0] - xMin) / (xMax - xMin);
+  const double angle = maxAngle * t * t;
+  const double c = std::cos(angle);
+  const double s = std::sin(angle);
+  const Vec3 pivot{ xMin, 0.0, 0.0 };
+  const Vec3 q = p - pivot;
+  return pivot + Vec3{ c * q[0] - s * q[1], s * q[0] + c * q[1], q[2] };
+}
+
+struct ModelPair
+{
+  ModelComplex base;
+  ModelComplex deformed;
+};
+
+/// The surface with anchors, and a bent copy meshed independently at another density.
+ModelPair bentPair(const SurfaceMesh& surface, const std::vector<Anchor>& anchors, double maxVolumeFactor)
+{
+  double xMin = 1e300;
+  double xMax = -1e300;
+  for (const Vec3& p : surface.points)
+  {
+    xMin = std::min(xMin, p[0]);
+    xMax = std::max(xMax, p[0]);
+  }
+  SurfaceMesh bent = surface;
+  for (Vec3& p : bent.points)
+  {
+    p = bend(p, xMin, xMax, 0.6);
+  }
+  std::vector<Anchor> bentAnchors = anchors;
+  for (Anchor& a : bentAnchors)
+  {
+    a.position = bend(a.position, xMin, xMax, 0.6);
+  }
+  ModelPair pair{ meshModel(surface, anchors, 0.0), {} };
+  // A volume bound below TetGen's own quality-driven sizes: a denser, unrelated mesh.
+  const double volume = [&] {
+    MeshQualityReport q = measureQuality(pair.base.mesh);
+    return q.volume;
+  }();
+  pair.deformed = meshModel(bent, bentAnchors, maxVolumeFactor * volume / pair.base.mesh.numberOfTets());
+  return pair;
+}
+
+/// Template from the base model's layout (TetGen, no Steiner points).
+TemplateComplex templateOf(const ModelComplex& base)
+{
+  ModelComplex copy = base;
+  const SurfaceLayoutResult layout = buildSurfaceLayout(copy);
+  EXPECT_EQ(layout.error, "");
+  LayoutTetrahedralization tets = tetrahedralizeLayout(layout.layout);
+  EXPECT_EQ(tets.error, "");
+  return tets.psi;
 }
 
 void expectBoundaryDecomposed(ModelComplex model, const TemplateComplex& psi)
@@ -200,4 +263,41 @@ TEST(BoundaryLayout, TooFewAnchorsForTheGenusIsExplained)
   EXPECT_NE(layout.error.find("genus-2"), std::string::npos) << layout.error;
   EXPECT_NE(layout.error.find("at least 10"), std::string::npos) << layout.error;
   EXPECT_TRUE(layout.layout.triangles.empty());
+}
+
+TEST(BoundaryDecomposition, HandAndItsBentCopyShareTheTemplate)
+{
+  SurfaceMesh hand;
+  ASSERT_EQ(readOff(test::meshPath("hand.off"), hand), "");
+  const ModelPair pair = bentPair(hand, farthestAnchors(hand, 21), 0.5);
+  EXPECT_NE(pair.base.mesh.numberOfTets(), pair.deformed.mesh.numberOfTets());
+  const TemplateComplex psi = templateOf(pair.base);
+  ASSERT_EQ(psi.anchorIds.size(), 21u);
+  expectBoundaryDecomposed(pair.base, psi);
+  expectBoundaryDecomposed(pair.deformed, psi);
+}
+
+TEST(BoundaryDecomposition, GenusTwoPairShareTheTemplate)
+{
+  SurfaceMesh eight;
+  ASSERT_EQ(readOff(test::meshPath("eight.off"), eight), "");
+  // 12 anchors make a valid layout (GenusTwoWithTwelveAnchors), but its straight embedding
+  // self-intersects through the thin handles up to 32 anchors on eight.off; 36 is the first count
+  // whose straight template TetGen accepts.
+  const ModelPair pair = bentPair(eight, farthestAnchors(eight, 36), 0.5);
+  const TemplateComplex psi = templateOf(pair.base);
+  ASSERT_EQ(psi.anchorIds.size(), 36u);
+  expectBoundaryDecomposed(pair.base, psi);
+  expectBoundaryDecomposed(pair.deformed, psi);
+}
+
+TEST(BoundaryDecomposition, FourAnchorsGiveOneTet)
+{
+  SurfaceMesh sphere;
+  ASSERT_EQ(readOff(test::meshPath("sphere.off"), sphere), "");
+  const ModelPair pair = bentPair(sphere, farthestAnchors(sphere, 4), 0.5);
+  const TemplateComplex psi = templateOf(pair.base);
+  EXPECT_EQ(psi.cellTets.size(), 1u);
+  expectBoundaryDecomposed(pair.base, psi);
+  expectBoundaryDecomposed(pair.deformed, psi);
 }

@@ -69,6 +69,7 @@ class TestMesherRendering(Testing.vtkTest):
         renderer.ResetCamera()
         renderer.GetActiveCamera().Azimuth(30)
         renderer.GetActiveCamera().Elevation(20)
+        renderer.GetActiveCamera().Zoom(1.4)
         renderer.ResetCameraClippingRange()
         window = vtkRenderWindow()
         window.SetSize(400, 400)
