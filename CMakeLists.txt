@@ -47,6 +47,7 @@ if (CROSSVOL_CORE_ONLY)
     include(Testing/CrossVolTestData.cmake)
     add_subdirectory(Testing/Core)
   endif ()
+  add_subdirectory(Examples/Benchmark)
   return ()
 endif ()
 

@@ -4,6 +4,8 @@ set(classes
   vtkCrossVolAnchorReader
   vtkCrossVolDecompositionValidator
   vtkCrossVolOFFReader
+  vtkCrossVolPatchDecomposition
+  vtkCrossVolTemplateBuilder
   vtkCrossVolTetGenMesher
 )
 # Not wrapped: these expose core types.

@@ -258,6 +258,7 @@ void writeTemplate(const TemplateComplex& psi, vtkUnstructuredGrid* output)
 {
   output->Initialize();
   writePoints(psi.positions, output);
+  output->Allocate(static_cast<vtkIdType>(psi.cellTets.size() + psi.faces.size() + psi.edges.size()));
   auto domain = newIdArray(DomainIdArrayName, 0);
   std::vector<Tet> tets;
   std::vector<Id> tetCell;

@@ -77,5 +77,41 @@
         <Documentation>Check only the boundary decomposition.</Documentation>
       </IntVectorProperty>
     </SourceProxy>
+
+    <SourceProxy name="CrossVolTemplateBuilder" class="vtkCrossVolTemplateBuilder" label="CrossVol Template Builder">
+      <Documentation short_help="Builds the template (base domains) from a base model.">
+        Links the surface anchors by non-crossing surface paths into a layout of triangular patches, straightens
+        it and tetrahedralizes it with TetGen on the anchors only. With a Template input, only verifies that
+        template against the model and passes it through. Output: the template grid (AnchorId, DomainId).
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid"/></DataTypeDomain>
+        <Documentation>The base model grid with its anchors.</Documentation>
+      </InputProperty>
+      <InputProperty name="Template" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid"/></DataTypeDomain>
+        <Documentation>A user template to verify and pass through (optional).</Documentation>
+        <Hints><Optional/></Hints>
+      </InputProperty>
+    </SourceProxy>
+
+    <SourceProxy name="CrossVolPatchDecomposition" class="vtkCrossVolPatchDecomposition" label="CrossVol Patch Decomposition">
+      <Documentation short_help="Boundary curves and patches consistent with the template.">
+        Traces every boundary edge of the template as a path of surface edges and labels every boundary triangle
+        with its patch (DomainId). Field data NumberOfSplits counts the refinements made for the paths.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid"/></DataTypeDomain>
+        <Documentation>The model grid with anchors matching the template's.</Documentation>
+      </InputProperty>
+      <InputProperty name="Template" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid"/></DataTypeDomain>
+        <Documentation>The template grid.</Documentation>
+      </InputProperty>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -4,7 +4,7 @@ set(CROSSVOL_CGAL_DATA_ARCHIVE "/usr/share/doc/libcgal-dev/data.tar.gz" CACHE FI
   "libcgal-demo's data archive (meshes for tests and examples)")
 set(CROSSVOL_TEST_MESH_DIR "${CMAKE_BINARY_DIR}/Testing/Data/meshes")
 set(crossvol_test_meshes hand.off cube.off larger_sphere.off eight.off sphere.off tetrahedron.off
-  elephant.off double-torus-example.off)
+  elephant.off double-torus-example.off homer.off femur.off)
 set(_crossvol_missing)
 foreach (_mesh IN LISTS crossvol_test_meshes)
   if (NOT EXISTS "${CROSSVOL_TEST_MESH_DIR}/${_mesh}")

@@ -12,6 +12,8 @@ add_executable(crossvol
   main.cxx
   CliCommon.cxx
   MeshCommand.cxx
+  TemplateCommand.cxx
+  DecomposeCommand.cxx
   CheckCommand.cxx)
 target_link_libraries(crossvol PRIVATE CrossVol::Filters CrossVol::Core CrossVolScene
   VTK::IOXML VTK::IOGeometry VTK::IOPLY VTK::IOLegacy VTK::FiltersCore)

@@ -32,11 +32,7 @@ int checkCommand(const std::vector<std::string>& args)
   validator->SetInputData(readGridFile(arguments.positional()[0]));
   validator->SetTemplateData(readGridFile(arguments.value("--template")));
   validator->SetBoundaryOnly(arguments.has("--boundary-only"));
-  {
-    ErrorCatcher errors(validator);
-    validator->Update();
-    errors.throwIfAny("cannot check");
-  }
+  updateOrThrow(validator, "cannot check");
   const vtkIdType count = validator->GetNumberOfViolations();
   for (vtkIdType i = 0; i < count; ++i)
   {

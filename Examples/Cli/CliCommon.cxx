@@ -143,9 +143,7 @@ auto runReader(const std::string& path)
 {
   vtkNew<Reader> reader;
   reader->SetFileName(path.c_str());
-  ErrorCatcher errors(reader);
-  reader->Update();
-  errors.throwIfAny("reading " + path);
+  updateOrThrow(reader, "reading " + path);
   return vtkSmartPointer<std::remove_pointer_t<decltype(reader->GetOutput())>>(reader->GetOutput());
 }
 } // namespace
@@ -170,6 +168,13 @@ void ErrorCatcher::throwIfAny(const std::string& context) const
   {
     throw CliError(context + ": " + this->Messages.front());
   }
+}
+
+void updateOrThrow(vtkAlgorithm* algorithm, const std::string& context)
+{
+  ErrorCatcher errors(algorithm);
+  algorithm->Update();
+  errors.throwIfAny(context);
 }
 
 vtkSmartPointer<vtkPolyData> readSurfaceFile(const std::string& path)

@@ -59,6 +59,9 @@ private:
   unsigned long Tag;
 };
 
+/// Updates the algorithm; throws CliError("<context>: <first error>") if it raised an error.
+void updateOrThrow(vtkAlgorithm* algorithm, const std::string& context);
+
 /// Surfaces: .off (CrossVol's reader), .obj, .stl, .ply, .vtp, .vtk (legacy polydata).
 vtkSmartPointer<vtkPolyData> readSurfaceFile(const std::string& path);
 /// Grids: .vtu or legacy .vtk.

@@ -10,7 +10,11 @@ namespace crossvol::cli
 {
 int meshCommand(const std::vector<std::string>& args);
 int checkCommand(const std::vector<std::string>& args);
+int templateCommand(const std::vector<std::string>& args);
+int decomposeCommand(const std::vector<std::string>& args);
 
 extern const char* const MeshUsage;
 extern const char* const CheckUsage;
+extern const char* const TemplateUsage;
+extern const char* const DecomposeUsage;
 } // namespace crossvol::cli

@@ -71,11 +71,7 @@ int meshCommand(const std::vector<std::string>& args)
   mesher->SetRadiusEdgeRatio(quality);
   mesher->SetSurfaceTolerance(tolerance);
   mesher->SetPreserveSurface(arguments.has("--preserve-surface"));
-  {
-    ErrorCatcher errors(mesher);
-    mesher->Update();
-    errors.throwIfAny("meshing failed");
-  }
+  updateOrThrow(mesher, "meshing failed");
   vtkUnstructuredGrid* model = mesher->GetOutput();
   writeGridFile(model, arguments.value("-o"));
   const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();

@@ -14,8 +14,10 @@ const char* const Usage = R"(crossvol - volumetric cross-parameterization of sol
 usage: crossvol <command> [options]
 
 commands:
-  mesh    tetrahedralize a closed surface; anchors become mesh vertices
-  check   run the decomposition oracle on a model against a template
+  mesh       tetrahedralize a closed surface; anchors become mesh vertices
+  template   build the template (base domains) from a base model, or verify a user template
+  decompose  decompose a model consistently with a template (for now: its boundary)
+  check      run the decomposition oracle on a model against a template
 
 Run 'crossvol <command> --help' for the options of a command.
 )";
@@ -31,7 +33,9 @@ struct Command
 int main(int argc, char* argv[])
 {
   using namespace crossvol::cli;
-  const Command commands[] = { { "mesh", meshCommand, MeshUsage }, { "check", checkCommand, CheckUsage } };
+  const Command commands[] = { { "mesh", meshCommand, MeshUsage },
+    { "template", templateCommand, TemplateUsage }, { "decompose", decomposeCommand, DecomposeUsage },
+    { "check", checkCommand, CheckUsage } };
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help")
   {

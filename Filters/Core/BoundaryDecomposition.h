@@ -36,4 +36,23 @@ struct SurfaceLayoutResult
 /// a disk with three anchor corners. The model is refined where paths need room. Interior
 /// anchors are passed through to the layout.
 SurfaceLayoutResult buildSurfaceLayout(ModelComplex& model, const ProgressCallback& progress = {});
+/// Moves the surface anchors of a genus-0 layout onto a convex polyhedron whose faces are the
+/// layout's triangles, keeping their orientation (Tutte embedding + Maxwell-Cremona lifting).
+/// Returns false when the layout is not a triangulated sphere.
+bool realizeConvexly(AnchorLayout& layout);
+
+struct TemplateBuildResult
+{
+  std::string error;
+  TemplateComplex psi;
+  bool convexRealization = false; ///< the anchors' positions had to be replaced (see below)
+};
+
+/// The template of a base model (paper section 2.4): its surface layout, straightened on the
+/// anchors' positions and tetrahedralized with TetGen. When that straight layout self-intersects
+/// (long paths curling around the surface) and the model is genus 0 without interior anchors,
+/// the layout is realized as a convex polyhedron instead: the template's geometry only has to be a
+/// valid embedding (DESIGN.md section 8). Smoothed positions (DESIGN.md's other remedy) were
+/// measured and never helped on libcgal-demo's models, so they are not tried.
+TemplateBuildResult buildTemplate(const ModelComplex& base, const ProgressCallback& progress = {});
 } // namespace crossvol

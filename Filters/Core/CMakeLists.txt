@@ -16,6 +16,8 @@ set(crossvol_core_sources
   BoundaryDecomposition.cxx
   SurfaceLayout.cxx
   SurfacePathNetwork.cxx
+  AnchorSampling.cxx
+  TemplateFromModel.cxx
 )
 add_library(CrossVolCore ${crossvol_core_sources})
 add_library(CrossVol::Core ALIAS CrossVolCore)

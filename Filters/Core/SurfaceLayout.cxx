@@ -11,7 +11,6 @@
 #include "SurfacePathNetwork.h"
 
 #include <algorithm>
-#include <cmath>
 #include <functional>
 #include <limits>
 #include <map>
@@ -191,30 +190,6 @@ bool cutRegion(SurfacePathNetwork& network, const SurfaceRegion& region, Links& 
   return false;
 }
 
-/// Euler characteristic of the mesh's boundary surface.
-long boundaryEulerCharacteristic(const TetMesh& mesh)
-{
-  const std::vector<Id> faces = mesh.boundaryFaces();
-  const long vertices = static_cast<long>(mesh.boundaryVertices().size());
-  // Closed surface: every edge is in two faces.
-  return vertices - 3 * static_cast<long>(faces.size()) / 2 + static_cast<long>(faces.size());
-}
-
-/// The fewest vertices of a triangulation of the closed orientable surface of genus g (Heawood's
-/// bound, attained for every genus except 2, which needs 10: Jungerman and Ringel 1980).
-size_t minimumAnchors(long genus)
-{
-  if (genus == 0)
-  {
-    return 4;
-  }
-  if (genus == 2)
-  {
-    return 10;
-  }
-  return static_cast<size_t>(std::ceil((7.0 + std::sqrt(1.0 + 48.0 * static_cast<double>(genus))) / 2.0));
-}
-
 std::string describeRegion(const SurfacePathNetwork& network, const SurfaceRegion& region)
 {
   std::set<Id> anchors;
@@ -260,12 +235,9 @@ SurfaceLayoutResult buildSurfaceLayout(ModelComplex& model, const ProgressCallba
       result.layout.interiorAnchors.push_back(anchor);
     }
   }
-  const long genus = (2 - boundaryEulerCharacteristic(model.mesh)) / 2;
-  if (anchors.size() < minimumAnchors(genus))
+  result.error = checkLayoutAnchorCount(model);
+  if (!result.error.empty())
   {
-    result.error = "a layout of a genus-" + std::to_string(genus) + " surface needs at least " +
-      std::to_string(minimumAnchors(genus)) + " surface anchors (a triangulation of that surface has no fewer " +
-      "vertices); the model has " + std::to_string(anchors.size()) + ": add surface anchors";
     return result;
   }
 

@@ -16,13 +16,25 @@ SurfacePathNetwork::SurfacePathNetwork(ModelComplex& model)
   Model.anchorOfPoint.resize(static_cast<size_t>(Model.mesh.numberOfPoints()), InvalidId);
   Model.tetDomain.resize(static_cast<size_t>(Model.mesh.numberOfTets()), InvalidId);
   growVertexArrays();
+  for (Id f : Model.mesh.boundaryFaces())
+  {
+    for (Id v : Model.mesh.faceVertices(f))
+    {
+      OnBoundary[v] = 1;
+    }
+  }
   // Two anchors joined by an edge leave no room between them: split such edges first.
   std::vector<Id> anchors;
   for (Id v = 0; v < Model.mesh.numberOfPoints(); ++v)
   {
-    if (isAnchor(v) && Model.mesh.isBoundaryVertex(v))
+    if (OnBoundary[v])
     {
-      anchors.push_back(v);
+      BoundaryVertices.push_back(v);
+      if (isAnchor(v))
+      {
+        anchors.push_back(v);
+        VertexOfAnchor[Model.anchorOfPoint[v]] = v;
+      }
     }
   }
   restoreRoom(anchors);
@@ -33,19 +45,32 @@ void SurfacePathNetwork::growVertexArrays()
   const size_t n = static_cast<size_t>(Model.mesh.numberOfPoints());
   VertexPath.resize(n, FreeVertex);
   AnchorPaths.resize(n);
+  OnBoundary.resize(n, 0);
+  RingCache.resize(n);
+  RingCached.resize(n, 0);
   Model.anchorOfPoint.resize(n, InvalidId);
+}
+
+void SurfacePathNetwork::invalidateRingsAround(Id a, Id b)
+{
+  RingCached[a] = RingCached[b] = 0;
+  for (Id f : boundaryFacesAround(a))
+  {
+    const Triangle& t = Model.mesh.faceVertices(f);
+    if (std::count(t.begin(), t.end(), b) == 1)
+    {
+      for (Id v : t)
+      {
+        RingCached[v] = 0;
+      }
+    }
+  }
 }
 
 Id SurfacePathNetwork::anchorVertex(Id anchorId) const
 {
-  for (Id v = 0; v < static_cast<Id>(Model.anchorOfPoint.size()); ++v)
-  {
-    if (Model.anchorOfPoint[v] == anchorId)
-    {
-      return Model.mesh.isBoundaryVertex(v) ? v : InvalidId;
-    }
-  }
-  return InvalidId;
+  const auto it = VertexOfAnchor.find(anchorId);
+  return it == VertexOfAnchor.end() ? InvalidId : it->second;
 }
 
 std::vector<Id> SurfacePathNetwork::boundaryFacesAround(Id v) const
@@ -67,12 +92,17 @@ std::vector<Id> SurfacePathNetwork::boundaryFacesAround(Id v) const
 
 std::vector<Id> SurfacePathNetwork::ring(Id v) const
 {
-  std::vector<Triangle> fan;
-  for (Id f : boundaryFacesAround(v))
+  if (!RingCached[v])
   {
-    fan.push_back(Model.mesh.orientedBoundaryFace(f));
+    std::vector<Triangle> fan;
+    for (Id f : boundaryFacesAround(v))
+    {
+      fan.push_back(Model.mesh.orientedBoundaryFace(f));
+    }
+    RingCache[v] = fanNeighbors(v, fan);
+    RingCached[v] = 1;
   }
-  return fanNeighbors(v, fan);
+  return RingCache[v];
 }
 
 Id SurfacePathNetwork::exitVertex(Id anchor, Id path) const
@@ -310,6 +340,7 @@ bool SurfacePathNetwork::splitEdgeAtMidpoint(Id a, Id b)
     return false;
   }
   const Vec3 midpoint = 0.5 * (mesh.point(a) + mesh.point(b));
+  invalidateRingsAround(a, b);
   const SplitResult split = mesh.splitEdge(e, midpoint);
   if (!split.ok)
   {
@@ -317,6 +348,8 @@ bool SurfacePathNetwork::splitEdgeAtMidpoint(Id a, Id b)
   }
   ++Splits;
   growVertexArrays();
+  OnBoundary[split.newPoint] = 1; // only surface edges are split here
+  BoundaryVertices.push_back(split.newPoint);
   Model.tetDomain.resize(static_cast<size_t>(mesh.numberOfTets()), InvalidId);
   for (const auto& [parent, child] : split.tetChildren)
   {
@@ -331,9 +364,9 @@ std::vector<Id> SurfacePathNetwork::freeVertexComponents() const
   std::vector<Id> component(static_cast<size_t>(n), InvalidId);
   Id next = 0;
   std::vector<Id> stack;
-  for (Id seed = 0; seed < n; ++seed)
+  for (Id seed : BoundaryVertices)
   {
-    if (component[seed] != InvalidId || !isFree(seed) || !Model.mesh.isBoundaryVertex(seed))
+    if (component[seed] != InvalidId || !isFree(seed))
     {
       continue;
     }

@@ -18,6 +18,7 @@
 
 #include "CellComplex.h"
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -112,6 +113,9 @@ private:
   };
 
   void growVertexArrays();
+  /// Rings change only around a split edge: its ends and the third vertices of its two boundary
+  /// faces (and the new midpoint). Their cached rings are dropped.
+  void invalidateRingsAround(Id a, Id b);
   void restoreRoom(const std::vector<Id>& around);
   bool splitEdgeAtMidpoint(Id a, Id b);
   /// Ring position (index into ring(v)) at which path p leaves anchor v; -1 if it does not.
@@ -122,6 +126,12 @@ private:
   std::vector<Path> Paths;
   std::vector<Id> VertexPath; ///< per vertex: the path through it (FreeVertex when none)
   std::vector<std::vector<Id>> AnchorPaths; ///< per vertex: paths ending there (anchors only)
+  std::vector<char> OnBoundary;                ///< per vertex: lies on the boundary surface
+  std::vector<Id> BoundaryVertices;            ///< the vertices with OnBoundary set
+  std::map<Id, Id> VertexOfAnchor;             ///< anchor id -> boundary vertex
+  // Rings are asked for far more often than they change (Dijkstra, flood fills): cache them.
+  mutable std::vector<std::vector<Id>> RingCache;
+  mutable std::vector<char> RingCached;
   Id Splits = 0;
 };
 } // namespace crossvol

@@ -33,6 +33,10 @@ struct LayoutTetrahedralization
 /// not self-intersect (TetGen's detector first), TetGen added no Steiner point (vertex count =
 /// anchor count), the template's boundary equals the layout, every tet is positive and the
 /// Euler characteristic matches. Failures name the faces or anchors at fault and say what to add.
+/// A non-convex layout with (nearly) coplanar neighbouring faces is refused before TetGen runs:
+/// libtet 1.5 aborts the process on such input when it needs Steiner points. The template's
+/// points are the anchors in ascending id order, so the result does not depend on the layout's
+/// order.
 LayoutTetrahedralization tetrahedralizeLayout(const AnchorLayout& layout);
 
 /// Checks a user-given template against a model: same anchor ids; surface anchors of the model

@@ -13,6 +13,7 @@ set(crossvol_core_tests
   TestAnchorSet
   TestTetGenMeshing
   TestDecompositionValidator
+  TestTemplateBuilder
   TestBoundaryDecomposition
 )
 foreach (test_name IN LISTS crossvol_core_tests)

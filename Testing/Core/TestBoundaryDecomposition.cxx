@@ -3,6 +3,7 @@
 // boundary mode.
 #include "TestMeshes.h"
 
+#include "AnchorSampling.h"
 #include "BoundaryDecomposition.h"
 #include "DecompositionValidator.h"
 #include "ExactPredicates.h"
@@ -13,28 +14,16 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 
 using namespace crossvol;
 
 namespace
 {
-/// Farthest-point sampling of surface vertices (Euclidean), from vertex 0.
 std::vector<Anchor> farthestAnchors(const SurfaceMesh& surface, size_t count)
 {
-  std::vector<Anchor> anchors;
-  std::vector<double> nearest(surface.points.size(), 1e300);
-  Id next = 0;
-  for (size_t k = 0; k < count; ++k)
-  {
-    anchors.push_back({ static_cast<Id>(k), surface.points[next] });
-    for (size_t i = 0; i < surface.points.size(); ++i)
-    {
-      nearest[i] = std::min(nearest[i], distance(surface.points[i], surface.points[next]));
-    }
-    next = static_cast<Id>(std::max_element(nearest.begin(), nearest.end()) - nearest.begin());
-  }
-  return anchors;
+  return farthestPointAnchors(surface, count);
 }
 
 ModelComplex meshModel(const SurfaceMesh& surface, const std::vector<Anchor>& anchors, double maxVolume)
@@ -80,20 +69,6 @@ TemplateComplex starTemplate(const AnchorLayout& layout, const Anchor& centre)
   return psi;
 }
 
-/// A smooth bend: points rotate about the axis through `pivot` along z by an angle that grows
-/// linearly with their x coordinate (up to `maxAngle` radians over the bounding box). Vertices
-/// stay vertices, so anchors on vertices stay on the deformed surface.
-Vec3 bend(const Vec3& p, double xMin, double xMax, double maxAngle)
-{
-  const double t = (p[0] - xMin) / (xMax - xMin);
-  const double angle = maxAngle * t * t;
-  const double c = std::cos(angle);
-  const double s = std::sin(angle);
-  const Vec3 pivot{ xMin, 0.0, 0.0 };
-  const Vec3 q = p - pivot;
-  return pivot + Vec3{ c * q[0] - s * q[1], s * q[0] + c * q[1], q[2] };
-}
-
 struct ModelPair
 {
   ModelComplex base;
@@ -103,22 +78,16 @@ struct ModelPair
 /// The surface with anchors, and a bent copy meshed independently at another density.
 ModelPair bentPair(const SurfaceMesh& surface, const std::vector<Anchor>& anchors, double maxVolumeFactor)
 {
-  double xMin = 1e300;
-  double xMax = -1e300;
-  for (const Vec3& p : surface.points)
-  {
-    xMin = std::min(xMin, p[0]);
-    xMax = std::max(xMax, p[0]);
-  }
+  const Bend bend = bendAcross(surface, 0.6);
   SurfaceMesh bent = surface;
   for (Vec3& p : bent.points)
   {
-    p = bend(p, xMin, xMax, 0.6);
+    p = bend(p);
   }
   std::vector<Anchor> bentAnchors = anchors;
   for (Anchor& a : bentAnchors)
   {
-    a.position = bend(a.position, xMin, xMax, 0.6);
+    a.position = bend(a.position);
   }
   ModelPair pair{ meshModel(surface, anchors, 0.0), {} };
   // A volume bound below TetGen's own quality-driven sizes: a denser, unrelated mesh.
@@ -260,7 +229,7 @@ TEST(BoundaryLayout, TooFewAnchorsForTheGenusIsExplained)
   ASSERT_EQ(readOff(test::meshPath("eight.off"), eight), "");
   ModelComplex model = meshModel(eight, farthestAnchors(eight, 8), 0.0);
   const SurfaceLayoutResult layout = buildSurfaceLayout(model);
-  EXPECT_NE(layout.error.find("genus-2"), std::string::npos) << layout.error;
+  EXPECT_NE(layout.error.find("genus 2"), std::string::npos) << layout.error;
   EXPECT_NE(layout.error.find("at least 10"), std::string::npos) << layout.error;
   EXPECT_TRUE(layout.layout.triangles.empty());
 }
@@ -300,4 +269,66 @@ TEST(BoundaryDecomposition, FourAnchorsGiveOneTet)
   EXPECT_EQ(psi.cellTets.size(), 1u);
   expectBoundaryDecomposed(pair.base, psi);
   expectBoundaryDecomposed(pair.deformed, psi);
+}
+
+namespace
+{
+/// Every layout face, counter-clockwise from outside, must see all other anchors behind it: the
+/// positions form a convex polyhedron with the layout's orientation.
+void expectConvexWithOutwardFaces(const AnchorLayout& layout)
+{
+  std::map<Id, Vec3> position;
+  for (const Anchor& a : layout.surfaceAnchors)
+  {
+    position[a.id] = a.position;
+  }
+  for (const Triangle& t : layout.triangles)
+  {
+    for (const auto& [id, p] : position)
+    {
+      if (id != t[0] && id != t[1] && id != t[2])
+      {
+        EXPECT_LT(orientation(position[t[0]], position[t[1]], position[t[2]], p), 0)
+          << "anchor " << id << " is in front of face (" << t[0] << "," << t[1] << "," << t[2] << ")";
+      }
+    }
+  }
+}
+} // namespace
+
+TEST(ConvexRealization, OctahedronKeepsItsOrientation)
+{
+  AnchorLayout layout;
+  const std::vector<Vec3> p = { { 1, 0, 0 }, { -1, 0, 0 }, { 0, 1, 0 }, { 0, -1, 0 }, { 0, 0, 1 }, { 0, 0, -1 } };
+  for (Id i = 0; i < 6; ++i)
+  {
+    // Scrambled positions: the realization must not depend on them.
+    layout.surfaceAnchors.push_back({ i, { p[i][1], p[i][2] * 3, -p[i][0] } });
+  }
+  layout.triangles = { { 0, 2, 4 }, { 2, 1, 4 }, { 1, 3, 4 }, { 3, 0, 4 }, { 2, 0, 5 }, { 1, 2, 5 }, { 3, 1, 5 },
+    { 0, 3, 5 } };
+  ASSERT_TRUE(realizeConvexly(layout));
+  expectConvexWithOutwardFaces(layout);
+  const LayoutTetrahedralization tets = tetrahedralizeLayout(layout);
+  EXPECT_EQ(tets.error, "");
+}
+
+TEST(ConvexRealization, RescuesACurledHomerLayout)
+{
+  // homer.off with 26 farthest-point anchors from vertex 3888 (the boundary benchmark's
+  // "homer.off seed 8"): its straight layout self-intersects around the arms.
+  SurfaceMesh homer;
+  ASSERT_EQ(readOff(test::meshPath("homer.off"), homer), "");
+  ModelComplex model = meshModel(homer, farthestPointAnchors(homer, 26, 3888), 0.0);
+  ModelComplex copy = model;
+  const SurfaceLayoutResult layout = buildSurfaceLayout(copy);
+  ASSERT_EQ(layout.error, "");
+  EXPECT_NE(tetrahedralizeLayout(layout.layout).error.find("self-intersects"), std::string::npos);
+  const TemplateBuildResult built = buildTemplate(model);
+  ASSERT_EQ(built.error, "");
+  EXPECT_TRUE(built.convexRealization);
+  AnchorLayout convex = layout.layout;
+  ASSERT_TRUE(realizeConvexly(convex));
+  expectConvexWithOutwardFaces(convex);
+  expectBoundaryDecomposed(model, built.psi);
 }

@@ -399,7 +399,8 @@ TEST(TetrahedralizeLayout, UntwistedTorusIsRefusedWithoutCrashing)
 TEST(TetrahedralizeLayout, SelfIntersectingStraightLayout)
 {
   AnchorLayout layout = octahedronLayout();
-  layout.surfaceAnchors[1].position = { 0.1, 0.1, -2 }; // the top apex pushed through the bottom
+  // The top apex pulled down and sideways: its faces pass through the bottom half.
+  layout.surfaceAnchors[1].position = { 3, 0.1, -2 };
   expectRefused(layout, { "self-intersects: faces (", "cross other faces", "add surface anchors" });
 }
 
@@ -413,10 +414,10 @@ TEST(TetrahedralizeLayout, OpenLayout)
 TEST(TetrahedralizeLayout, TwoTetrahedraTouchingAtOneAnchor)
 {
   AnchorLayout layout = tetrahedronLayout();
-  // A second tet whose corner (1,0,0) is anchor 10 of the first.
+  // A second tet, the first moved by (1,0,0): its corner 30 lands on anchor 10 and becomes it.
   for (const Anchor& a : tetrahedronLayout().surfaceAnchors)
   {
-    if (a.id != 10)
+    if (a.id != 30)
     {
       layout.surfaceAnchors.push_back({ a.id + 100, a.position + Vec3{ 1, 0, 0 } });
     }
@@ -476,10 +477,8 @@ TEST(TetrahedralizeLayout, TwoAnchorsAtOnePosition)
 TEST(TetrahedralizeLayout, CollinearFace)
 {
   AnchorLayout layout = octahedronLayout();
-  layout.surfaceAnchors[2].position = { 0, 0, 0.5 }; // (1,0,0) onto the axis: faces (1,2,x) fold
-  const LayoutTetrahedralization result = tetrahedralizeLayout(layout);
-  EXPECT_NE(result.error, "");
-  EXPECT_TRUE(result.psi.cellFaces.empty());
+  layout.surfaceAnchors[2].position = { 0, 0.5, 0.5 }; // between anchors 1 and 3
+  expectRefused(layout, { "layout face (1,2,3) is degenerate", "collinear" });
 }
 
 // ---- Anchor counts ----
@@ -572,7 +571,8 @@ TEST(VerifyTemplate, GenusMismatch)
     "genus mismatch: the model's boundary has genus 1, the template's boundary genus 0"));
 }
 
-/// Two unit tets on anchors 0..3 and 4..7 (or sharing points when `shared` maps them).
+/// The unit tet on anchors 0..3 and a second one moved by `offset`; secondCorners[k] names a
+/// point of the first tet to use as the second's corner k instead (InvalidId: a new point).
 TemplateComplex twoTets(const Vec3& offset, const std::vector<Id>& secondCorners)
 {
   std::vector<Vec3> points = { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } };

@@ -4,6 +4,7 @@
 add_executable(TestCrossVolFilters
   TestCrossVolFilters.cxx
   TestBadInput.cxx
+  TestTemplateAndPatches.cxx
   FilterTestSupport.cxx)
 target_link_libraries(TestCrossVolFilters PRIVATE CrossVol::Filters CrossVol::Core VTK::CommonCore VTK::CommonDataModel
   VTK::IOXML VTK::TestingCore GTest::GTest GTest::Main)
@@ -15,10 +16,12 @@ gtest_discover_tests(TestCrossVolFilters TEST_PREFIX "Filters." DISCOVERY_TIMEOU
 
 # Image regression tests, the VTK way (settings in Testing/CMakeLists.txt).
 vtk_add_test_cxx(CrossVolImageTests image_tests
-  TestMesherRendering.cxx)
+  TestMesherRendering.cxx
+  TestBoundaryPatchesRendering.cxx)
 vtk_test_cxx_executable(CrossVolImageTests image_tests RENDERING_FACTORY)
 target_link_libraries(CrossVolImageTests PRIVATE CrossVolScene VTK::IOXML VTK::TestingRendering
-  VTK::RenderingOpenGL2 VTK::InteractionStyle)
+  VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::FiltersCore VTK::FiltersExtraction
+  VTK::FiltersGeometry VTK::RenderingCore)
 target_compile_definitions(CrossVolImageTests PRIVATE
   CROSSVOL_TEST_MESH_DIR="${CROSSVOL_TEST_MESH_DIR}"
   CROSSVOL_EXAMPLE_DATA_DIR="${PROJECT_SOURCE_DIR}/Examples/Data")

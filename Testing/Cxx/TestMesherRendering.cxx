@@ -3,15 +3,14 @@
 // (boundary surface with mesh edges, anchors as red spheres), against
 // Testing/Data/Baseline/TestMesherRendering.png.
 #include "CrossVolScene.h"
+#include "ImageTestSupport.h"
 
 #include "vtkCrossVolAnchorReader.h"
 #include "vtkCrossVolOFFReader.h"
 #include "vtkCrossVolTetGenMesher.h"
 
 #include <vtkNew.h>
-#include <vtkRegressionTestImage.h>
 #include <vtkRenderWindow.h>
-#include <vtkRenderWindowInteractor.h>
 #include <vtkUnstructuredGrid.h>
 
 #include <string>
@@ -40,13 +39,5 @@ int TestMesherRendering(int argc, char* argv[])
 
   vtkNew<vtkRenderWindow> window;
   crossvol::scene::setUpWindow(window, model, 400, 400);
-  vtkNew<vtkRenderWindowInteractor> interactor;
-  interactor->SetRenderWindow(window);
-  window->Render();
-  const int result = vtkRegressionTestImage(window);
-  if (result == vtkRegressionTester::DO_INTERACTOR)
-  {
-    interactor->Start();
-  }
-  return result == vtkRegressionTester::FAILED ? EXIT_FAILURE : EXIT_SUCCESS;
+  return crossvol::test::compareWithBaseline(window, argc, argv);
 }

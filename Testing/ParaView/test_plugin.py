@@ -1,10 +1,11 @@
 # SPDX-License-Identifier: AGPL-3.0-or-later
-"""Loads the CrossVol plugin headlessly and runs its reader and mesher proxies.
+"""Loads the CrossVol plugin headlessly and runs its reader, mesher and template builder proxies.
 
 usage: pvpython|pvbatch test_plugin.py PLUGIN.so MESH_DIR EXAMPLE_DATA_DIR
 """
 import os
 import sys
+import tempfile
 
 from paraview import servermanager
 from paraview.simple import LoadPlugin
@@ -28,4 +29,20 @@ print(f"plugin mesher: {tets} tets, {anchor_count} anchors, {model.GetNumberOfCe
 assert 24000 <= tets <= 36000, tets
 assert anchor_count == 21, anchor_count
 assert model.GetNumberOfCells() == tets + 21  # one VTK_VERTEX per anchor
+
+# The template builder on a user template: tetrahedron.off meshed without refinement is one tet on
+# its four corner anchors, i.e. a template of itself, so the builder verifies it and passes it on.
+corners = os.path.join(tempfile.mkdtemp(), "corners.csv")
+with open(corners, "w") as stream:
+    stream.write("id,x,y,z\n0,0,0,0\n1,1,0,0\n2,0,1,0\n3,0,0,1\n")
+tet_reader = CrossVolOFFReader(FileName=os.path.join(mesh_dir, "tetrahedron.off"))  # noqa: F821
+tet_mesher = CrossVolTetGenMesher(Input=tet_reader, Anchors=CrossVolAnchorReader(FileName=corners))  # noqa: F821
+tet_mesher.RadiusEdgeRatio = 0
+builder = CrossVolTemplateBuilder(Input=tet_mesher, Template=tet_mesher)  # noqa: F821
+builder.UpdatePipeline()
+psi = servermanager.Fetch(builder)
+print(f"plugin template builder: {psi.GetNumberOfPoints()} anchors, {psi.GetNumberOfCells()} cells")
+assert psi.GetNumberOfPoints() == 4, psi.GetNumberOfPoints()
+assert psi.GetNumberOfCells() == 1 + 4 + 6, psi.GetNumberOfCells()  # the tet, its faces and edges
+CrossVolPatchDecomposition(Input=tet_mesher, Template=builder)  # noqa: F821 (the proxy exists)
 print("plugin test passed")
