@@ -2,6 +2,7 @@
 set(classes
   vtkCrossVolAnchorAttacher
   vtkCrossVolAnchorReader
+  vtkCrossVolCurveTracer
   vtkCrossVolDecompositionValidator
   vtkCrossVolOFFReader
   vtkCrossVolPatchDecomposition

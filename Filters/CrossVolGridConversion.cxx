@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "CrossVolGridConversion.h"
 
+#include "TemplateBuilder.h"
+
 #include <vtkCellArray.h>
 #include <vtkCellArrayIterator.h>
 #include <vtkCellData.h>
@@ -252,6 +254,22 @@ std::string readTemplate(vtkUnstructuredGrid* grid, TemplateComplex& psi)
   // Edges and faces are re-derived from the tets with canonical ids, so a template written by any
   // tool (or edited by hand) gets the same ids as one written by TemplateBuilder.
   return psi.buildFromTets(std::move(anchorIds), readPoints(grid), tets);
+}
+
+std::string readModelAndTemplate(
+  vtkUnstructuredGrid* modelGrid, vtkUnstructuredGrid* templateGrid, ModelComplex& model, TemplateComplex& psi)
+{
+  std::string error = readModel(modelGrid, model);
+  if (error.empty())
+  {
+    error = readTemplate(templateGrid, psi);
+  }
+  if (error.empty())
+  {
+    error = verifyTemplateAgainstModel(psi, model);
+    error = error.empty() ? error : "the model does not match the template: " + error;
+  }
+  return error;
 }
 
 void writeTemplate(const TemplateComplex& psi, vtkUnstructuredGrid* output)

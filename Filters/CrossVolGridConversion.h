@@ -36,6 +36,11 @@ std::string readModel(vtkUnstructuredGrid* grid, ModelComplex& model);
 void writeModel(const ModelComplex& model, vtkUnstructuredGrid* output);
 
 std::string readTemplate(vtkUnstructuredGrid* grid, TemplateComplex& psi);
+/// Reads a model and its template and checks that they belong together
+/// (verifyTemplateAgainstModel) before a stage works on them: a mismatch would otherwise surface
+/// far from its cause, as some curve or patch that cannot be built.
+std::string readModelAndTemplate(
+  vtkUnstructuredGrid* modelGrid, vtkUnstructuredGrid* templateGrid, ModelComplex& model, TemplateComplex& psi);
 void writeTemplate(const TemplateComplex& psi, vtkUnstructuredGrid* output);
 
 /// Reads a surface from polygons (and triangle strips) of a vtkPolyData, fan-triangulating

@@ -39,18 +39,7 @@ int vtkCrossVolPatchDecomposition::RequestData(
 
   crossvol::ModelComplex model;
   crossvol::TemplateComplex psi;
-  std::string error = bridge::readModel(modelInput, model);
-  if (error.empty())
-  {
-    error = bridge::readTemplate(templateInput, psi);
-  }
-  // Checked before tracing: a mismatch would otherwise surface as some path that cannot be
-  // traced, far from its cause.
-  if (error.empty())
-  {
-    error = crossvol::verifyTemplateAgainstModel(psi, model);
-    error = error.empty() ? error : "the model does not match the template: " + error;
-  }
+  std::string error = bridge::readModelAndTemplate(modelInput, templateInput, model, psi);
   crossvol::BoundaryDecompositionResult result;
   if (error.empty())
   {

@@ -113,5 +113,23 @@
         <Documentation>The template grid.</Documentation>
       </InputProperty>
     </SourceProxy>
+
+    <SourceProxy name="CrossVolCurveTracer" class="vtkCrossVolCurveTracer" label="CrossVol Curve Tracer">
+      <Documentation short_help="Interior curves of the template through the solid.">
+        Traces every interior edge of the template that has no curve yet as a shortest path of mesh edges through
+        the solid (DomainId = template edge id), avoiding the boundary surface and every existing curve and patch.
+        Faces are split where a path needs a virtual edge; field data NumberOfSplits counts them.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid"/></DataTypeDomain>
+        <Documentation>The model grid with its boundary decomposed (CrossVol Patch Decomposition).</Documentation>
+      </InputProperty>
+      <InputProperty name="Template" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid"/></DataTypeDomain>
+        <Documentation>The template grid.</Documentation>
+      </InputProperty>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -8,16 +8,24 @@ set(crossvol_core_sources
   FaceSetTopology.cxx
   SurfaceMesh.cxx
   AnchorSet.cxx
+  TetGenInterface.cxx
   TetGenMeshing.cxx
   AnchorAttachment.cxx
   SurfaceGeometry.cxx
   MeshQuality.cxx
+  TemplateTopology.cxx
   TemplateBuilder.cxx
+  TemplateVerification.cxx
   BoundaryDecomposition.cxx
   SurfaceLayout.cxx
   SurfacePathNetwork.cxx
+  InteriorCurveTracer.cxx
   AnchorSampling.cxx
   TemplateFromModel.cxx
+  CPolyLabelling.cxx
+  PatchRegion.cxx
+  PatchConstruction.cxx
+  PatchTightening.cxx
 )
 add_library(CrossVolCore ${crossvol_core_sources})
 add_library(CrossVol::Core ALIAS CrossVolCore)

@@ -14,12 +14,6 @@ namespace
 {
 constexpr double TwoPi = 6.283185307179586;
 
-template<std::size_t N>
-std::array<Id, N> sortedTuple(std::array<Id, N> tuple)
-{
-  std::sort(tuple.begin(), tuple.end());
-  return tuple;
-}
 
 template<typename Key>
 Id lookup(const std::map<Key, Id>& map, const Key& key)
@@ -100,7 +94,7 @@ std::string checkTemplateTets(const std::vector<Id>& anchorIds,
       }
       used[p] = 1;
     }
-    const Tet sorted = sortedTuple(tet);
+    const Tet sorted = sortedIds(tet);
     if (std::adjacent_find(sorted.begin(), sorted.end()) != sorted.end())
     {
       return "template tet " + std::to_string(t) + " repeats a point";
@@ -222,7 +216,7 @@ std::string TemplateComplex::buildFromTets(std::vector<Id> newAnchorIds,
   for (const Tet& tet : tets)
   {
     cells.push_back(
-      { sortedTuple(
+      { sortedIds(
           Tet{ anchorIds[tet[0]], anchorIds[tet[1]], anchorIds[tet[2]], anchorIds[tet[3]] }),
         tet });
   }
@@ -244,7 +238,7 @@ std::string TemplateComplex::buildFromTets(std::vector<Id> newAnchorIds,
     }
     for (const auto& triple : TetFaceVertices)
     {
-      faces.push_back(sortedTuple(Triangle{ a[triple[0]], a[triple[1]], a[triple[2]] }));
+      faces.push_back(sortedIds(Triangle{ a[triple[0]], a[triple[1]], a[triple[2]] }));
     }
   }
   sortUnique(edges);
@@ -258,7 +252,7 @@ std::string TemplateComplex::buildFromTets(std::vector<Id> newAnchorIds,
     for (const auto& triple : TetFaceVertices)
     {
       ids.push_back(
-        indexIn(faces, sortedTuple(Triangle{ a[triple[0]], a[triple[1]], a[triple[2]] })));
+        indexIn(faces, sortedIds(Triangle{ a[triple[0]], a[triple[1]], a[triple[2]] })));
     }
     std::sort(ids.begin(), ids.end());
     cellFaces.push_back(ids);
@@ -288,14 +282,14 @@ void TemplateComplex::finalize()
   EdgeLookup.clear();
   for (std::size_t e = 0; e < edges.size(); ++e)
   {
-    EdgeLookup[sortedTuple(edges[e])] = static_cast<Id>(e);
+    EdgeLookup[sortedIds(edges[e])] = static_cast<Id>(e);
   }
   FaceLookup.clear();
   EdgeFaces.assign(edges.size(), {});
   for (std::size_t f = 0; f < faces.size(); ++f)
   {
     const Triangle& a = faces[f];
-    FaceLookup[sortedTuple(a)] = static_cast<Id>(f);
+    FaceLookup[sortedIds(a)] = static_cast<Id>(f);
     for (int i = 0; i < 3; ++i)
     {
       const Id e = edgeId(a[i], a[(i + 1) % 3]);
@@ -321,12 +315,12 @@ void TemplateComplex::finalize()
 
 Id TemplateComplex::edgeId(Id anchorA, Id anchorB) const
 {
-  return lookup(EdgeLookup, sortedTuple(EdgeVertices{ anchorA, anchorB }));
+  return lookup(EdgeLookup, sortedIds(EdgeVertices{ anchorA, anchorB }));
 }
 
 Id TemplateComplex::faceId(Id anchorA, Id anchorB, Id anchorC) const
 {
-  return lookup(FaceLookup, sortedTuple(Triangle{ anchorA, anchorB, anchorC }));
+  return lookup(FaceLookup, sortedIds(Triangle{ anchorA, anchorB, anchorC }));
 }
 
 bool TemplateComplex::isBoundaryFace(Id f) const

@@ -1,23 +1,20 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // tetrahedralizeSurface(): surface checks, anchor placement, TetGen runs, and the TetMesh.
 //
-// Decisions, measured with libtet 1.5.0 on Debian 12:
-// - Self-intersections: with `d`, tetrahedralize() only detects; `out` then holds the intersecting
-//   input triangles (trifacelist, trifacemarkerlist = the facet marker we give: triangle id + 1)
-//   and is empty for a clean surface. That runs before any meshing because meshing a
-//   self-intersecting surface crashes libtet instead of throwing.
+// Decisions, measured with libtet 1.5.0 on Debian 12 (running TetGen, its self-intersection
+// detector and the tet orientation are in TetGenInterface.cxx):
+// - The detector runs before any meshing because meshing a self-intersecting surface crashes
+//   libtet instead of throwing.
 // - Interior anchors are given as isolated points of the PLC, after the surface points. TetGen
 //   keeps every input point that lies inside the domain, at its input index and exact
 //   coordinates (the `i` switch with an `addin` list also keeps them exactly, but puts them after
 //   Steiner points, so their indices would have to be searched for).
-// - TetGen's tets come out positive in VTK's sense (its own orient3d is negative for them); we
-//   still check each with the exact predicate and swap two corners where needed, so a different
-//   TetGen build or switch set cannot hand TetMesh::build() an inverted tet.
+// - Meshing uses an unmarked PLC (tetgen::FacetMarkers::None): see there why.
 // - `a` without `q` makes TetGen refine to its default radius-edge ratio of 2 anyway.
 #include "TetGenMeshing.h"
 
-#include "ExactPredicates.h"
 #include "SurfaceGeometry.h"
+#include "TetGenInterface.h"
 #include "TextParsing.h"
 
 #include <tetgen.h>
@@ -138,114 +135,18 @@ std::string checkAnchorList(const std::vector<Anchor>& anchors)
 }
 
 // ---------------------------------------------------------------------------------------------
-// TetGen invocation.
-
-/// How the PLC's facets are marked.
-enum class FacetMarkers
-{
-  /// Marker = triangle id + 1, so that the self-intersection detector can name triangles.
-  TriangleIds,
-  /// No markers: TetGen then merges adjacent facets that are coplanar up to its angle tolerance
-  /// (dihedral > 179.9 degrees) and triangulates them itself. Measured: libtet 1.5.0 crashes
-  /// (assertion in fillcavity() or a segfault) recovering thin coplanar triangles as separate
-  /// facets, e.g. after three anchors are inserted along a line in one triangle. Merging keeps
-  /// every input point, so anchors stay vertices; only the flat regions are retriangulated.
-  None
-};
-
-/// A PLC of `surface`'s triangles and its points followed by `loosePoints`. Memory is
-/// allocated with new[], as tetgenio's destructor expects.
-void fillTetGenInput(const SurfaceMesh& surface,
-  const std::vector<Vec3>& loosePoints,
-  FacetMarkers markers,
-  tetgenio& in)
-{
-  in.firstnumber = 0;
-  in.numberofpoints = static_cast<int>(surface.points.size() + loosePoints.size());
-  in.pointlist = new REAL[3 * in.numberofpoints];
-  REAL* coordinate = in.pointlist;
-  for (const auto* points : { &surface.points, &loosePoints })
-  {
-    for (const Vec3& p : *points)
-    {
-      coordinate = std::copy(p.begin(), p.end(), coordinate);
-    }
-  }
-  in.numberoffacets = static_cast<int>(surface.triangles.size());
-  in.facetlist = new tetgenio::facet[in.numberoffacets];
-  if (markers == FacetMarkers::TriangleIds)
-  {
-    in.facetmarkerlist = new int[in.numberoffacets];
-    std::iota(in.facetmarkerlist, in.facetmarkerlist + in.numberoffacets, 1);
-  }
-  for (int t = 0; t < in.numberoffacets; ++t)
-  {
-    tetgenio::facet& facet = in.facetlist[t];
-    tetgenio::init(&facet);
-    facet.numberofpolygons = 1;
-    facet.polygonlist = new tetgenio::polygon[1];
-    tetgenio::init(&facet.polygonlist[0]);
-    facet.polygonlist[0].numberofvertices = 3;
-    facet.polygonlist[0].vertexlist = new int[3];
-    std::copy(
-      surface.triangles[t].begin(), surface.triangles[t].end(), facet.polygonlist[0].vertexlist);
-  }
-}
-
-std::string describeTetGenError(int code)
-{
-  switch (code)
-  {
-    case 1:
-      return "TetGen ran out of memory";
-    case 3:
-      return "TetGen found a self-intersection";
-    case 4:
-      return "TetGen found a very small input feature (points or facets nearly touching)";
-    case 5:
-      return "TetGen found two very close input facets";
-    case 10:
-      return "TetGen rejected the input";
-    default:
-      return "TetGen failed with internal error code " + std::to_string(code);
-  }
-}
-
-/// Runs TetGen with `switches`; libtet throws an int on errors when built with TETLIBRARY.
-std::string runTetGen(const std::string& switches, tetgenio& in, tetgenio& out)
-{
-  tetgenbehavior behavior;
-  std::string writable = switches;
-  if (!behavior.parse_commandline(writable.data()))
-  {
-    return "TetGen rejected the switches '" + switches + "'";
-  }
-  try
-  {
-    tetrahedralize(&behavior, &in, &out);
-  }
-  catch (int code)
-  {
-    return describeTetGenError(code) + " (switches " + switches + ")";
-  }
-  catch (const std::bad_alloc&)
-  {
-    return "out of memory in TetGen (switches " + switches + ")";
-  }
-  return {};
-}
+// Self-intersections (TetGenInterface runs the detector).
 
 /// TetGen's detector (`d`): empty when no two triangles intersect, else a message naming one.
 std::string findSelfIntersections(const SurfaceMesh& surface)
 {
-  tetgenio in, out;
-  fillTetGenInput(surface, {}, FacetMarkers::TriangleIds, in);
-  const std::string error = runTetGen("pdQ", in, out);
-  if (!error.empty() || out.numberoftrifaces == 0)
+  const tetgen::SelfIntersections found =
+    tetgen::findSelfIntersections(surface.points, surface.triangles);
+  if (!found.error.empty() || found.triangles.empty())
   {
-    return error;
+    return found.error;
   }
-  const Id first = out.trifacemarkerlist ? out.trifacemarkerlist[0] - 1 : InvalidId;
+  const Id first = found.triangles[0];
   std::string example = "triangle " + std::to_string(first);
   if (first >= 0 && first < static_cast<Id>(surface.triangles.size()))
   {
@@ -253,7 +154,7 @@ std::string findSelfIntersections(const SurfaceMesh& surface)
     example += " (" + std::to_string(tri[0]) + ", " + std::to_string(tri[1]) + ", " +
                std::to_string(tri[2]) + ")";
   }
-  return "self-intersecting surface: " + std::to_string(out.numberoftrifaces) +
+  return "self-intersecting surface: " + std::to_string(found.triangles.size()) +
          " triangles intersect others, e.g. " + example;
 }
 
@@ -498,9 +399,10 @@ struct TetGenMesh
 TetGenMesh meshOnce(const PlcInput& plc, const MeshingOptions& options, double maxVolume)
 {
   tetgenio in;
-  fillTetGenInput(plc.surface, plc.interiorPoints, FacetMarkers::None, in);
+  tetgen::fillPlc(
+    plc.surface.points, plc.surface.triangles, tetgen::FacetMarkers::None, plc.interiorPoints, in);
   TetGenMesh mesh{ {}, std::make_unique<tetgenio>() };
-  mesh.error = runTetGen(meshingSwitches(options, maxVolume), in, *mesh.out);
+  mesh.error = tetgen::run(meshingSwitches(options, maxVolume), in, *mesh.out);
   return mesh;
 }
 
@@ -581,29 +483,13 @@ std::string checkPointPrefix(const tetgenio& out, const PlcInput& plc)
 /// Builds the TetMesh, orienting every tet positively (exact predicate).
 std::string buildTetMesh(const tetgenio& out, TetMesh& mesh)
 {
-  std::vector<Vec3> points(out.numberofpoints);
-  for (int v = 0; v < out.numberofpoints; ++v)
+  std::vector<Vec3> points = tetgen::outputPoints(out);
+  tetgen::OrientedTets tets = tetgen::readPositiveTets(out, points);
+  if (!tets.error.empty())
   {
-    std::copy(out.pointlist + 3 * v, out.pointlist + 3 * v + 3, points[v].begin());
+    return tets.error;
   }
-  std::vector<Tet> tets(out.numberoftetrahedra);
-  for (int t = 0; t < out.numberoftetrahedra; ++t)
-  {
-    Tet& tet = tets[t];
-    std::copy(out.tetrahedronlist + out.numberofcorners * t,
-      out.tetrahedronlist + out.numberofcorners * t + 4,
-      tet.begin());
-    const int sign = orientation(points[tet[0]], points[tet[1]], points[tet[2]], points[tet[3]]);
-    if (sign == 0)
-    {
-      return "TetGen produced a degenerate tet " + std::to_string(t);
-    }
-    if (sign < 0)
-    {
-      std::swap(tet[2], tet[3]);
-    }
-  }
-  const std::string error = mesh.build(std::move(points), std::move(tets));
+  const std::string error = mesh.build(std::move(points), std::move(tets.tets));
   return error.empty() ? error : "TetGen's mesh: " + error;
 }
 

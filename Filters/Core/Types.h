@@ -2,6 +2,7 @@
 // Basic types shared by the VTK-free CrossVol core.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -22,6 +23,14 @@ using EdgeVertices = std::array<Id, 2>;
 /// Progress callback: receives a fraction in [0, 1]; returning false asks the algorithm to stop
 /// early (the VTK filters wire it to UpdateProgress + CheckAbort).
 using ProgressCallback = std::function<bool(double)>;
+
+/// The ids sorted ascending (canonical keys of edges and faces).
+template <std::size_t N>
+std::array<Id, N> sortedIds(std::array<Id, N> ids)
+{
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
 
 inline Vec3 operator+(const Vec3& a, const Vec3& b) { return { a[0] + b[0], a[1] + b[1], a[2] + b[2] }; }
 inline Vec3 operator-(const Vec3& a, const Vec3& b) { return { a[0] - b[0], a[1] - b[1], a[2] - b[2] }; }

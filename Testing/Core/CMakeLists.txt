@@ -15,6 +15,9 @@ set(crossvol_core_tests
   TestDecompositionValidator
   TestTemplateBuilder
   TestBoundaryDecomposition
+  TestCPolyLabelling
+  TestInteriorCurveTracer
+  TestPatchConstruction
 )
 foreach (test_name IN LISTS crossvol_core_tests)
   add_executable(${test_name} ${test_name}.cxx)

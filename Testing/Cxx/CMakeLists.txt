@@ -5,6 +5,7 @@ add_executable(TestCrossVolFilters
   TestCrossVolFilters.cxx
   TestBadInput.cxx
   TestTemplateAndPatches.cxx
+  TestCurveTracer.cxx
   FilterTestSupport.cxx)
 target_link_libraries(TestCrossVolFilters PRIVATE CrossVol::Filters CrossVol::Core VTK::CommonCore VTK::CommonDataModel
   VTK::IOXML VTK::TestingCore GTest::GTest GTest::Main)

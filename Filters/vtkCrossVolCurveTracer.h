@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+/**
+ * @class vtkCrossVolCurveTracer
+ * @brief Traces the template's interior edges as curves through the solid (paper section 3.1).
+ *
+ * Input port 0: a model grid whose boundary is decomposed (vtkCrossVolPatchDecomposition).
+ * Input port 1: the template.
+ * Output: the model grid with a curve (VTK_LINE cells, `DomainId` = template edge id) for every
+ * interior template edge that had none. Each curve is a shortest path of mesh edges between its
+ * two anchors whose inner vertices lie strictly inside the solid and on no other curve or patch.
+ * Where no such path exists over mesh edges, faces are split at their centroids (virtual edges):
+ * new points are appended, so the input's point ids stay valid. Field data: `NumberOfSplits`.
+ *
+ * When a curve cannot be traced, the error names the template edge and its anchors and the
+ * output is empty. This filter exposes the core operator the volumetric construction (Peeler)
+ * also uses for each C-poly's missing curves.
+ */
+#pragma once
+
+#include "CrossVolFiltersModule.h"
+
+#include <vtkUnstructuredGridAlgorithm.h>
+
+class CROSSVOLFILTERS_EXPORT vtkCrossVolCurveTracer : public vtkUnstructuredGridAlgorithm
+{
+public:
+  static vtkCrossVolCurveTracer* New();
+  vtkTypeMacro(vtkCrossVolCurveTracer, vtkUnstructuredGridAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  void SetTemplateConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+  void SetTemplateData(vtkDataObject* psi) { this->SetInputData(1, psi); }
+
+  /// Curves traced by the last update.
+  vtkGetMacro(NumberOfCurves, vtkIdType);
+  /// Face splits made by the last update for virtual edges.
+  vtkGetMacro(NumberOfSplits, vtkIdType);
+
+protected:
+  vtkCrossVolCurveTracer();
+  ~vtkCrossVolCurveTracer() override = default;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  vtkIdType NumberOfCurves = 0;
+  vtkIdType NumberOfSplits = 0;
+
+private:
+  vtkCrossVolCurveTracer(const vtkCrossVolCurveTracer&) = delete;
+  void operator=(const vtkCrossVolCurveTracer&) = delete;
+};
