@@ -6,6 +6,7 @@ set(classes
   vtkCrossVolDecompositionValidator
   vtkCrossVolOFFReader
   vtkCrossVolPatchDecomposition
+  vtkCrossVolStageAlgorithm
   vtkCrossVolTemplateBuilder
   vtkCrossVolTetGenMesher
 )

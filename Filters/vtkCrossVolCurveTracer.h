@@ -18,32 +18,25 @@
 #pragma once
 
 #include "CrossVolFiltersModule.h"
+#include "vtkCrossVolStageAlgorithm.h"
 
-#include <vtkUnstructuredGridAlgorithm.h>
-
-class CROSSVOLFILTERS_EXPORT vtkCrossVolCurveTracer : public vtkUnstructuredGridAlgorithm
+class CROSSVOLFILTERS_EXPORT vtkCrossVolCurveTracer : public vtkCrossVolStageAlgorithm
 {
 public:
   static vtkCrossVolCurveTracer* New();
-  vtkTypeMacro(vtkCrossVolCurveTracer, vtkUnstructuredGridAlgorithm);
+  vtkTypeMacro(vtkCrossVolCurveTracer, vtkCrossVolStageAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  void SetTemplateConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
-  void SetTemplateData(vtkDataObject* psi) { this->SetInputData(1, psi); }
 
   /// Curves traced by the last update.
   vtkGetMacro(NumberOfCurves, vtkIdType);
-  /// Face splits made by the last update for virtual edges.
-  vtkGetMacro(NumberOfSplits, vtkIdType);
 
 protected:
-  vtkCrossVolCurveTracer();
+  vtkCrossVolCurveTracer() = default;
   ~vtkCrossVolCurveTracer() override = default;
-  int FillInputPortInformation(int port, vtkInformation* info) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+  std::string RunStage(crossvol::ModelComplex& model, const crossvol::TemplateComplex& psi) override;
+  const char* StageDescription() const override;
 
   vtkIdType NumberOfCurves = 0;
-  vtkIdType NumberOfSplits = 0;
 
 private:
   vtkCrossVolCurveTracer(const vtkCrossVolCurveTracer&) = delete;

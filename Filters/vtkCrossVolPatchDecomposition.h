@@ -21,29 +21,20 @@
 #pragma once
 
 #include "CrossVolFiltersModule.h"
+#include "vtkCrossVolStageAlgorithm.h"
 
-#include <vtkUnstructuredGridAlgorithm.h>
-
-class CROSSVOLFILTERS_EXPORT vtkCrossVolPatchDecomposition : public vtkUnstructuredGridAlgorithm
+class CROSSVOLFILTERS_EXPORT vtkCrossVolPatchDecomposition : public vtkCrossVolStageAlgorithm
 {
 public:
   static vtkCrossVolPatchDecomposition* New();
-  vtkTypeMacro(vtkCrossVolPatchDecomposition, vtkUnstructuredGridAlgorithm);
+  vtkTypeMacro(vtkCrossVolPatchDecomposition, vtkCrossVolStageAlgorithm);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  void SetTemplateConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
-  void SetTemplateData(vtkDataObject* psi) { this->SetInputData(1, psi); }
-
-  /// Refinements made by the last update to give the paths room.
-  vtkGetMacro(NumberOfSplits, vtkIdType);
-
 protected:
-  vtkCrossVolPatchDecomposition();
+  vtkCrossVolPatchDecomposition() = default;
   ~vtkCrossVolPatchDecomposition() override = default;
-  int FillInputPortInformation(int port, vtkInformation* info) override;
-  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
-
-  vtkIdType NumberOfSplits = 0;
+  std::string RunStage(crossvol::ModelComplex& model, const crossvol::TemplateComplex& psi) override;
+  const char* StageDescription() const override;
 
 private:
   vtkCrossVolPatchDecomposition(const vtkCrossVolPatchDecomposition&) = delete;
