@@ -234,41 +234,40 @@ TEST(BoundaryLayout, TooFewAnchorsForTheGenusIsExplained)
   EXPECT_TRUE(layout.layout.triangles.empty());
 }
 
-TEST(BoundaryDecomposition, HandAndItsBentCopyShareTheTemplate)
+namespace
 {
-  SurfaceMesh hand;
-  ASSERT_EQ(readOff(test::meshPath("hand.off"), hand), "");
-  const ModelPair pair = bentPair(hand, farthestAnchors(hand, 21), 0.5);
+/// The template from the mesh with `anchorCount` farthest-point anchors; that model and its bent
+/// copy (meshed independently, denser) both decompose against it. Returns the template.
+TemplateComplex expectPairDecomposesConsistently(const std::string& mesh, size_t anchorCount)
+{
+  SurfaceMesh surface;
+  EXPECT_EQ(readOff(test::meshPath(mesh), surface), "");
+  const ModelPair pair = bentPair(surface, farthestAnchors(surface, anchorCount), 0.5);
   EXPECT_NE(pair.base.mesh.numberOfTets(), pair.deformed.mesh.numberOfTets());
   const TemplateComplex psi = templateOf(pair.base);
-  ASSERT_EQ(psi.anchorIds.size(), 21u);
+  EXPECT_EQ(psi.anchorIds.size(), anchorCount);
   expectBoundaryDecomposed(pair.base, psi);
   expectBoundaryDecomposed(pair.deformed, psi);
+  return psi;
+}
+} // namespace
+
+TEST(BoundaryDecomposition, HandAndItsBentCopyShareTheTemplate)
+{
+  expectPairDecomposesConsistently("hand.off", 21);
 }
 
 TEST(BoundaryDecomposition, GenusTwoPairShareTheTemplate)
 {
-  SurfaceMesh eight;
-  ASSERT_EQ(readOff(test::meshPath("eight.off"), eight), "");
   // 12 anchors make a valid layout (GenusTwoWithTwelveAnchors), but its straight embedding
   // self-intersects through the thin handles up to 32 anchors on eight.off; 36 is the first count
   // whose straight template TetGen accepts.
-  const ModelPair pair = bentPair(eight, farthestAnchors(eight, 36), 0.5);
-  const TemplateComplex psi = templateOf(pair.base);
-  ASSERT_EQ(psi.anchorIds.size(), 36u);
-  expectBoundaryDecomposed(pair.base, psi);
-  expectBoundaryDecomposed(pair.deformed, psi);
+  expectPairDecomposesConsistently("eight.off", 36);
 }
 
 TEST(BoundaryDecomposition, FourAnchorsGiveOneTet)
 {
-  SurfaceMesh sphere;
-  ASSERT_EQ(readOff(test::meshPath("sphere.off"), sphere), "");
-  const ModelPair pair = bentPair(sphere, farthestAnchors(sphere, 4), 0.5);
-  const TemplateComplex psi = templateOf(pair.base);
-  EXPECT_EQ(psi.cellTets.size(), 1u);
-  expectBoundaryDecomposed(pair.base, psi);
-  expectBoundaryDecomposed(pair.deformed, psi);
+  EXPECT_EQ(expectPairDecomposesConsistently("sphere.off", 4).cellTets.size(), 1u);
 }
 
 namespace
