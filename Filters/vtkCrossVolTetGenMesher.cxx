@@ -92,14 +92,12 @@ int vtkCrossVolTetGenMesher::RequestData(
     return 1;
   }
 
-  crossvol::ModelComplex model;
-  model.mesh = std::move(result.mesh);
-  model.anchorOfPoint = std::move(result.anchorOfPoint);
-  model.tetDomain.assign(static_cast<size_t>(model.mesh.numberOfTets()), crossvol::InvalidId);
+  const int passes = result.tetgenPasses;
+  const crossvol::ModelComplex model = crossvol::toModel(std::move(result));
   bridge::writeModel(model, output);
-  addQualityFigures(crossvol::measureQuality(model.mesh), result.tetgenPasses, output);
+  addQualityFigures(crossvol::measureQuality(model.mesh), passes, output);
   vtkDebugMacro(<< "meshed " << model.mesh.numberOfTets() << " tets, " << model.mesh.numberOfPoints()
-                << " points in " << result.tetgenPasses << " TetGen pass(es)");
+                << " points in " << passes << " TetGen pass(es)");
   this->UpdateProgress(1.0);
   return 1;
 }

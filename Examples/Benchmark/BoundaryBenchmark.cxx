@@ -60,11 +60,7 @@ ModelComplex meshModel(const SurfaceMesh& surface, const std::vector<Anchor>& an
   options.surfaceTolerance = tolerance;
   MeshingResult meshed = tetrahedralizeSurface(surface, anchors, options);
   error = meshed.error;
-  ModelComplex model;
-  model.mesh = std::move(meshed.mesh);
-  model.anchorOfPoint = std::move(meshed.anchorOfPoint);
-  model.tetDomain.assign(static_cast<size_t>(model.mesh.numberOfTets()), InvalidId);
-  return model;
+  return toModel(std::move(meshed));
 }
 
 /// Runs one case; returns whether both decompositions pass the oracle.

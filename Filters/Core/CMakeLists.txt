@@ -26,6 +26,8 @@ set(crossvol_core_sources
   PatchRegion.cxx
   PatchConstruction.cxx
   PatchTightening.cxx
+  TetRing.cxx
+  VolumeDecomposition.cxx
 )
 add_library(CrossVolCore ${crossvol_core_sources})
 add_library(CrossVol::Core ALIAS CrossVolCore)

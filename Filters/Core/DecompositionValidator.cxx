@@ -13,6 +13,7 @@
 #include "DisjointSets.h"
 #include "ExactPredicates.h"
 #include "FaceSetTopology.h"
+#include "TetRing.h"
 
 #include <algorithm>
 #include <map>
@@ -915,82 +916,13 @@ struct PatchRing
   std::vector<Id> patches;
 };
 
-bool isEvenPermutation(const std::array<int, 4>& order)
-{
-  int inversions = 0;
-  for (int i = 0; i < 4; ++i)
-  {
-    for (int j = i + 1; j < 4; ++j)
-    {
-      inversions += order[i] > order[j] ? 1 : 0;
-    }
-  }
-  return inversions % 2 == 0;
-}
-
 PatchRing patchesAroundEdge(const Context& ctx, Id u, Id v)
 {
-  // Each tet (u, v, w1, w2), ordered so that it is positive, turns counter-clockwise about u -> v
-  // from its face (u, v, w1) to its face (u, v, w2): (v - u) x (w1 - u) . (w2 - u) > 0.
-  struct Step
-  {
-    Id from, to, fromFace, toFace;
-  };
-  std::vector<Step> steps;
-  for (Id t : ctx.mesh.edgeTets(ctx.mesh.findEdge(u, v)))
-  {
-    std::array<int, 4> order{ ctx.mesh.localIndex(t, u), ctx.mesh.localIndex(t, v), 0, 0 };
-    for (int i = 0, k = 2; i < 4; ++i)
-    {
-      if (i != order[0] && i != order[1])
-      {
-        order[k++] = i;
-      }
-    }
-    if (!isEvenPermutation(order))
-    {
-      std::swap(order[2], order[3]);
-    }
-    const Tet& tet = ctx.mesh.tet(t);
-    // The face through (u, v, w1) is the one opposite w2, and vice versa.
-    steps.push_back({ tet[order[2]],
-      tet[order[3]],
-      ctx.mesh.tetFace(t, order[3]),
-      ctx.mesh.tetFace(t, order[2]) });
-  }
-  auto stepFrom = [&steps](Id w)
-  { return std::find_if(steps.begin(), steps.end(), [w](const Step& s) { return s.from == w; }); };
-  auto stepTo = [&steps](Id w)
-  { return std::find_if(steps.begin(), steps.end(), [w](const Step& s) { return s.to == w; }); };
+  const TetRing tets = tetRingAroundEdge(ctx.mesh, u, v);
   PatchRing ring;
-  if (steps.empty())
-  {
-    return ring;
-  }
-  // An open fan starts at the step whose first face no other step ends at.
-  auto start = std::find_if(
-    steps.begin(), steps.end(), [&](const Step& s) { return stepTo(s.from) == steps.end(); });
-  ring.closed = start == steps.end();
-  start = ring.closed ? steps.begin() : start;
-  std::vector<Id> faces;
-  std::size_t visited = 0;
-  for (auto s = start; visited < steps.size();)
-  {
-    faces.push_back(s->fromFace);
-    ++visited;
-    const auto next = stepFrom(s->to);
-    if (next == steps.end() || next == start)
-    {
-      if (!ring.closed)
-      {
-        faces.push_back(s->toFace);
-      }
-      break;
-    }
-    s = next;
-  }
-  ring.valid = visited == steps.size();
-  for (Id face : faces)
+  ring.valid = tets.valid;
+  ring.closed = tets.closed;
+  for (Id face : tets.faces)
   {
     if (ctx.patchOf[face] != InvalidId)
     {

@@ -591,4 +591,12 @@ MeshingResult tetrahedralizeSurface(const SurfaceMesh& surface,
   report(progress, 1.0);
   return result;
 }
+ModelComplex toModel(MeshingResult&& meshed)
+{
+  ModelComplex model;
+  model.mesh = std::move(meshed.mesh);
+  model.anchorOfPoint = std::move(meshed.anchorOfPoint);
+  model.tetDomain.assign(static_cast<size_t>(model.mesh.numberOfTets()), InvalidId);
+  return model;
+}
 } // namespace crossvol

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "AnchorSet.h"
+#include "CellComplex.h"
 #include "SurfaceMesh.h"
 #include "TetMesh.h"
 
@@ -40,6 +41,10 @@ struct MeshingResult
 /// vertex that a surface anchor took is at the anchor's position, see surfaceTolerance).
 MeshingResult tetrahedralizeSurface(const SurfaceMesh& surface, const std::vector<Anchor>& anchors,
   const MeshingOptions& options, const ProgressCallback& progress = {});
+
+/// The meshed solid as a model grid's content: mesh and anchors moved over, nothing decomposed
+/// (every tet's C-poly unassigned).
+ModelComplex toModel(MeshingResult&& meshed);
 
 struct AttachResult
 {

@@ -18,6 +18,7 @@ set(crossvol_core_tests
   TestCPolyLabelling
   TestInteriorCurveTracer
   TestPatchConstruction
+  TestVolumeDecomposition
 )
 foreach (test_name IN LISTS crossvol_core_tests)
   add_executable(${test_name} ${test_name}.cxx)

@@ -32,11 +32,7 @@ ModelComplex meshModel(const SurfaceMesh& surface, const std::vector<Anchor>& an
   options.maxVolume = maxVolume;
   MeshingResult meshed = tetrahedralizeSurface(surface, anchors, options);
   EXPECT_EQ(meshed.error, "");
-  ModelComplex model;
-  model.mesh = std::move(meshed.mesh);
-  model.anchorOfPoint = std::move(meshed.anchorOfPoint);
-  model.tetDomain.assign(static_cast<size_t>(model.mesh.numberOfTets()), InvalidId);
-  return model;
+  return toModel(std::move(meshed));
 }
 
 /// A template from a layout by coning every layout triangle to one interior anchor (valid when
@@ -177,10 +173,7 @@ TEST(BoundaryLayout, CubeAndSphereWithEightCornerAnchors)
   options.maxVolume = 0.01;
   MeshingResult meshed = tetrahedralizeSurface(sphere, sphereAnchors, options);
   ASSERT_EQ(meshed.error, "");
-  ModelComplex sphereModel;
-  sphereModel.mesh = std::move(meshed.mesh);
-  sphereModel.anchorOfPoint = std::move(meshed.anchorOfPoint);
-  expectBoundaryDecomposed(sphereModel, psi);
+  expectBoundaryDecomposed(toModel(std::move(meshed)), psi);
 }
 
 TEST(BoundaryLayout, HandWithTwentyOneAnchorsIsAClosedTriangulation)

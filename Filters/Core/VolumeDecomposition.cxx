@@ -1,0 +1,717 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "VolumeDecomposition.h"
+
+#include "CPolyLabelling.h"
+#include "InteriorCurveTracer.h"
+#include "PatchConstruction.h"
+#include "PatchRegion.h"
+#include "TetRing.h"
+
+#include <algorithm>
+#include <chrono>
+#include <map>
+#include <memory>
+
+namespace crossvol
+{
+namespace
+{
+using Clock = std::chrono::steady_clock;
+double secondsSince(Clock::time_point start)
+{
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+/// The model's skeleton on mesh ids. Built once the curves are traced (the mesh no longer changes
+/// after that: patch construction only reads it) and kept up to date as patches are added.
+struct Skeleton
+{
+  std::vector<Id> patchOfFace;             ///< per mesh face: template face or InvalidId
+  std::vector<char> vertexOnSkeleton;      ///< per mesh vertex: on a curve edge or patch face
+  std::vector<Id> curveOfEdge;             ///< per mesh edge: template edge or InvalidId
+  std::vector<std::vector<Id>> curvePaths; ///< per template edge: anchor edges[e][0] -> edges[e][1]
+  std::vector<char> faceBuilt;             ///< per template face
+};
+
+Id vertexOfAnchor(const ModelComplex& model, Id anchor)
+{
+  const auto it = std::find(model.anchorOfPoint.begin(), model.anchorOfPoint.end(), anchor);
+  return it == model.anchorOfPoint.end() ? InvalidId : static_cast<Id>(it - model.anchorOfPoint.begin());
+}
+
+/// Walks the curve edges of template edge e from its first anchor; empty when they do not form one
+/// simple path between its two anchors.
+std::vector<Id> walkCurve(const ModelComplex& model, const TemplateComplex& psi, Id e,
+  const std::multimap<Id, Id>& neighbours, std::size_t edgeCount)
+{
+  const Id start = vertexOfAnchor(model, psi.edges[e][0]);
+  const Id end = vertexOfAnchor(model, psi.edges[e][1]);
+  std::vector<Id> path{ start };
+  // A simple path has edgeCount + 1 vertices; the bound also stops a walk around a cycle.
+  while (path.back() != end && path.size() <= edgeCount)
+  {
+    Id next = InvalidId;
+    const auto [first, last] = neighbours.equal_range(path.back());
+    for (auto it = first; it != last; ++it)
+    {
+      next = (path.size() >= 2 && it->second == path[path.size() - 2]) ? next : it->second;
+    }
+    if (next == InvalidId)
+    {
+      break;
+    }
+    path.push_back(next);
+  }
+  const bool simple = start != InvalidId && path.back() == end && path.size() == edgeCount + 1;
+  return simple ? path : std::vector<Id>{};
+}
+
+/// Curve paths of every template edge; an error names the first one that is not a simple path.
+std::string collectCurvePaths(const ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton)
+{
+  const Id edgeCount = static_cast<Id>(psi.edges.size());
+  std::vector<std::multimap<Id, Id>> neighbours(edgeCount);
+  std::vector<std::size_t> counts(edgeCount, 0);
+  for (const LabeledEdge& c : model.curveEdges)
+  {
+    if (c.domain < 0 || c.domain >= edgeCount)
+    {
+      return "a curve edge has DomainId " + std::to_string(c.domain) + ", which is no template edge";
+    }
+    neighbours[c.domain].insert({ c.vertices[0], c.vertices[1] });
+    neighbours[c.domain].insert({ c.vertices[1], c.vertices[0] });
+    ++counts[c.domain];
+  }
+  skeleton.curvePaths.assign(edgeCount, {});
+  for (Id e = 0; e < edgeCount; ++e)
+  {
+    skeleton.curvePaths[e] = walkCurve(model, psi, e, neighbours[e], counts[e]);
+    if (skeleton.curvePaths[e].empty())
+    {
+      return describeTemplateEdge(psi, e) + ": its curve is not a simple path between its anchors (" +
+             std::to_string(counts[e]) + " edges)";
+    }
+  }
+  return {};
+}
+
+void addPatchFace(const TetMesh& mesh, Id meshFace, Id templateFace, Skeleton& skeleton)
+{
+  skeleton.patchOfFace[meshFace] = templateFace;
+  skeleton.faceBuilt[templateFace] = 1;
+  for (Id v : mesh.faceVertices(meshFace))
+  {
+    skeleton.vertexOnSkeleton[v] = 1;
+  }
+}
+
+std::string buildSkeleton(const ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton)
+{
+  const TetMesh& mesh = model.mesh;
+  skeleton.patchOfFace.assign(mesh.numberOfFaces(), InvalidId);
+  skeleton.vertexOnSkeleton.assign(mesh.numberOfPoints(), 0);
+  skeleton.curveOfEdge.assign(mesh.numberOfEdges(), InvalidId);
+  skeleton.faceBuilt.assign(psi.faces.size(), 0);
+  for (const LabeledFace& f : model.patchFaces)
+  {
+    const Id meshFace = mesh.findFace(f.vertices[0], f.vertices[1], f.vertices[2]);
+    if (meshFace == InvalidId || f.domain < 0 || f.domain >= static_cast<Id>(psi.faces.size()))
+    {
+      return "a patch face is no mesh face or has no template face (DomainId " + std::to_string(f.domain) + ")";
+    }
+    addPatchFace(mesh, meshFace, f.domain, skeleton);
+  }
+  for (const LabeledEdge& c : model.curveEdges)
+  {
+    skeleton.vertexOnSkeleton[c.vertices[0]] = skeleton.vertexOnSkeleton[c.vertices[1]] = 1;
+    const Id meshEdge = mesh.findEdge(c.vertices[0], c.vertices[1]);
+    if (meshEdge == InvalidId)
+    {
+      return "curve edge " + std::to_string(c.vertices[0]) + "-" + std::to_string(c.vertices[1]) + " is no mesh edge";
+    }
+    skeleton.curveOfEdge[meshEdge] = c.domain;
+  }
+  return {};
+}
+
+/// An error when some boundary face of the template has no patch: the input of this stage is a
+/// model after decomposeBoundary.
+std::string checkBoundaryDecomposed(const TemplateComplex& psi, const Skeleton& skeleton)
+{
+  for (Id f = 0; f < static_cast<Id>(psi.faces.size()); ++f)
+  {
+    if (psi.isBoundaryFace(f) && !skeleton.faceBuilt[f])
+    {
+      return "the boundary is not decomposed: boundary " + describeTemplateFace(psi, f) +
+             " has no patch (run decomposeBoundary first)";
+    }
+  }
+  return {};
+}
+
+/// The three template edges of face f, oriented along the loop a -> b -> c -> a (f's anchors
+/// sorted), each with whether its curve runs backwards along the loop.
+std::array<std::pair<Id, bool>, 3> loopEdges(const TemplateComplex& psi, Id f)
+{
+  const Triangle& a = psi.faces[f];
+  return { { { psi.edgeId(a[0], a[1]), false }, { psi.edgeId(a[1], a[2]), false },
+    { psi.edgeId(a[0], a[2]), true } } };
+}
+
+/// The closed vertex loop of face f: its three curves joined at the anchors.
+std::vector<Id> faceLoop(const TemplateComplex& psi, const Skeleton& skeleton, Id f)
+{
+  std::vector<Id> loop;
+  for (const auto& [e, backwards] : loopEdges(psi, f))
+  {
+    std::vector<Id> path = skeleton.curvePaths[e];
+    if (backwards)
+    {
+      std::reverse(path.begin(), path.end());
+    }
+    loop.insert(loop.end(), path.begin(), path.end() - 1); // the last vertex starts the next curve
+  }
+  return loop;
+}
+
+/// The built faces around template edge e just before and just after f in e's cyclic order
+/// (open fans of boundary edges end at boundary faces, which are always built). Both InvalidId
+/// when no face around e is built yet.
+std::pair<Id, Id> builtNeighboursAround(const TemplateComplex& psi, const Skeleton& skeleton, Id e, Id f)
+{
+  const std::vector<Id> order = psi.facesAroundEdge(e);
+  const std::size_t n = order.size();
+  const std::size_t at = std::find(order.begin(), order.end(), f) - order.begin();
+  std::pair<Id, Id> neighbours{ InvalidId, InvalidId };
+  for (std::size_t k = 1; k < n && neighbours.second == InvalidId; ++k)
+  {
+    const Id g = order[(at + k) % n];
+    neighbours.second = skeleton.faceBuilt[g] ? g : InvalidId;
+  }
+  for (std::size_t k = 1; k < n && neighbours.first == InvalidId; ++k)
+  {
+    const Id g = order[(at + n - k) % n];
+    neighbours.first = skeleton.faceBuilt[g] ? g : InvalidId;
+  }
+  return neighbours;
+}
+
+/// The tets around one curve edge of the loop, split by the built patches on that edge.
+struct Sector
+{
+  std::vector<Id> inside;  ///< between the two built patches that neighbour f in the template
+  std::vector<Id> outside; ///< the wrong sectors
+  /// Some face between two inside tets has its third vertex on no curve or patch: the patch can
+  /// leave the edge there without touching the skeleton.
+  bool hasFreeFace = false;
+};
+
+Vec3 tetCentroid(const TetMesh& mesh, Id t)
+{
+  Vec3 centroid{ 0, 0, 0 };
+  for (Id v : mesh.tet(t))
+  {
+    centroid = centroid + 0.25 * mesh.point(v);
+  }
+  return centroid;
+}
+
+Vec3 loopCentroid(const TetMesh& mesh, const std::vector<Id>& loop)
+{
+  Vec3 centroid{ 0, 0, 0 };
+  for (Id v : loop)
+  {
+    centroid = centroid + (1.0 / static_cast<double>(loop.size())) * mesh.point(v);
+  }
+  return centroid;
+}
+
+/// p - a without its component along `axis`: where p lies around a line through a.
+Vec3 across(const Vec3& p, const Vec3& a, const Vec3& axis)
+{
+  const Vec3 d = p - a;
+  return d - (dot(d, axis) / dot(axis, axis)) * axis;
+}
+
+/// Where no patch splits a closed ring yet (or one patch opens it), f's patch is the first: any
+/// sector would do, but the whole ring would let the grown region close around the curve and
+/// refuse the ring's own tets (they would meet it in more than a disk). So only the half ring
+/// facing `target` (the loop's centroid) is kept, at least its nearest tet.
+void keepHalfTowards(const TetMesh& mesh, Id u, Id v, const TetRing& ring, const Vec3& target, std::vector<char>& in)
+{
+  const Vec3& a = mesh.point(u);
+  const Vec3 axis = mesh.point(v) - a;
+  const Vec3 towards = across(target, a, axis);
+  std::size_t best = 0;
+  double bestDot = -1e300;
+  bool any = false;
+  for (std::size_t k = 0; k < ring.tets.size(); ++k)
+  {
+    const Vec3 centroid = tetCentroid(mesh, ring.tets[k]);
+    const double d = dot(across(centroid, a, axis), towards);
+    if (in[k] && d > bestDot)
+    {
+      best = k;
+      bestDot = d;
+    }
+    in[k] = in[k] && d > 0 ? 1 : 0;
+    any = any || in[k];
+  }
+  in[best] = any ? in[best] : 1;
+}
+
+/// The sector of f around mesh edge u -> v (a curve edge of the template edge whose order gave
+/// `around`, in that edge's direction): counter-clockwise from the patch of around.first to the
+/// patch of around.second.
+std::string sectorAround(const TetMesh& mesh, const Skeleton& skeleton, Id u, Id v, std::pair<Id, Id> around,
+  const Vec3& target, Sector& sector)
+{
+  const TetRing ring = tetRingAroundEdge(mesh, u, v);
+  const std::string where = "around mesh edge " + std::to_string(u) + "-" + std::to_string(v);
+  if (!ring.valid)
+  {
+    return where + " the tets form no single ring or fan";
+  }
+  const auto position = [&](Id patch) {
+    return static_cast<std::size_t>(std::find_if(ring.faces.begin(), ring.faces.end(),
+      [&](Id face) { return skeleton.patchOfFace[face] == patch; }) - ring.faces.begin());
+  };
+  // No built patch around the edge: the whole ring is f's.
+  const bool whole = around.first == InvalidId;
+  const std::size_t from = whole ? 0 : position(around.first);
+  const std::size_t to = whole ? 0 : position(around.second);
+  if (from == ring.faces.size() || to == ring.faces.size())
+  {
+    return where + " patch " + std::to_string(from == ring.faces.size() ? around.first : around.second) +
+           " has no face on the curve";
+  }
+  // tets[k] lies between faces[k] and faces[k + 1] (cyclically in a closed ring); one built patch
+  // (from == to) leaves the whole closed ring to f.
+  const std::size_t n = ring.tets.size();
+  const std::size_t allowed = from < to ? to - from : (ring.closed ? n - from + to : 0);
+  if (allowed == 0)
+  {
+    return where + " patches " + std::to_string(around.first) + " and " + std::to_string(around.second) +
+           " are in the wrong order";
+  }
+  std::vector<char> in(n, 0);
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    in[k] = (k + n - from) % n < allowed ? 1 : 0;
+  }
+  if (ring.closed && from == to)
+  {
+    keepHalfTowards(mesh, u, v, ring, target, in);
+  }
+  for (std::size_t k = 0; k < n; ++k)
+  {
+    (in[k] ? sector.inside : sector.outside).push_back(ring.tets[k]);
+  }
+  // Face k lies between tets k - 1 and k.
+  for (std::size_t k = ring.closed ? 0 : 1; k < n; ++k)
+  {
+    const Triangle& face = mesh.faceVertices(ring.faces[k]);
+    sector.hasFreeFace = sector.hasFreeFace || (in[(k + n - 1) % n] && in[k] &&
+      std::any_of(face.begin(), face.end(), [&](Id w) { return w != u && w != v && !skeleton.vertexOnSkeleton[w]; }));
+  }
+  return {};
+}
+
+/// Calls visit(sector) for every curve edge of f's loop; an error names the template edge whose ring cannot be split.
+template <typename Visit>
+std::string visitLoopSectors(const TetMesh& mesh, const TemplateComplex& psi, const Skeleton& skeleton, Id f,
+  const Vec3& target, Visit visit)
+{
+  for (const auto& [e, backwards] : loopEdges(psi, f))
+  {
+    (void)backwards;
+    const std::pair<Id, Id> around = builtNeighboursAround(psi, skeleton, e, f);
+    const std::vector<Id>& path = skeleton.curvePaths[e];
+    for (std::size_t i = 0; i + 1 < path.size(); ++i)
+    {
+      Sector sector;
+      const std::string error = sectorAround(mesh, skeleton, path[i], path[i + 1], around, target, sector);
+      if (!error.empty())
+      {
+        return describeTemplateEdge(psi, e) + ": " + error;
+      }
+      visit(sector);
+    }
+  }
+  return {};
+}
+
+/// Sector flags of a tet around the loop's curve edges (a tet may be around several).
+constexpr char InSector = 1;    ///< in f's sector around some loop edge
+constexpr char WrongSector = 2; ///< in another sector around some loop edge
+
+std::vector<char> loopFlags(const TetMesh& mesh, const std::vector<Id>& loop)
+{
+  std::vector<char> onLoop(mesh.numberOfPoints(), 0);
+  for (Id v : loop)
+  {
+    onLoop[v] = 1;
+  }
+  return onLoop;
+}
+
+/// Which tets count as next to another curve or patch.
+enum class ObstacleRule
+{
+  TouchesSkeleton, ///< a vertex off the loop on a curve or patch (the paper's Fig. 9)
+  MeetsSkeleton    ///< a face on an interior patch or an edge on another curve away from f's corners
+};
+
+/// For a loop curve with no patch around it yet, the tets at its inner vertices on the far side
+/// from `target` (about the curve's local tangent) are WrongSector: half rings alone would still let
+/// the grown region close around the curve through the vertex stars.
+void markFarSides(const TetMesh& mesh, const TemplateComplex& psi, const Skeleton& skeleton, Id f, const Vec3& target,
+  std::vector<char>& sector)
+{
+  for (const auto& [e, backwards] : loopEdges(psi, f))
+  {
+    (void)backwards;
+    const std::vector<Id>& path = skeleton.curvePaths[e];
+    if (builtNeighboursAround(psi, skeleton, e, f).first != InvalidId)
+    {
+      continue;
+    }
+    for (std::size_t i = 1; i + 1 < path.size(); ++i)
+    {
+      const Vec3& p = mesh.point(path[i]);
+      const Vec3 tangent = mesh.point(path[i + 1]) - mesh.point(path[i - 1]);
+      const Vec3 towards = across(target, p, tangent);
+      for (Id t : mesh.vertexTets(path[i]))
+      {
+        if (mesh.localIndex(t, path[i - 1]) >= 0 || mesh.localIndex(t, path[i + 1]) >= 0)
+        {
+          continue; // on a loop edge: its ring's half (keepHalfTowards) decides
+        }
+        sector[t] |= dot(across(tetCentroid(mesh, t), p, tangent), towards) > 0 ? 0 : WrongSector;
+      }
+    }
+  }
+}
+
+/// Tets the patch of face f may not use (see the header's decisions); an error names a curve edge
+/// whose ring cannot be split into sectors.
+std::string forbiddenTets(const ModelComplex& model, const TemplateComplex& psi, const Skeleton& skeleton, Id f,
+  const std::vector<Id>& loop, ObstacleRule rule, std::vector<char>& forbidden)
+{
+  const TetMesh& mesh = model.mesh;
+  std::vector<char> sector(mesh.numberOfTets(), 0);
+  const Vec3 target = loopCentroid(mesh, loop);
+  markFarSides(mesh, psi, skeleton, f, target, sector);
+  const std::string error = visitLoopSectors(mesh, psi, skeleton, f, target, [&](const Sector& around) {
+    for (Id t : around.inside)
+    {
+      sector[t] |= InSector;
+    }
+    for (Id t : around.outside)
+    {
+      sector[t] |= WrongSector;
+    }
+  });
+  if (!error.empty())
+  {
+    return error;
+  }
+  const std::vector<char> onLoop = loopFlags(mesh, loop);
+  const std::array<std::pair<Id, bool>, 3> own = loopEdges(psi, f);
+  const Triangle& corners = psi.faces[f];
+  const auto isCorner = [&](Id v) {
+    const Id anchor = model.anchorOfPoint[v];
+    return anchor != InvalidId && std::find(corners.begin(), corners.end(), anchor) != corners.end();
+  };
+  const auto foreignCurve = [&](Id meshEdge) {
+    const Id e = skeleton.curveOfEdge[meshEdge];
+    const EdgeVertices& ends = mesh.edgeVertices(meshEdge);
+    // Curves meet at anchors: at f's corners the patch must pass between the other curves there.
+    const bool atCorner = isCorner(ends[0]) || isCorner(ends[1]);
+    return e != InvalidId && e != own[0].first && e != own[1].first && e != own[2].first && !atCorner;
+  };
+  // Boundary patches need no rule of their own: constructPatch never takes a mesh-boundary face.
+  const auto interiorPatch = [&](Id g) { return g != InvalidId && !psi.isBoundaryFace(g); };
+  forbidden.assign(mesh.numberOfTets(), 0);
+  for (Id t = 0; t < mesh.numberOfTets(); ++t)
+  {
+    const Tet& tet = mesh.tet(t);
+    bool obstacle = false;
+    if (rule == ObstacleRule::TouchesSkeleton)
+    {
+      obstacle = std::any_of(tet.begin(), tet.end(), [&](Id v) { return skeleton.vertexOnSkeleton[v] && !onLoop[v]; });
+    }
+    for (int i = 0; i < 6 && rule == ObstacleRule::MeetsSkeleton; ++i)
+    {
+      obstacle = obstacle || foreignCurve(mesh.tetEdge(t, i)) ||
+                 (i < 4 && interiorPatch(skeleton.patchOfFace[mesh.tetFace(t, i)]));
+    }
+    forbidden[t] = (sector[t] & WrongSector) || (sector[t] == 0 && obstacle) ? 1 : 0;
+  }
+  return {};
+}
+
+/// A patch vertex off the loop that is on another curve or patch: the patches would meet away
+/// from their curves. Returns that vertex or InvalidId.
+Id foreignContact(const TetMesh& mesh, const Skeleton& skeleton, const std::vector<Id>& loop, const std::vector<Id>& faces)
+{
+  const std::vector<char> onLoop = loopFlags(mesh, loop);
+  for (Id meshFace : faces)
+  {
+    for (Id v : mesh.faceVertices(meshFace))
+    {
+      if (skeleton.vertexOnSkeleton[v] && !onLoop[v])
+      {
+        return v;
+      }
+    }
+  }
+  return InvalidId;
+}
+
+/// Splits the tets at their centroids (each gets a free interior vertex) and lets the model's
+/// per-point and per-tet arrays follow the mesh. Returns the number of splits.
+Id splitAtCentroids(ModelComplex& model, std::vector<Id> tets)
+{
+  std::sort(tets.begin(), tets.end());
+  tets.erase(std::unique(tets.begin(), tets.end()), tets.end());
+  Id splits = 0;
+  for (Id t : tets)
+  {
+    splits += model.mesh.splitTet(t, tetCentroid(model.mesh, t)).ok ? 1 : 0;
+  }
+  model.anchorOfPoint.resize(model.mesh.numberOfPoints(), InvalidId);
+  model.tetDomain.resize(model.mesh.numberOfTets(), InvalidId);
+  return splits;
+}
+
+/// The paper's "refine the tetrahedra between the loop and the existing curves or patches", for
+/// loop edges: where f's sector around one has no free face (a one-tet fan on a crease, or only
+/// faces to skeleton vertices), its first tet is to be split, giving a free face on the edge.
+std::string thinSectorTets(const ModelComplex& model, const TemplateComplex& psi, const Skeleton& skeleton, Id f,
+  const std::vector<Id>& loop, std::vector<Id>& tets)
+{
+  return visitLoopSectors(model.mesh, psi, skeleton, f, loopCentroid(model.mesh, loop), [&](const Sector& sector) {
+    if (!sector.hasFreeFace)
+    {
+      tets.push_back(sector.inside.front());
+    }
+  });
+}
+
+/// How often the room around the loop is refined before the patch is tried with what there is.
+constexpr int MaxRefinementRounds = 3;
+
+/// Forbidden tets of f under `rule`, after refining thin sectors (bounded rounds). Refinement changes the mesh: the skeleton lookups are rebuilt and `region` dropped.
+std::string prepareRoom(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton, Id f,
+  const std::vector<Id>& loop, ObstacleRule rule, std::unique_ptr<PatchRegion>& region, std::vector<char>& forbidden)
+{
+  for (int round = 0;; ++round)
+  {
+    std::vector<Id> tight;
+    std::string error = thinSectorTets(model, psi, skeleton, f, loop, tight);
+    error = error.empty() ? forbiddenTets(model, psi, skeleton, f, loop, rule, forbidden) : error;
+    if (!error.empty())
+    {
+      return error;
+    }
+    if (tight.empty() || round == MaxRefinementRounds || splitAtCentroids(model, tight) == 0)
+    {
+      return {};
+    }
+    region.reset(); // mesh-sized buffers
+    error = buildSkeleton(model, psi, skeleton);
+    if (!error.empty())
+    {
+      return error;
+    }
+  }
+}
+
+/// Builds the patch of template face f and adds it to the model and the skeleton. The strict
+/// rule first; when it leaves no room (along the surface every tet off the curve's fans touches
+/// a boundary patch), the relaxed one, whose patch is then refused if it touches another curve or
+/// patch off the loop.
+std::string buildPatch(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton,
+  std::unique_ptr<PatchRegion>& region, Id f)
+{
+  const std::vector<Id> loop = faceLoop(psi, skeleton, f); // splitting tets keeps every vertex
+  PatchResult patch;
+  for (ObstacleRule rule : { ObstacleRule::TouchesSkeleton, ObstacleRule::MeetsSkeleton })
+  {
+    std::vector<char> forbidden;
+    const std::string error = prepareRoom(model, psi, skeleton, f, loop, rule, region, forbidden);
+    if (!error.empty())
+    {
+      return describeTemplateFace(psi, f) + ": " + error;
+    }
+    region = region ? std::move(region) : std::make_unique<PatchRegion>(model.mesh);
+    patch = constructPatch(model, loop, forbidden, PatchOptions{}, *region);
+    const Id contact = patch.ok() ? foreignContact(model.mesh, skeleton, loop, patch.faces) : InvalidId;
+    if (contact != InvalidId)
+    {
+      patch.error = "the patch touches another curve or patch at vertex " + std::to_string(contact);
+    }
+    if (patch.ok())
+    {
+      break;
+    }
+  }
+  if (!patch.ok())
+  {
+    return describeTemplateFace(psi, f) + ": " + patch.error;
+  }
+  for (Id meshFace : patch.faces)
+  {
+    model.patchFaces.push_back({ model.mesh.faceVertices(meshFace), f });
+    addPatchFace(model.mesh, meshFace, f, skeleton);
+  }
+  return {};
+}
+
+/// The next cell of the advancing front: not finished, with a built face, most faces built
+/// (lowest id on ties). InvalidId when none is left.
+Id nextFrontCell(const TemplateComplex& psi, const Skeleton& skeleton, bool& unreachable)
+{
+  Id best = InvalidId;
+  std::size_t bestBuilt = 0;
+  unreachable = false;
+  for (Id c = 0; c < static_cast<Id>(psi.cellFaces.size()); ++c)
+  {
+    const std::vector<Id>& faces = psi.cellFaces[c];
+    const auto built = static_cast<std::size_t>(
+      std::count_if(faces.begin(), faces.end(), [&](Id g) { return skeleton.faceBuilt[g] != 0; }));
+    unreachable = unreachable || built == 0;
+    if (built < faces.size() && built > bestBuilt)
+    {
+      best = c;
+      bestBuilt = built;
+    }
+  }
+  return best;
+}
+
+std::string describeCell(const TemplateComplex& psi, Id c)
+{
+  std::string anchors;
+  for (Id a : psi.cellAnchors[c])
+  {
+    anchors += (anchors.empty() ? "" : ",") + std::to_string(a);
+  }
+  return "cell " + std::to_string(c) + " (anchors " + anchors + ")";
+}
+
+/// Builds every missing interior patch, cell by cell from the front. Bounded: each round finishes
+/// one cell or fails.
+std::string buildInteriorPatches(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton,
+  const ProgressCallback& progress, Id& patchesBuilt)
+{
+  std::unique_ptr<PatchRegion> region;
+  const Id missing = static_cast<Id>(std::count(skeleton.faceBuilt.begin(), skeleton.faceBuilt.end(), 0));
+  for (std::size_t round = 0; round < psi.cellFaces.size(); ++round)
+  {
+    bool unreachable = false;
+    const Id c = nextFrontCell(psi, skeleton, unreachable);
+    if (c == InvalidId)
+    {
+      return unreachable ? "some template cells are not connected to the boundary through faces" : "";
+    }
+    for (Id g : psi.cellFaces[c])
+    {
+      if (skeleton.faceBuilt[g])
+      {
+        continue;
+      }
+      const std::string error = buildPatch(model, psi, skeleton, region, g);
+      if (!error.empty())
+      {
+        return describeCell(psi, c) + ", " + error;
+      }
+      ++patchesBuilt;
+      if (progress && !progress(0.5 + 0.4 * patchesBuilt / std::max<Id>(missing, 1)))
+      {
+        return "aborted";
+      }
+    }
+  }
+  return {};
+}
+
+/// Paper section 3.3: an anchor whose tets all lie in one C-poly that it is not a corner of
+/// would be enclosed by that C-poly.
+std::string findBlockedAnchor(const ModelComplex& model, const TemplateComplex& psi)
+{
+  for (Id v = 0; v < model.mesh.numberOfPoints(); ++v)
+  {
+    const Id anchor = model.anchorOfPoint[v];
+    const std::vector<Id>& tets = model.mesh.vertexTets(v);
+    if (anchor == InvalidId || tets.empty())
+    {
+      continue;
+    }
+    const Id c = model.tetDomain[tets.front()];
+    const bool inside = c != InvalidId &&
+      std::all_of(tets.begin(), tets.end(), [&](Id t) { return model.tetDomain[t] == c; });
+    const std::vector<Id>& corners = psi.cellAnchors[c < 0 ? 0 : c];
+    if (inside && !std::binary_search(corners.begin(), corners.end(), anchor))
+    {
+      return describeCell(psi, c) + " encloses anchor " + std::to_string(anchor) +
+             ", which is not its corner (blocking; rebuilding the last patch in the restricted region is "
+             "not implemented yet)";
+    }
+  }
+  return {};
+}
+} // namespace
+
+std::string describeTemplateFace(const TemplateComplex& psi, Id f)
+{
+  const Triangle& a = psi.faces[f];
+  return "face " + std::to_string(f) + " (anchors " + std::to_string(a[0]) + "," + std::to_string(a[1]) + "," +
+         std::to_string(a[2]) + ")";
+}
+
+VolumeDecompositionResult decomposeVolume(ModelComplex& model, const TemplateComplex& psi, const ProgressCallback& progress)
+{
+  VolumeDecompositionResult result;
+  Skeleton skeleton;
+  Clock::time_point start = Clock::now();
+  result.error = buildSkeleton(model, psi, skeleton);
+  result.error = result.error.empty() ? checkBoundaryDecomposed(psi, skeleton) : result.error;
+  if (!result.error.empty())
+  {
+    return result;
+  }
+  const auto curveProgress = [&](double x) { return !progress || progress(0.5 * x); };
+  const CurveTracingResult curves = traceMissingInteriorCurves(model, psi, curveProgress);
+  result.curvesTraced = curves.curvesTraced;
+  result.newPoints = static_cast<Id>(curves.newPoints.size());
+  result.curveSeconds = secondsSince(start);
+  if (!curves.error.empty())
+  {
+    result.error = curves.error;
+    return result;
+  }
+  start = Clock::now();
+  result.error = buildSkeleton(model, psi, skeleton); // tracing refined the mesh
+  result.error = result.error.empty() ? collectCurvePaths(model, psi, skeleton) : result.error;
+  if (result.error.empty())
+  {
+    result.error = buildInteriorPatches(model, psi, skeleton, progress, result.patchesBuilt);
+  }
+  result.patchSeconds = secondsSince(start);
+  if (!result.error.empty())
+  {
+    return result;
+  }
+  start = Clock::now();
+  result.error = labelCPolys(model, psi);
+  result.error = result.error.empty() ? findBlockedAnchor(model, psi) : result.error;
+  result.labelSeconds = secondsSince(start);
+  if (result.error.empty() && progress)
+  {
+    progress(1.0);
+  }
+  return result;
+}
+} // namespace crossvol

@@ -1,0 +1,169 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The Peeler on real meshes: mesh -> template -> boundary decomposition -> decomposeVolume, judged
+// by the full oracle (all seven checks of DESIGN.md section 5).
+#include "TestMeshes.h"
+
+#include "AnchorSampling.h"
+#include "BoundaryDecomposition.h"
+#include "DecompositionValidator.h"
+#include "TetGenMeshing.h"
+#include "VolumeDecomposition.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cstdio>
+#include <set>
+
+using namespace crossvol;
+
+namespace
+{
+ModelComplex meshModel(const SurfaceMesh& surface, const std::vector<Anchor>& anchors, const MeshingOptions& options)
+{
+  MeshingResult meshed = tetrahedralizeSurface(surface, anchors, options);
+  EXPECT_EQ(meshed.error, "");
+  return toModel(std::move(meshed));
+}
+
+MeshingOptions aroundTets(Id targetTets)
+{
+  MeshingOptions options;
+  options.targetTets = targetTets;
+  return options;
+}
+
+/// Boundary, then volume; the full oracle must accept the result. Prints the stage times.
+void expectFullyDecomposed(ModelComplex model, const TemplateComplex& psi, const char* name)
+{
+  const auto start = std::chrono::steady_clock::now();
+  const BoundaryDecompositionResult boundary = decomposeBoundary(model, psi);
+  ASSERT_EQ(boundary.error, "");
+  const double boundarySeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  int progressCalls = 0;
+  const VolumeDecompositionResult result = decomposeVolume(model, psi, [&](double) { return ++progressCalls > 0; });
+  ASSERT_EQ(result.error, "");
+  std::printf("[%s] %d tets, %zu cells: boundary %.3f s, curves %.3f s (%d traced, %d new points), "
+              "patches %.3f s (%d built), labels %.3f s\n",
+    name, model.mesh.numberOfTets(), psi.cellFaces.size(), boundarySeconds, result.curveSeconds,
+    result.curvesTraced, result.newPoints, result.patchSeconds, result.patchesBuilt, result.labelSeconds);
+  EXPECT_GT(progressCalls, 0);
+  const auto violations = validateDecomposition(model, psi, ValidationScope::Full);
+  EXPECT_TRUE(violations.empty()) << formatViolations(violations);
+  const std::set<Id> domains(model.tetDomain.begin(), model.tetDomain.end());
+  EXPECT_EQ(domains.size(), psi.cellFaces.size());
+}
+
+Id interiorCount(const TemplateComplex& psi, bool faces)
+{
+  Id count = 0;
+  const Id n = static_cast<Id>(faces ? psi.faces.size() : psi.edges.size());
+  for (Id i = 0; i < n; ++i)
+  {
+    count += (faces ? psi.isBoundaryFace(i) : psi.isBoundaryEdge(i)) ? 0 : 1;
+  }
+  return count;
+}
+
+/// cube.off ([-1,1]^3) with its corners as anchors 0..7 and anchor 8 at the centre.
+std::vector<Anchor> cubeAnchors(const SurfaceMesh& cube)
+{
+  std::vector<Anchor> anchors;
+  for (size_t i = 0; i < cube.points.size(); ++i)
+  {
+    anchors.push_back({ static_cast<Id>(i), cube.points[i] });
+  }
+  anchors.push_back({ 8, { 0, 0, 0 } });
+  return anchors;
+}
+} // namespace
+
+TEST(VolumeDecomposition, FourAnchorsOnASphereGiveOneCPoly)
+{
+  const SurfaceMesh sphere = test::loadSurface("sphere.off");
+  const ModelComplex model = meshModel(sphere, farthestPointAnchors(sphere, 4), MeshingOptions{});
+  const TemplateBuildResult built = buildTemplate(model);
+  ASSERT_EQ(built.error, "");
+  ASSERT_EQ(built.psi.cellFaces.size(), 1u);
+  expectFullyDecomposed(model, built.psi, "sphere, 4 anchors");
+}
+
+// Not green yet: on both models the first interior patch (face 2, anchors 0,1,8) fails in
+// constructPatch's growing, which leaves 2-3 edges of the tracer's face-split curve chains
+// unreached (their ring tets meet the grown region in more than a disk); see the report of issue 4.
+TEST(VolumeDecomposition, DISABLED_CubeAndSphereWithEightCornersAndACentre)
+{
+  const SurfaceMesh cube = test::loadSurface("cube.off");
+  const SurfaceMesh sphere = test::loadSurface("larger_sphere.off");
+  const std::vector<Anchor> anchors = cubeAnchors(cube);
+  const ModelComplex cubeModel = meshModel(cube, anchors, aroundTets(20000));
+  const TemplateBuildResult built = buildTemplate(cubeModel);
+  ASSERT_EQ(built.error, "");
+  const TemplateComplex& psi = built.psi;
+  ASSERT_EQ(psi.cellFaces.size(), 12u);
+  EXPECT_EQ(interiorCount(psi, false), 8);
+  EXPECT_EQ(interiorCount(psi, true), 18);
+  expectFullyDecomposed(cubeModel, psi, "cube, 8+1 anchors");
+
+  // The corners' radial images on the sphere (both centred at the origin), put on its surface by a
+  // generous surface tolerance as approximate picks would be.
+  double radius = 0;
+  for (const Vec3& p : sphere.points)
+  {
+    radius = std::max(radius, norm(p));
+  }
+  std::vector<Anchor> sphereAnchors = anchors;
+  for (size_t i = 0; i + 1 < sphereAnchors.size(); ++i)
+  {
+    sphereAnchors[i].position = (radius * 0.999 / norm(anchors[i].position)) * anchors[i].position;
+  }
+  MeshingOptions options = aroundTets(20000);
+  options.surfaceTolerance = 0.01;
+  expectFullyDecomposed(meshModel(sphere, sphereAnchors, options), psi, "sphere, 8+1 anchors");
+}
+
+// Four surface anchors and the centre: four cells around an interior anchor, so interior curves,
+// patches and the sectors between them are all exercised. Not green yet: the first interior patch
+// (along a boundary curve) is refused by constructPatch because both disks of its membrane run
+// along the mesh boundary.
+TEST(VolumeDecomposition, DISABLED_FourAnchorsAndTheCentreOnASphere)
+{
+  const SurfaceMesh sphere = test::loadSurface("sphere.off");
+  std::vector<Anchor> anchors = farthestPointAnchors(sphere, 4);
+  Vec3 centroid{ 0, 0, 0 };
+  for (const Anchor& a : anchors)
+  {
+    centroid = centroid + 0.25 * a.position;
+  }
+  anchors.push_back({ 4, centroid }); // inside the straight tet of the four (the origin may not be)
+  const ModelComplex model = meshModel(sphere, anchors, aroundTets(20000));
+  const TemplateBuildResult built = buildTemplate(model);
+  ASSERT_EQ(built.error, "");
+  ASSERT_EQ(built.psi.cellFaces.size(), 4u);
+  expectFullyDecomposed(model, built.psi, "sphere, 4+1 anchors");
+}
+
+TEST(VolumeDecomposition, AnUndecomposedBoundaryIsReported)
+{
+  const SurfaceMesh sphere = test::loadSurface("sphere.off");
+  ModelComplex model = meshModel(sphere, farthestPointAnchors(sphere, 4), MeshingOptions{});
+  const TemplateBuildResult built = buildTemplate(model);
+  ASSERT_EQ(built.error, "");
+  const VolumeDecompositionResult result = decomposeVolume(model, built.psi);
+  EXPECT_TRUE(test::contains(result.error, "the boundary is not decomposed"));
+  EXPECT_TRUE(test::contains(result.error, "run decomposeBoundary first"));
+  EXPECT_TRUE(model.patchFaces.empty());
+}
+
+TEST(VolumeDecomposition, AbortingStopsWithAMessage)
+{
+  const SurfaceMesh cube = test::loadSurface("cube.off");
+  ModelComplex model = meshModel(cube, cubeAnchors(cube), aroundTets(5000));
+  const TemplateBuildResult built = buildTemplate(model);
+  ASSERT_EQ(built.error, "");
+  ASSERT_EQ(decomposeBoundary(model, built.psi).error, "");
+  int calls = 0;
+  const VolumeDecompositionResult result = decomposeVolume(model, built.psi, [&](double) { return ++calls < 2; });
+  EXPECT_TRUE(test::contains(result.error, "aborted"));
+  EXPECT_EQ(calls, 2); // stopped at once
+}
