@@ -19,3 +19,11 @@ set(_vtk_testing_python_exe_supports_bt 0)
 vtk_add_test_python(TestMesherRenderingPython.py NO_RT)
 set_tests_properties("CrossVol::FiltersPython-TestMesherRenderingPython"
   PROPERTIES ENVIRONMENT "${crossvol_python_env}")
+
+# The Python example runs as a test too, so the README's pipeline stays true.
+add_test(NAME "Python.example_decompose_boundary"
+  COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/decompose_boundary.py"
+          "${CROSSVOL_TEST_MESH_DIR}/hand.off" "${PROJECT_SOURCE_DIR}/Examples/Data/hand-21.anchors.csv"
+          "${CMAKE_BINARY_DIR}/Testing/Temporary/example_decompose_boundary")
+set_tests_properties("Python.example_decompose_boundary" PROPERTIES LABELS "python"
+  ENVIRONMENT "${crossvol_python_env}" PASS_REGULAR_EXPRESSION "\n0 violations")
