@@ -12,11 +12,11 @@
 #include "BoundaryDecomposition.h"
 #include "DecompositionValidator.h"
 #include "MeshQuality.h"
+#include "Stopwatch.h"
 #include "TetGenMeshing.h"
 
 #include <sys/resource.h>
 
-#include <chrono>
 #include <cstdio>
 #include <functional>
 #include <random>
@@ -29,9 +29,9 @@ namespace
 {
 double seconds(const std::function<void()>& work)
 {
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch stopwatch;
   work();
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return stopwatch.seconds();
 }
 
 double peakMegabytes()

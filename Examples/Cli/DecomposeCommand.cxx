@@ -2,6 +2,7 @@
 // crossvol decompose: model + template -> decomposed model, checked by the oracle.
 #include "CliCommon.h"
 #include "Commands.h"
+#include "Stopwatch.h"
 
 #include "vtkCrossVolAnchorAttacher.h"
 #include "vtkCrossVolPatchDecomposition.h"
@@ -13,7 +14,6 @@
 #include <vtkUnstructuredGrid.h>
 
 #include <algorithm>
-#include <chrono>
 #include <iostream>
 
 namespace crossvol::cli
@@ -95,7 +95,7 @@ int decomposeCommand(const std::vector<std::string>& args)
     throw CliError("missing -o OUT.vtu", 2);
   }
   requireAvailableStage(arguments);
-  const auto start = std::chrono::steady_clock::now();
+  const crossvol::Stopwatch stopwatch;
   vtkSmartPointer<vtkUnstructuredGrid> psi = readGridFile(arguments.value("--template"));
   vtkNew<vtkCrossVolPatchDecomposition> decomposition;
   decomposition->SetInputData(readModel(arguments));
@@ -103,8 +103,7 @@ int decomposeCommand(const std::vector<std::string>& args)
   updateOrThrow(decomposition, "cannot decompose");
   vtkUnstructuredGrid* model = decomposition->GetOutput();
   writeGridFile(model, arguments.value("-o"));
-  const double seconds =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds = stopwatch.seconds();
   std::cout << "wrote " << arguments.value("-o") << ": boundary decomposed with "
             << decomposition->GetNumberOfSplits() << " splits in " << seconds << " s\n";
 

@@ -2,6 +2,7 @@
 // crossvol mesh: surface (+ anchors) -> model grid (+ picture).
 #include "CliCommon.h"
 #include "Commands.h"
+#include "Stopwatch.h"
 #include "CrossVolScene.h"
 
 #include "vtkCrossVolTetGenMesher.h"
@@ -13,7 +14,6 @@
 #include <vtkPolyData.h>
 #include <vtkUnstructuredGrid.h>
 
-#include <chrono>
 #include <iostream>
 
 namespace crossvol::cli
@@ -49,7 +49,7 @@ int meshCommand(const std::vector<std::string>& args)
   {
     throw CliError("missing -o MODEL.vtu", 2);
   }
-  const auto start = std::chrono::steady_clock::now();
+  const crossvol::Stopwatch stopwatch;
   vtkSmartPointer<vtkPolyData> surface = readSurfaceFile(arguments.positional()[0]);
 
   vtkNew<vtkCrossVolTetGenMesher> mesher;
@@ -74,7 +74,7 @@ int meshCommand(const std::vector<std::string>& args)
   updateOrThrow(mesher, "meshing failed");
   vtkUnstructuredGrid* model = mesher->GetOutput();
   writeGridFile(model, arguments.value("-o"));
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds = stopwatch.seconds();
 
   vtkIdType anchors = 0;
   vtkDataArray* ids = model->GetPointData()->GetArray("AnchorId");

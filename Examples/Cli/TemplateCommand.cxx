@@ -2,6 +2,7 @@
 // crossvol template: base model -> template Psi (or a user template, verified).
 #include "CliCommon.h"
 #include "Commands.h"
+#include "Stopwatch.h"
 
 #include "vtkCrossVolTemplateBuilder.h"
 
@@ -9,7 +10,6 @@
 #include <vtkNew.h>
 #include <vtkUnstructuredGrid.h>
 
-#include <chrono>
 #include <iostream>
 #include <map>
 
@@ -39,7 +39,7 @@ int templateCommand(const std::vector<std::string>& args)
   {
     throw CliError("missing -o TEMPLATE.vtu", 2);
   }
-  const auto start = std::chrono::steady_clock::now();
+  const crossvol::Stopwatch stopwatch;
   vtkNew<vtkCrossVolTemplateBuilder> builder;
   builder->SetInputData(readGridFile(arguments.positional()[0]));
   if (arguments.has("--template"))
@@ -49,8 +49,7 @@ int templateCommand(const std::vector<std::string>& args)
   updateOrThrow(builder, "no template");
   vtkUnstructuredGrid* psi = builder->GetOutput();
   writeGridFile(psi, arguments.value("-o"));
-  const double seconds =
-    std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds = stopwatch.seconds();
 
   std::map<int, vtkIdType> cellsOfType;
   for (vtkIdType c = 0; c < psi->GetNumberOfCells(); ++c)

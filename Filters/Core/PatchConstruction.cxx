@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "PatchConstruction.h"
+#include "Stopwatch.h"
 
 #include "DisjointSets.h"
 #include "FaceSetTopology.h"
@@ -10,7 +11,6 @@
 #include <Eigen/SparseCholesky>
 
 #include <algorithm>
-#include <chrono>
 #include <functional>
 #include <queue>
 
@@ -18,12 +18,6 @@ namespace crossvol
 {
 namespace
 {
-using Clock = std::chrono::steady_clock;
-double secondsSince(Clock::time_point start)
-{
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
 /// The loop's mesh edges, sorted by id, for membership tests.
 struct Loop
 {
@@ -508,7 +502,7 @@ PatchResult constructPatch(const ModelComplex& model, const std::vector<Id>& loo
   const Id maxTets = options.maxRegionTets > 0 ? options.maxRegionTets : mesh.numberOfTets();
 
   // 1. The genus-0 solid S.
-  Clock::time_point start = Clock::now();
+  Stopwatch stopwatch;
   const Vec3 target = centroid(mesh, loop.vertices);
   const Id centric = centricTet(mesh, mesh.vertexTets(loop.vertices.front()).front(), target);
   std::size_t covered = growRegion(region, centric, target, loop, forbiddenTet, maxTets);
@@ -518,7 +512,7 @@ PatchResult constructPatch(const ModelComplex& model, const std::vector<Id>& loo
     covered = growRegion(
       region, tetOnLoop(mesh, loop, forbiddenTet), target, loop, forbiddenTet, maxTets);
   }
-  result.stats.growSeconds = secondsSince(start);
+  result.stats.growSeconds = stopwatch.seconds();
   result.stats.regionTets = region.sizeOfS();
   result.stats.regionVertices = region.vertexCount();
   if (covered < loop.edges.size())
@@ -536,16 +530,16 @@ PatchResult constructPatch(const ModelComplex& model, const std::vector<Id>& loo
   }
 
   // 2. LMF, 3. peeling.
-  start = Clock::now();
+  stopwatch.restart();
   const std::vector<double> field = laplacianMovementField(region, loop, options, result.stats);
-  result.stats.solveSeconds = secondsSince(start);
-  start = Clock::now();
+  result.stats.solveSeconds = stopwatch.seconds();
+  stopwatch.restart();
   peelRegion(region, field, isLoopEdge);
-  result.stats.peelSeconds = secondsSince(start);
+  result.stats.peelSeconds = stopwatch.seconds();
   result.stats.membraneTets = region.sizeOfS();
 
   // 4. The smaller disk.
-  start = Clock::now();
+  stopwatch.restart();
   result.error = extractPatch(region, loop, isLoopEdge, options, result.faces);
   if (result.ok() && options.tighten)
   {
@@ -561,7 +555,7 @@ PatchResult constructPatch(const ModelComplex& model, const std::vector<Id>& loo
   {
     result.error += " (" + loopSummary(loop) + ")";
   }
-  result.stats.extractSeconds = secondsSince(start);
+  result.stats.extractSeconds = stopwatch.seconds();
   region.clear();
   return result;
 }

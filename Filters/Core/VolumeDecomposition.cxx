@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "VolumeDecomposition.h"
+#include "Stopwatch.h"
 
 #include "CPolyLabelling.h"
 #include "InteriorCurveTracer.h"
@@ -8,7 +9,6 @@
 #include "TetRing.h"
 
 #include <algorithm>
-#include <chrono>
 #include <map>
 #include <memory>
 
@@ -16,12 +16,6 @@ namespace crossvol
 {
 namespace
 {
-using Clock = std::chrono::steady_clock;
-double secondsSince(Clock::time_point start)
-{
-  return std::chrono::duration<double>(Clock::now() - start).count();
-}
-
 /// The model's skeleton on mesh ids. Built once the curves are traced (the mesh no longer changes
 /// after that: patch construction only reads it) and kept up to date as patches are added.
 struct Skeleton
@@ -675,7 +669,7 @@ VolumeDecompositionResult decomposeVolume(ModelComplex& model, const TemplateCom
 {
   VolumeDecompositionResult result;
   Skeleton skeleton;
-  Clock::time_point start = Clock::now();
+  Stopwatch stopwatch;
   result.error = buildSkeleton(model, psi, skeleton);
   result.error = result.error.empty() ? checkBoundaryDecomposed(psi, skeleton) : result.error;
   if (!result.error.empty())
@@ -686,28 +680,28 @@ VolumeDecompositionResult decomposeVolume(ModelComplex& model, const TemplateCom
   const CurveTracingResult curves = traceMissingInteriorCurves(model, psi, curveProgress);
   result.curvesTraced = curves.curvesTraced;
   result.newPoints = static_cast<Id>(curves.newPoints.size());
-  result.curveSeconds = secondsSince(start);
+  result.curveSeconds = stopwatch.seconds();
   if (!curves.error.empty())
   {
     result.error = curves.error;
     return result;
   }
-  start = Clock::now();
+  stopwatch.restart();
   result.error = buildSkeleton(model, psi, skeleton); // tracing refined the mesh
   result.error = result.error.empty() ? collectCurvePaths(model, psi, skeleton) : result.error;
   if (result.error.empty())
   {
     result.error = buildInteriorPatches(model, psi, skeleton, progress, result.patchesBuilt);
   }
-  result.patchSeconds = secondsSince(start);
+  result.patchSeconds = stopwatch.seconds();
   if (!result.error.empty())
   {
     return result;
   }
-  start = Clock::now();
+  stopwatch.restart();
   result.error = labelCPolys(model, psi);
   result.error = result.error.empty() ? findBlockedAnchor(model, psi) : result.error;
-  result.labelSeconds = secondsSince(start);
+  result.labelSeconds = stopwatch.seconds();
   if (result.error.empty() && progress)
   {
     progress(1.0);

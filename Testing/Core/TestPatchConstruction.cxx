@@ -4,6 +4,7 @@
 // disk to find) and of a facet TetGen had to keep inside a cube. Every result is checked again
 // here with FaceSetTopology, independently of the operator's own final check.
 #include "PatchConstruction.h"
+#include "Stopwatch.h"
 
 #include "FaceSetTopology.h"
 #include "PatchRegion.h"
@@ -12,7 +13,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <iostream>
 #include <random>
@@ -403,10 +403,10 @@ TEST(PatchConstruction, TimingOnLargeGrid)
 {
   for (int k : { 20, 28 })
   {
-    const auto start = std::chrono::steady_clock::now();
+    const Stopwatch stopwatch;
     const ModelComplex model = kuhnGridModel(k);
     std::cout << "k=" << k << ": " << model.mesh.numberOfTets() << " tets, built in "
-              << std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count()
+              << stopwatch.seconds()
               << " s\n";
     const int lo = k / 5, hi = k - k / 5, mid = k / 2;
     const std::vector<Id> loop =

@@ -2,6 +2,7 @@
 // The Peeler on real meshes: mesh -> template -> boundary decomposition -> decomposeVolume, judged
 // by the full oracle (all seven checks of DESIGN.md section 5).
 #include "TestMeshes.h"
+#include "Stopwatch.h"
 
 #include "AnchorSampling.h"
 #include "BoundaryDecomposition.h"
@@ -11,7 +12,6 @@
 
 #include <gtest/gtest.h>
 
-#include <chrono>
 #include <cstdio>
 #include <set>
 
@@ -36,10 +36,10 @@ MeshingOptions aroundTets(Id targetTets)
 /// Boundary, then volume; the full oracle must accept the result. Prints the stage times.
 void expectFullyDecomposed(ModelComplex model, const TemplateComplex& psi, const char* name)
 {
-  const auto start = std::chrono::steady_clock::now();
+  const Stopwatch stopwatch;
   const BoundaryDecompositionResult boundary = decomposeBoundary(model, psi);
   ASSERT_EQ(boundary.error, "");
-  const double boundarySeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double boundarySeconds = stopwatch.seconds();
   int progressCalls = 0;
   const VolumeDecompositionResult result = decomposeVolume(model, psi, [&](double) { return ++progressCalls > 0; });
   ASSERT_EQ(result.error, "");
