@@ -6,13 +6,14 @@ set(classes
   vtkCrossVolDecompositionValidator
   vtkCrossVolOFFReader
   vtkCrossVolPatchDecomposition
+  vtkCrossVolPeeler
   vtkCrossVolStageAlgorithm
   vtkCrossVolTemplateBuilder
   vtkCrossVolTetGenMesher
 )
 # Not wrapped: these expose core types.
 set(sources CrossVolGridConversion.cxx)
-set(private_headers CrossVolGridConversion.h CrossVolProgress.h)
+set(private_headers CrossVolFieldData.h CrossVolGridConversion.h CrossVolProgress.h)
 
 vtk_module_add_module(CrossVol::Filters
   CLASSES         ${classes}

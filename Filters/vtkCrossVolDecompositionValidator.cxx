@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "vtkCrossVolDecompositionValidator.h"
 
+#include "CrossVolFieldData.h"
 #include "CrossVolGridConversion.h"
 #include "DecompositionValidator.h"
 
 #include <vtkFieldData.h>
-#include <vtkIdTypeArray.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkNew.h>
@@ -76,11 +76,9 @@ int vtkCrossVolDecompositionValidator::RequestData(
   {
     violations->InsertNextValue(v);
   }
-  vtkNew<vtkIdTypeArray> count;
-  count->SetName("NumberOfViolations");
-  count->InsertNextValue(static_cast<vtkIdType>(this->Violations.size()));
   output->GetFieldData()->AddArray(violations);
-  output->GetFieldData()->AddArray(count);
+  bridge::addFieldValue(
+    output->GetFieldData(), "NumberOfViolations", static_cast<vtkIdType>(this->Violations.size()));
   return 1;
 }
 

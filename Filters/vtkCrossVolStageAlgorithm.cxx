@@ -1,13 +1,12 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "vtkCrossVolStageAlgorithm.h"
 
+#include "CrossVolFieldData.h"
 #include "CrossVolGridConversion.h"
 
 #include <vtkFieldData.h>
-#include <vtkIdTypeArray.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
-#include <vtkNew.h>
 #include <vtkUnstructuredGrid.h>
 
 vtkCrossVolStageAlgorithm::vtkCrossVolStageAlgorithm()
@@ -43,10 +42,8 @@ int vtkCrossVolStageAlgorithm::RequestData(
     return 1;
   }
   bridge::writeModel(model, output);
-  vtkNew<vtkIdTypeArray> splits;
-  splits->SetName("NumberOfSplits");
-  splits->InsertNextValue(this->NumberOfSplits);
-  output->GetFieldData()->AddArray(splits);
+  bridge::addFieldValue(output->GetFieldData(), "NumberOfSplits", this->NumberOfSplits);
+  this->AddFieldData(output->GetFieldData());
   vtkDebugMacro(<< this->StageDescription() << ": " << this->NumberOfSplits << " splits, "
                 << model.curveEdges.size() << " curve edges, " << model.patchFaces.size() << " patch faces");
   this->UpdateProgress(1.0);

@@ -7,8 +7,8 @@
  * Every stage reads both inputs, checks that they belong together (same anchors, surface
  * anchors on the template's boundary, same genus), runs its core operator, and writes the model
  * with field data `NumberOfSplits` (refinements the stage made; input point ids stay valid).
- * Subclasses implement RunStage; failures raise one vtkErrorMacro naming the problem and leave
- * the output empty.
+ * Subclasses implement RunStage (and AddFieldData for figures of their own); failures raise one
+ * vtkErrorMacro naming the problem and leave the output empty.
  */
 #pragma once
 
@@ -17,6 +17,8 @@
 #include <vtkUnstructuredGridAlgorithm.h>
 
 #include <string>
+
+class vtkFieldData;
 
 namespace crossvol
 {
@@ -47,6 +49,9 @@ protected:
   virtual std::string RunStage(crossvol::ModelComplex& model, const crossvol::TemplateComplex& psi) = 0;
   /// "Cannot <StageDescription()>: <error>"
   virtual const char* StageDescription() const = 0;
+  /// Called after a successful RunStage, once the model is written: a stage adds its own figures
+  /// here (CrossVolFieldData.h), next to NumberOfSplits.
+  virtual void AddFieldData(vtkFieldData*) const {}
 
   vtkIdType NumberOfSplits = 0;
 

@@ -2,15 +2,14 @@
 #include "vtkCrossVolTemplateBuilder.h"
 
 #include "BoundaryDecomposition.h"
+#include "CrossVolFieldData.h"
 #include "CrossVolGridConversion.h"
 #include "CrossVolProgress.h"
 #include "TemplateBuilder.h"
 
 #include <vtkFieldData.h>
-#include <vtkIdTypeArray.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
-#include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkUnstructuredGrid.h>
 
@@ -73,10 +72,7 @@ int vtkCrossVolTemplateBuilder::RequestData(
 
   bridge::writeTemplate(psi, output);
   this->ConvexRealization = convex;
-  vtkNew<vtkIdTypeArray> convexArray;
-  convexArray->SetName("ConvexRealization");
-  convexArray->InsertNextValue(convex ? 1 : 0);
-  output->GetFieldData()->AddArray(convexArray);
+  bridge::addFieldValue(output->GetFieldData(), "ConvexRealization", vtkIdType{ convex ? 1 : 0 });
   vtkDebugMacro(<< "template: " << psi.anchorIds.size() << " anchors, " << psi.cellFaces.size()
                 << " cells, " << psi.faces.size() << " faces, " << psi.edges.size() << " edges");
   this->UpdateProgress(1.0);

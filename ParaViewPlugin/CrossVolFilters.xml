@@ -131,5 +131,24 @@
         <Documentation>The template grid.</Documentation>
       </InputProperty>
     </SourceProxy>
+
+    <SourceProxy name="CrossVolPeeler" class="vtkCrossVolPeeler" label="CrossVol Peeler">
+      <Documentation short_help="Interior curves, interior patches and C-polys: the volumetric decomposition.">
+        The advancing front from the boundary patches inward: traces every interior edge of the template that has
+        no curve yet, builds every interior patch by growing a region around its loop and peeling it (DomainId =
+        template face id), and labels every tet with its C-poly (DomainId = template cell id). Field data:
+        NumberOfSplits (points added), NumberOfCurves, NumberOfPatches, CurveSeconds, PatchSeconds, LabelSeconds.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid"/></DataTypeDomain>
+        <Documentation>The model grid with its boundary decomposed (CrossVol Patch Decomposition, optionally followed by CrossVol Curve Tracer).</Documentation>
+      </InputProperty>
+      <InputProperty name="Template" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid"/></DataTypeDomain>
+        <Documentation>The template grid.</Documentation>
+      </InputProperty>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -1,11 +1,14 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// crossvol decompose: model + template -> decomposed model, checked by the oracle.
+// crossvol decompose: model + template -> decomposed model (boundary, interior curves or C-polys),
+// checked by the oracle in the scope of the last stage run.
 #include "CliCommon.h"
 #include "Commands.h"
 #include "Stopwatch.h"
 
 #include "vtkCrossVolAnchorAttacher.h"
+#include "vtkCrossVolCurveTracer.h"
 #include "vtkCrossVolPatchDecomposition.h"
+#include "vtkCrossVolPeeler.h"
 
 #include <vtkDataArray.h>
 #include <vtkNew.h>
@@ -15,45 +18,51 @@
 
 #include <algorithm>
 #include <iostream>
+#include <sstream>
 
 namespace crossvol::cli
 {
-const char* const DecomposeUsage = R"(usage: crossvol decompose MODEL.vtu --template TEMPLATE.vtu -o OUT.vtu --until boundary
-                          [--anchors A.csv]
+const char* const DecomposeUsage = R"(usage: crossvol decompose MODEL.vtu --template TEMPLATE.vtu -o OUT.vtu
+                          [--until boundary|curves|cpolys] [--anchors A.csv]
 
 Decomposes MODEL consistently with TEMPLATE up to the stage given by --until, writes the result
-and runs the decomposition oracle on it (as 'crossvol check' does, in the mode of that stage):
+and runs the decomposition oracle on it (as 'crossvol check' does, in the scope of that stage):
 prints every violation and exits with 1 if there is any.
 
   --template TEMPLATE.vtu  the template (from 'crossvol template', or your own)
   -o OUT.vtu               output model grid with curves (lines) and patches (triangles),
-                           DomainId = template edge / face id
-  --until STAGE            the last stage to run. Available: boundary (boundary curves and
-                           patches, paper section 2.1). Not available yet: curves, cpolys, stretch.
+                           DomainId = template edge / face id, and on tets the C-poly
+                           (template cell id) once cpolys ran
+  --until STAGE            the last stage to run:
+                             boundary  boundary curves and patches (paper section 2.1);
+                                       oracle: boundary only
+                             curves    + the interior curves (section 3.1); oracle: boundary
+                                       only (it has no scope for curves)
+                             cpolys    + interior patches and C-polys (sections 3.2-3.3);
+                                       oracle: full. The default.
+                           Not available yet: stretch.
   --anchors A.csv          attach these anchors (id,x,y,z) first, for a MODEL without anchors
 )";
 
 namespace
 {
-/// The stages of DESIGN.md section 4 after the template, in order; only the first exists yet.
+/// The stages of DESIGN.md section 4 after the template, in order; all but the last exist.
 const std::vector<std::string> Stages = { "boundary", "curves", "cpolys", "stretch" };
-const std::string AvailableStage = "boundary";
+const std::string DefaultStage = "cpolys";
 
-void requireAvailableStage(const Arguments& arguments)
+/// The stage of --until (default: the full decomposition).
+std::string requestedStage(const Arguments& arguments)
 {
-  if (!arguments.has("--until"))
-  {
-    throw CliError("the full decomposition is not available yet; use --until boundary", 2);
-  }
-  const std::string stage = arguments.value("--until");
+  const std::string stage = arguments.value("--until", DefaultStage);
   if (std::find(Stages.begin(), Stages.end(), stage) == Stages.end())
   {
     throw CliError("unknown stage '" + stage + "' (stages: boundary, curves, cpolys, stretch)", 2);
   }
-  if (stage != AvailableStage)
+  if (stage == "stretch")
   {
-    throw CliError("--until " + stage + " is not available yet; use --until boundary", 2);
+    throw CliError("--until stretch is not available yet; use --until cpolys", 2);
   }
+  return stage;
 }
 
 bool hasAnchors(vtkUnstructuredGrid* model)
@@ -81,6 +90,32 @@ vtkSmartPointer<vtkUnstructuredGrid> readModel(const Arguments& arguments)
   updateOrThrow(attacher, "cannot attach the anchors");
   return attacher->GetOutput();
 }
+
+/// Runs the stage after the boundary decomposition (the curve tracer or the Peeler) and appends
+/// its figures to `figures`.
+vtkSmartPointer<vtkUnstructuredGrid> runInteriorStage(const std::string& stage,
+  vtkAlgorithm* boundary, vtkUnstructuredGrid* psi, std::ostringstream& figures)
+{
+  if (stage == "curves")
+  {
+    vtkNew<vtkCrossVolCurveTracer> tracer;
+    tracer->SetInputConnection(boundary->GetOutputPort());
+    tracer->SetTemplateData(psi);
+    updateOrThrow(tracer, "cannot decompose");
+    figures << "; " << tracer->GetNumberOfCurves() << " interior curves traced with "
+            << tracer->GetNumberOfSplits() << " splits";
+    return tracer->GetOutput();
+  }
+  vtkNew<vtkCrossVolPeeler> peeler;
+  peeler->SetInputConnection(boundary->GetOutputPort());
+  peeler->SetTemplateData(psi);
+  updateOrThrow(peeler, "cannot decompose");
+  figures << "; interior decomposed with " << peeler->GetNumberOfCurves() << " curves traced, "
+          << peeler->GetNumberOfPatches() << " patches built, " << peeler->GetNumberOfSplits()
+          << " new points (curves " << peeler->GetCurveSeconds() << " s, patches "
+          << peeler->GetPatchSeconds() << " s, C-polys " << peeler->GetLabelSeconds() << " s)";
+  return peeler->GetOutput();
+}
 } // namespace
 
 int decomposeCommand(const std::vector<std::string>& args)
@@ -94,22 +129,33 @@ int decomposeCommand(const std::vector<std::string>& args)
   {
     throw CliError("missing -o OUT.vtu", 2);
   }
-  requireAvailableStage(arguments);
+  const std::string stage = requestedStage(arguments);
   const crossvol::Stopwatch stopwatch;
   vtkSmartPointer<vtkUnstructuredGrid> psi = readGridFile(arguments.value("--template"));
-  vtkNew<vtkCrossVolPatchDecomposition> decomposition;
-  decomposition->SetInputData(readModel(arguments));
-  decomposition->SetTemplateData(psi);
-  updateOrThrow(decomposition, "cannot decompose");
-  vtkUnstructuredGrid* model = decomposition->GetOutput();
+  vtkNew<vtkCrossVolPatchDecomposition> boundary;
+  boundary->SetInputData(readModel(arguments));
+  boundary->SetTemplateData(psi);
+  updateOrThrow(boundary, "cannot decompose");
+  std::ostringstream figures;
+  figures << "boundary decomposed with " << boundary->GetNumberOfSplits() << " splits";
+  vtkSmartPointer<vtkUnstructuredGrid> model = boundary->GetOutput();
+  if (stage != "boundary")
+  {
+    model = runInteriorStage(stage, boundary, psi, figures);
+  }
   writeGridFile(model, arguments.value("-o"));
-  const double seconds = stopwatch.seconds();
-  std::cout << "wrote " << arguments.value("-o") << ": boundary decomposed with "
-            << decomposition->GetNumberOfSplits() << " splits in " << seconds << " s\n";
+  std::cout << "wrote " << arguments.value("-o") << ": " << figures.str() << " in "
+            << stopwatch.seconds() << " s\n";
 
   // The oracle as `crossvol check` runs it, on the file just written, so both print alike.
-  std::cout << "oracle (boundary):\n";
-  return checkCommand({ arguments.value("-o"), "--template", arguments.value("--template"),
-    "--boundary-only" });
+  const bool full = stage == "cpolys";
+  std::cout << "oracle (" << (full ? "full" : "boundary") << "):\n";
+  std::vector<std::string> check = { arguments.value("-o"), "--template",
+    arguments.value("--template") };
+  if (!full)
+  {
+    check.push_back("--boundary-only");
+  }
+  return checkCommand(check);
 }
 } // namespace crossvol::cli

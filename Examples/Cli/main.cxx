@@ -16,7 +16,7 @@ usage: crossvol <command> [options]
 commands:
   mesh       tetrahedralize a closed surface; anchors become mesh vertices
   template   build the template (base domains) from a base model, or verify a user template
-  decompose  decompose a model consistently with a template (for now: its boundary)
+  decompose  decompose a model consistently with a template (boundary, curves, C-polys)
   check      run the decomposition oracle on a model against a template
 
 Run 'crossvol <command> --help' for the options of a command.

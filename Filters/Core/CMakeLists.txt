@@ -25,8 +25,10 @@ set(crossvol_core_sources
   CPolyLabelling.cxx
   PatchRegion.cxx
   PatchConstruction.cxx
+  PatchGrowth.cxx
   PatchTightening.cxx
   TetRing.cxx
+  SkeletonRefinement.cxx
   VolumeDecomposition.cxx
 )
 add_library(CrossVolCore ${crossvol_core_sources})

@@ -4,6 +4,7 @@
 
 #include "DisjointSets.h"
 #include "FaceSetTopology.h"
+#include "PatchGrowth.h"
 #include "PatchRegion.h"
 #include "PatchTightening.h"
 
@@ -18,13 +19,7 @@ namespace crossvol
 {
 namespace
 {
-/// The loop's mesh edges, sorted by id, for membership tests.
-struct Loop
-{
-  std::vector<Id> vertices;
-  std::vector<Id> edges; // sorted
-  bool hasEdge(Id e) const { return std::binary_search(edges.begin(), edges.end(), e); }
-};
+using Loop = PatchLoop;
 
 std::string describeEdge(const TetMesh& mesh, Id e)
 {
@@ -57,8 +52,10 @@ std::string readLoop(const TetMesh& mesh, const std::vector<Id>& vertices,
   }
   loop.vertices = vertices;
   loop.edges.clear();
+  loop.position.clear();
   for (std::size_t i = 0; i < vertices.size(); ++i)
   {
+    loop.position[vertices[i]] = i;
     const Id a = vertices[i], b = vertices[(i + 1) % vertices.size()];
     const Id e = mesh.findEdge(a, b);
     if (e == InvalidId)
@@ -70,123 +67,6 @@ std::string readLoop(const TetMesh& mesh, const std::vector<Id>& vertices,
   }
   std::sort(loop.edges.begin(), loop.edges.end());
   return "";
-}
-
-bool isForbidden(const std::vector<char>& forbidden, Id t)
-{
-  return !forbidden.empty() && forbidden[t] != 0;
-}
-
-Vec3 centroid(const TetMesh& mesh, const std::vector<Id>& vertices)
-{
-  Vec3 sum{ 0, 0, 0 };
-  for (Id v : vertices)
-  {
-    sum = sum + mesh.point(v);
-  }
-  return (1.0 / double(vertices.size())) * sum;
-}
-
-Vec3 tetCentroid(const TetMesh& mesh, Id t)
-{
-  const Tet& tet = mesh.tet(t);
-  return centroid(mesh, { tet[0], tet[1], tet[2], tet[3] });
-}
-
-/// The centric tet: walks from a tet at the loop towards `target`, each step crossing the face
-/// that `target` lies farthest beyond. Stops in the tet containing it, or at the mesh boundary
-/// when it is outside (then the tet reached is the nearest along the walk). The step bound
-/// guards against the rare cycles of visibility walks in non-Delaunay meshes.
-Id centricTet(const TetMesh& mesh, Id start, const Vec3& target)
-{
-  Id t = start;
-  for (Id step = 0; step < mesh.numberOfTets(); ++step)
-  {
-    int exit = -1;
-    double farthest = 0;
-    for (int i = 0; i < 4; ++i)
-    {
-      const Vec3& a = mesh.point(mesh.tet(t)[TetFaceVertices[i][0]]);
-      const Vec3& b = mesh.point(mesh.tet(t)[TetFaceVertices[i][1]]);
-      const Vec3& c = mesh.point(mesh.tet(t)[TetFaceVertices[i][2]]);
-      const Vec3 outward = cross(b - a, c - a);
-      const double beyond = dot(outward, target - a) / norm(outward);
-      if (beyond > farthest)
-      {
-        farthest = beyond;
-        exit = i;
-      }
-    }
-    if (exit < 0 || mesh.neighbor(t, exit) == InvalidId)
-    {
-      return t;
-    }
-    t = mesh.neighbor(t, exit);
-  }
-  return t;
-}
-
-/// An allowed tet containing a loop edge (the paper's restart seed), or InvalidId.
-Id tetOnLoop(const TetMesh& mesh, const Loop& loop, const std::vector<char>& forbidden)
-{
-  for (Id e : loop.edges)
-  {
-    for (Id t : mesh.edgeTets(e))
-    {
-      if (!isForbidden(forbidden, t))
-      {
-        return t;
-      }
-    }
-  }
-  return InvalidId;
-}
-
-/// Grows S from `seed` in order of distance to `target`, adding a tet only when S stays a ball,
-/// until every loop edge is an edge of S. A refused tet is queued again whenever a face
-/// neighbour joins S, the only event that can make it acceptable (otherwise S only gains
-/// vertices and edges, which makes the mirror test stricter); so each tet is queued at most
-/// five times. Returns the number of loop edges covered.
-std::size_t growRegion(PatchRegion& region, Id seed, const Vec3& target, const Loop& loop,
-  const std::vector<char>& forbidden, Id maxTets)
-{
-  const TetMesh& mesh = region.mesh();
-  region.clear();
-  using Entry = std::pair<double, Id>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry>> nearestFirst;
-  std::size_t covered = 0;
-  auto addTet = [&](Id t)
-  {
-    const Id lt = region.add(t);
-    for (Id le : region.tetEdges(lt))
-    {
-      covered += (region.edgeUse(le) == 1 && loop.hasEdge(region.globalEdge(le))) ? 1 : 0;
-    }
-    for (int i = 0; i < 4; ++i)
-    {
-      const Id other = mesh.neighbor(t, i);
-      if (other != InvalidId && !region.contains(other) && !isForbidden(forbidden, other))
-      {
-        const Vec3 d = tetCentroid(mesh, other) - target;
-        nearestFirst.emplace(dot(d, d), other);
-      }
-    }
-  };
-  if (seed == InvalidId || isForbidden(forbidden, seed))
-  {
-    return 0;
-  }
-  addTet(seed);
-  while (covered < loop.edges.size() && !nearestFirst.empty() && region.sizeOfS() < maxTets)
-  {
-    const Id t = nearestFirst.top().second;
-    nearestFirst.pop();
-    if (!region.contains(t) && region.canAdd(t))
-    {
-      addTet(t);
-    }
-  }
-  return covered;
 }
 
 /// Eq. 1 on S: L(v) = 0 with edge-length weights, loop vertices fixed. Solved in the symmetric
@@ -437,14 +317,20 @@ std::string extractPatch(const PatchRegion& region, const Loop& loop,
     return "the loop does not cut the membrane boundary into two pieces";
   }
   double area[2] = { 0, 0 };
+  double surfaceArea[2] = { 0, 0 };
   bool onSurface[2] = { false, false };
   for (std::size_t k = 0; k < faces.size(); ++k)
   {
     area[side[k]] += faceArea(mesh, faces[k].face);
     onSurface[side[k]] = onSurface[side[k]] || mesh.isBoundaryFace(faces[k].face);
+    surfaceArea[side[k]] += mesh.isBoundaryFace(faces[k].face) ? faceArea(mesh, faces[k].face) : 0;
   }
-  const bool allowed[2] = { options.allowMeshBoundaryFaces || !onSurface[0],
+  bool allowed[2] = { options.allowMeshBoundaryFaces || !onSurface[0],
     options.allowMeshBoundaryFaces || !onSurface[1] };
+  if (!allowed[0] && !allowed[1] && options.leastSurfaceWhenBothSides)
+  {
+    allowed[surfaceArea[0] <= surfaceArea[1] ? 0 : 1] = true;
+  }
   if (!allowed[0] && !allowed[1])
   {
     return "both sides of the loop on the membrane run along the mesh boundary";
@@ -501,22 +387,25 @@ PatchResult constructPatch(const ModelComplex& model, const std::vector<Id>& loo
   }
   const Id maxTets = options.maxRegionTets > 0 ? options.maxRegionTets : mesh.numberOfTets();
 
-  // 1. The genus-0 solid S.
+  // 1. The genus-0 solid S (PatchGrowth.h).
   Stopwatch stopwatch;
-  const Vec3 target = centroid(mesh, loop.vertices);
-  const Id centric = centricTet(mesh, mesh.vertexTets(loop.vertices.front()).front(), target);
-  std::size_t covered = growRegion(region, centric, target, loop, forbiddenTet, maxTets);
-  if (covered < loop.edges.size())
-  {
-    result.stats.restarted = true;
-    covered = growRegion(
-      region, tetOnLoop(mesh, loop, forbiddenTet), target, loop, forbiddenTet, maxTets);
-  }
+  const GrowthResult growth = growAroundLoop(region, loop, forbiddenTet, maxTets);
+  const std::size_t covered = growth.covered;
+  result.stats.restarted = growth.strategy != "growth from the centric tet" && covered == loop.edges.size();
+  result.stats.growthStrategy = growth.strategy;
   result.stats.growSeconds = stopwatch.seconds();
   result.stats.regionTets = region.sizeOfS();
   result.stats.regionVertices = region.vertexCount();
   if (covered < loop.edges.size())
   {
+    for (Id e : loop.edges)
+    {
+      const Id le = region.localEdge(e);
+      if (le == InvalidId || region.edgeUse(le) == 0)
+      {
+        result.uncoveredLoopEdges.push_back(e);
+      }
+    }
     result.error = "no genus-0 region of allowed tets encloses the " + loopSummary(loop) +
       " (reached " + std::to_string(covered) + " of " + std::to_string(loop.edges.size()) +
       " loop edges with " + std::to_string(region.sizeOfS()) + " tets); add room or refine";

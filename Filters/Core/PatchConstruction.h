@@ -51,6 +51,9 @@ struct PatchOptions
   Id maxRegionTets = 0;
   /// Accept a disk containing faces on the mesh boundary.
   bool allowMeshBoundaryFaces = false;
+  /// When both disks contain mesh-boundary faces, take the one with less of them (by area)
+  /// instead of failing; a caller that bans the vertices its patch should not touch uses this.
+  bool leastSurfaceWhenBothSides = false;
   /// After peeling, move the patch across single tets of the grown region while that lowers its
   /// area (PatchTightening.h): the peeled membrane is one tet thick, so either of its sides
   /// zigzags where the membrane changes sides of the minimal surface.
@@ -61,7 +64,8 @@ struct PatchOptions
 /// What one construction did, for reports and benchmarks.
 struct PatchStats
 {
-  bool restarted = false;   ///< growing restarted from a tet on the loop
+  bool restarted = false;   ///< growing needed more than the paper's growth from the centric tet
+  std::string growthStrategy; ///< which growing strategy gave S (PatchGrowth.h)
   Id regionTets = 0;        ///< tets of the grown S
   Id regionVertices = 0;
   Id membraneTets = 0;      ///< tets left after peeling
@@ -75,6 +79,8 @@ struct PatchResult
 {
   std::vector<Id> faces; ///< mesh face ids of the patch, ascending; empty on error
   std::string error;     ///< empty on success
+  /// When growing failed: the loop edges (mesh edge ids) no grown region reached, for refinement.
+  std::vector<Id> uncoveredLoopEdges;
   PatchStats stats;
   bool ok() const { return error.empty(); }
 };

@@ -6,9 +6,13 @@
 #include "InteriorCurveTracer.h"
 #include "PatchConstruction.h"
 #include "PatchRegion.h"
+#include "SkeletonRefinement.h"
 #include "TetRing.h"
 
 #include <algorithm>
+#include <iterator>
+#include <cstdio>
+#include <cstdlib>
 #include <map>
 #include <memory>
 
@@ -22,6 +26,7 @@ struct Skeleton
 {
   std::vector<Id> patchOfFace;             ///< per mesh face: template face or InvalidId
   std::vector<char> vertexOnSkeleton;      ///< per mesh vertex: on a curve edge or patch face
+  std::vector<char> vertexOnCurve;         ///< per mesh vertex: on a curve edge
   std::vector<Id> curveOfEdge;             ///< per mesh edge: template edge or InvalidId
   std::vector<std::vector<Id>> curvePaths; ///< per template edge: anchor edges[e][0] -> edges[e][1]
   std::vector<char> faceBuilt;             ///< per template face
@@ -104,6 +109,7 @@ std::string buildSkeleton(const ModelComplex& model, const TemplateComplex& psi,
   const TetMesh& mesh = model.mesh;
   skeleton.patchOfFace.assign(mesh.numberOfFaces(), InvalidId);
   skeleton.vertexOnSkeleton.assign(mesh.numberOfPoints(), 0);
+  skeleton.vertexOnCurve.assign(mesh.numberOfPoints(), 0);
   skeleton.curveOfEdge.assign(mesh.numberOfEdges(), InvalidId);
   skeleton.faceBuilt.assign(psi.faces.size(), 0);
   for (const LabeledFace& f : model.patchFaces)
@@ -118,6 +124,7 @@ std::string buildSkeleton(const ModelComplex& model, const TemplateComplex& psi,
   for (const LabeledEdge& c : model.curveEdges)
   {
     skeleton.vertexOnSkeleton[c.vertices[0]] = skeleton.vertexOnSkeleton[c.vertices[1]] = 1;
+    skeleton.vertexOnCurve[c.vertices[0]] = skeleton.vertexOnCurve[c.vertices[1]] = 1;
     const Id meshEdge = mesh.findEdge(c.vertices[0], c.vertices[1]);
     if (meshEdge == InvalidId)
     {
@@ -210,55 +217,11 @@ Vec3 tetCentroid(const TetMesh& mesh, Id t)
   return centroid;
 }
 
-Vec3 loopCentroid(const TetMesh& mesh, const std::vector<Id>& loop)
-{
-  Vec3 centroid{ 0, 0, 0 };
-  for (Id v : loop)
-  {
-    centroid = centroid + (1.0 / static_cast<double>(loop.size())) * mesh.point(v);
-  }
-  return centroid;
-}
-
-/// p - a without its component along `axis`: where p lies around a line through a.
-Vec3 across(const Vec3& p, const Vec3& a, const Vec3& axis)
-{
-  const Vec3 d = p - a;
-  return d - (dot(d, axis) / dot(axis, axis)) * axis;
-}
-
-/// Where no patch splits a closed ring yet (or one patch opens it), f's patch is the first: any
-/// sector would do, but the whole ring would let the grown region close around the curve and
-/// refuse the ring's own tets (they would meet it in more than a disk). So only the half ring
-/// facing `target` (the loop's centroid) is kept, at least its nearest tet.
-void keepHalfTowards(const TetMesh& mesh, Id u, Id v, const TetRing& ring, const Vec3& target, std::vector<char>& in)
-{
-  const Vec3& a = mesh.point(u);
-  const Vec3 axis = mesh.point(v) - a;
-  const Vec3 towards = across(target, a, axis);
-  std::size_t best = 0;
-  double bestDot = -1e300;
-  bool any = false;
-  for (std::size_t k = 0; k < ring.tets.size(); ++k)
-  {
-    const Vec3 centroid = tetCentroid(mesh, ring.tets[k]);
-    const double d = dot(across(centroid, a, axis), towards);
-    if (in[k] && d > bestDot)
-    {
-      best = k;
-      bestDot = d;
-    }
-    in[k] = in[k] && d > 0 ? 1 : 0;
-    any = any || in[k];
-  }
-  in[best] = any ? in[best] : 1;
-}
-
 /// The sector of f around mesh edge u -> v (a curve edge of the template edge whose order gave
 /// `around`, in that edge's direction): counter-clockwise from the patch of around.first to the
 /// patch of around.second.
 std::string sectorAround(const TetMesh& mesh, const Skeleton& skeleton, Id u, Id v, std::pair<Id, Id> around,
-  const Vec3& target, Sector& sector)
+  Sector& sector)
 {
   const TetRing ring = tetRingAroundEdge(mesh, u, v);
   const std::string where = "around mesh edge " + std::to_string(u) + "-" + std::to_string(v);
@@ -293,9 +256,13 @@ std::string sectorAround(const TetMesh& mesh, const Skeleton& skeleton, Id u, Id
   {
     in[k] = (k + n - from) % n < allowed ? 1 : 0;
   }
-  if (ring.closed && from == to)
+  // Along a boundary curve (an open fan from one boundary patch to the other) the patch must leave
+  // the surface: were both end tets of the fan in the grown region, both sides of the loop on its
+  // boundary would start with a mesh-boundary face and neither could be the patch. So the far end
+  // is kept out (a one-tet fan is split first, see thinSectorTets).
+  if (!ring.closed && n >= 2)
   {
-    keepHalfTowards(mesh, u, v, ring, target, in);
+    in[n - 1] = 0;
   }
   for (std::size_t k = 0; k < n; ++k)
   {
@@ -314,7 +281,7 @@ std::string sectorAround(const TetMesh& mesh, const Skeleton& skeleton, Id u, Id
 /// Calls visit(sector) for every curve edge of f's loop; an error names the template edge whose ring cannot be split.
 template <typename Visit>
 std::string visitLoopSectors(const TetMesh& mesh, const TemplateComplex& psi, const Skeleton& skeleton, Id f,
-  const Vec3& target, Visit visit)
+  Visit visit)
 {
   for (const auto& [e, backwards] : loopEdges(psi, f))
   {
@@ -324,7 +291,7 @@ std::string visitLoopSectors(const TetMesh& mesh, const TemplateComplex& psi, co
     for (std::size_t i = 0; i + 1 < path.size(); ++i)
     {
       Sector sector;
-      const std::string error = sectorAround(mesh, skeleton, path[i], path[i + 1], around, target, sector);
+      const std::string error = sectorAround(mesh, skeleton, path[i], path[i + 1], around, sector);
       if (!error.empty())
       {
         return describeTemplateEdge(psi, e) + ": " + error;
@@ -356,37 +323,6 @@ enum class ObstacleRule
   MeetsSkeleton    ///< a face on an interior patch or an edge on another curve away from f's corners
 };
 
-/// For a loop curve with no patch around it yet, the tets at its inner vertices on the far side
-/// from `target` (about the curve's local tangent) are WrongSector: half rings alone would still let
-/// the grown region close around the curve through the vertex stars.
-void markFarSides(const TetMesh& mesh, const TemplateComplex& psi, const Skeleton& skeleton, Id f, const Vec3& target,
-  std::vector<char>& sector)
-{
-  for (const auto& [e, backwards] : loopEdges(psi, f))
-  {
-    (void)backwards;
-    const std::vector<Id>& path = skeleton.curvePaths[e];
-    if (builtNeighboursAround(psi, skeleton, e, f).first != InvalidId)
-    {
-      continue;
-    }
-    for (std::size_t i = 1; i + 1 < path.size(); ++i)
-    {
-      const Vec3& p = mesh.point(path[i]);
-      const Vec3 tangent = mesh.point(path[i + 1]) - mesh.point(path[i - 1]);
-      const Vec3 towards = across(target, p, tangent);
-      for (Id t : mesh.vertexTets(path[i]))
-      {
-        if (mesh.localIndex(t, path[i - 1]) >= 0 || mesh.localIndex(t, path[i + 1]) >= 0)
-        {
-          continue; // on a loop edge: its ring's half (keepHalfTowards) decides
-        }
-        sector[t] |= dot(across(tetCentroid(mesh, t), p, tangent), towards) > 0 ? 0 : WrongSector;
-      }
-    }
-  }
-}
-
 /// Tets the patch of face f may not use (see the header's decisions); an error names a curve edge
 /// whose ring cannot be split into sectors.
 std::string forbiddenTets(const ModelComplex& model, const TemplateComplex& psi, const Skeleton& skeleton, Id f,
@@ -394,9 +330,7 @@ std::string forbiddenTets(const ModelComplex& model, const TemplateComplex& psi,
 {
   const TetMesh& mesh = model.mesh;
   std::vector<char> sector(mesh.numberOfTets(), 0);
-  const Vec3 target = loopCentroid(mesh, loop);
-  markFarSides(mesh, psi, skeleton, f, target, sector);
-  const std::string error = visitLoopSectors(mesh, psi, skeleton, f, target, [&](const Sector& around) {
+  const std::string error = visitLoopSectors(mesh, psi, skeleton, f, [&](const Sector& around) {
     for (Id t : around.inside)
     {
       sector[t] |= InSector;
@@ -440,27 +374,58 @@ std::string forbiddenTets(const ModelComplex& model, const TemplateComplex& psi,
       obstacle = obstacle || foreignCurve(mesh.tetEdge(t, i)) ||
                  (i < 4 && interiorPatch(skeleton.patchOfFace[mesh.tetFace(t, i)]));
     }
-    forbidden[t] = (sector[t] & WrongSector) || (sector[t] == 0 && obstacle) ? 1 : 0;
+    forbidden[t] = (sector[t] & WrongSector) ? 1 : (sector[t] == 0 && obstacle) ? 2 : 0;
   }
   return {};
 }
 
-/// A patch vertex off the loop that is on another curve or patch: the patches would meet away
-/// from their curves. Returns that vertex or InvalidId.
-Id foreignContact(const TetMesh& mesh, const Skeleton& skeleton, const std::vector<Id>& loop, const std::vector<Id>& faces)
+/// Patch vertices off the loop that are on another curve or patch: the patches would meet away
+/// from their curves. Ascending, without repeats.
+std::vector<Id> foreignContacts(const TetMesh& mesh, const Skeleton& skeleton, const std::vector<Id>& loop, const std::vector<Id>& faces)
 {
   const std::vector<char> onLoop = loopFlags(mesh, loop);
+  std::vector<Id> contacts;
   for (Id meshFace : faces)
   {
     for (Id v : mesh.faceVertices(meshFace))
     {
       if (skeleton.vertexOnSkeleton[v] && !onLoop[v])
       {
-        return v;
+        contacts.push_back(v);
       }
     }
   }
-  return InvalidId;
+  std::sort(contacts.begin(), contacts.end());
+  contacts.erase(std::unique(contacts.begin(), contacts.end()), contacts.end());
+  return contacts;
+}
+
+/// How often a patch that touched the skeleton off its loop is rebuilt with those vertices banned.
+constexpr int MaxContactRounds = 6;
+
+/// Splits every edge from the given vertices to a vertex off the skeleton at its midpoint, so that
+/// banning the tets at those vertices still leaves a connected layer of tets next to them.
+/// Returns the number of splits. Never cuts a skeleton edge (the other end is free).
+Id splitFreeEdgesAt(ModelComplex& model, const Skeleton& skeleton, const std::vector<Id>& vertices)
+{
+  Id splits = 0;
+  for (Id v : vertices)
+  {
+    const std::vector<Id> edges = model.mesh.vertexEdges(v); // copied: splits edit the list
+    for (Id e : edges)
+    {
+      const Id u = model.mesh.otherVertex(e, v);
+      if (u < static_cast<Id>(skeleton.vertexOnSkeleton.size()) && skeleton.vertexOnSkeleton[u])
+      {
+        continue;
+      }
+      const SplitResult split = model.mesh.splitEdge(e, 0.5 * (model.mesh.point(u) + model.mesh.point(v)));
+      splits += split.ok ? 1 : 0;
+    }
+  }
+  model.anchorOfPoint.resize(model.mesh.numberOfPoints(), InvalidId);
+  model.tetDomain.resize(model.mesh.numberOfTets(), InvalidId);
+  return splits;
 }
 
 /// Splits the tets at their centroids (each gets a free interior vertex) and lets the model's
@@ -479,18 +444,92 @@ Id splitAtCentroids(ModelComplex& model, std::vector<Id> tets)
   return splits;
 }
 
+/// Tets a loop edge's sector should have (see thinSectorTets).
+constexpr std::size_t MinSectorTets = 3;
+
 /// The paper's "refine the tetrahedra between the loop and the existing curves or patches", for
 /// loop edges: where f's sector around one has no free face (a one-tet fan on a crease, or only
-/// faces to skeleton vertices), its first tet is to be split, giving a free face on the edge.
+/// faces to skeleton vertices) or fewer than MinSectorTets tets, its tets are to be split.
 std::string thinSectorTets(const ModelComplex& model, const TemplateComplex& psi, const Skeleton& skeleton, Id f,
-  const std::vector<Id>& loop, std::vector<Id>& tets)
+  std::vector<Id>& tets)
 {
-  return visitLoopSectors(model.mesh, psi, skeleton, f, loopCentroid(model.mesh, loop), [&](const Sector& sector) {
-    if (!sector.hasFreeFace)
+  return visitLoopSectors(model.mesh, psi, skeleton, f, [&](const Sector& sector) {
+    // Fewer than three tets in the sector leave the patch one way through it, and the grown
+    // region must then reach that tet from both loop vertices at once (the closing problem of
+    // PatchGrowth.h); each split adds one tet to the sector.
+    if (!sector.hasFreeFace || sector.inside.size() < MinSectorTets)
     {
-      tets.push_back(sector.inside.front());
+      tets.insert(tets.end(), sector.inside.begin(), sector.inside.end());
     }
   });
+}
+
+/// Restores the full-skeleton invariant (SkeletonRefinement.h) after the skeleton grew; when that
+/// refined the mesh, the skeleton lookups are rebuilt and `region` (mesh-sized) is dropped. Curve
+/// paths stay valid: the refinement never cuts a skeleton edge.
+std::string keepSkeletonFull(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton,
+  std::unique_ptr<PatchRegion>& region)
+{
+  const SkeletonRefinementResult refined = makeSkeletonFull(model);
+  if (refined.edgeSplits + refined.faceSplits == 0)
+  {
+    return {};
+  }
+  region.reset();
+  std::string error = buildSkeleton(model, psi, skeleton);
+  return error;
+}
+
+/// Splits skeleton edges (curve edges or patch edges) at their midpoints and rewrites the model's
+/// curve edges and patch faces through them, so that curves and patches stay intact. Returns the
+/// number of splits.
+Id splitSkeletonEdges(ModelComplex& model, const std::vector<EdgeVertices>& edges)
+{
+  Id splits = 0;
+  for (const EdgeVertices& ab : edges)
+  {
+    const Id e = model.mesh.findEdge(ab[0], ab[1]);
+    if (e == InvalidId)
+    {
+      continue;
+    }
+    const SplitResult split = model.mesh.splitEdge(e, 0.5 * (model.mesh.point(ab[0]) + model.mesh.point(ab[1])));
+    if (!split.ok)
+    {
+      continue;
+    }
+    ++splits;
+    model.anchorOfPoint.resize(model.mesh.numberOfPoints(), InvalidId);
+    model.tetDomain.resize(model.mesh.numberOfTets(), InvalidId);
+    const Id m = split.newPoint;
+    const EdgeVertices sorted = { std::min(ab[0], ab[1]), std::max(ab[0], ab[1]) };
+    std::vector<LabeledEdge> curveHalves;
+    for (LabeledEdge& c : model.curveEdges)
+    {
+      if (std::min(c.vertices[0], c.vertices[1]) == sorted[0] && std::max(c.vertices[0], c.vertices[1]) == sorted[1])
+      {
+        curveHalves.push_back({ { c.vertices[1], m }, c.domain });
+        c.vertices[1] = m;
+      }
+    }
+    model.curveEdges.insert(model.curveEdges.end(), curveHalves.begin(), curveHalves.end());
+    std::vector<LabeledFace> faceHalves;
+    for (LabeledFace& f : model.patchFaces)
+    {
+      Triangle& v = f.vertices;
+      const bool hasA = std::find(v.begin(), v.end(), ab[0]) != v.end();
+      const bool hasB = std::find(v.begin(), v.end(), ab[1]) != v.end();
+      if (hasA && hasB)
+      {
+        Triangle other = v;
+        std::replace(v.begin(), v.end(), ab[0], m);
+        std::replace(other.begin(), other.end(), ab[1], m);
+        faceHalves.push_back({ other, f.domain });
+      }
+    }
+    model.patchFaces.insert(model.patchFaces.end(), faceHalves.begin(), faceHalves.end());
+  }
+  return splits;
 }
 
 /// How often the room around the loop is refined before the patch is tried with what there is.
@@ -503,11 +542,33 @@ std::string prepareRoom(ModelComplex& model, const TemplateComplex& psi, Skeleto
   for (int round = 0;; ++round)
   {
     std::vector<Id> tight;
-    std::string error = thinSectorTets(model, psi, skeleton, f, loop, tight);
+    std::string error = thinSectorTets(model, psi, skeleton, f, tight);
     error = error.empty() ? forbiddenTets(model, psi, skeleton, f, loop, rule, forbidden) : error;
     if (!error.empty())
     {
       return error;
+    }
+    if (round == 0 && rule != ObstacleRule::TouchesSkeleton)
+    {
+      // The wedge between two patches at a loop vertex can be one tet thick, every tet of it
+      // with a face on a patch: then the allowed part of the vertex's star falls apart. Split
+      // those tets once (a centroid child keeps the patch face, the other three are free of it).
+      for (Id v : loop)
+      {
+        for (Id t : model.mesh.vertexTets(v))
+        {
+          bool onPatch = false;
+          for (int i = 0; i < 4 && !onPatch; ++i)
+          {
+            const Id g = skeleton.patchOfFace[model.mesh.tetFace(t, i)];
+            onPatch = g != InvalidId && !psi.isBoundaryFace(g);
+          }
+          if (forbidden[t] == 2 && onPatch)
+          {
+            tight.push_back(t);
+          }
+        }
+      }
     }
     if (tight.empty() || round == MaxRefinementRounds || splitAtCentroids(model, tight) == 0)
     {
@@ -526,25 +587,164 @@ std::string prepareRoom(ModelComplex& model, const TemplateComplex& psi, Skeleto
 /// rule first; when it leaves no room (along the surface every tet off the curve's fans touches
 /// a boundary patch), the relaxed one, whose patch is then refused if it touches another curve or
 /// patch off the loop.
+/// Edges to split so that the loop's vertex stars form a tube: consecutive stars meet exactly in
+/// the ring of their loop edge and other stars do not meet at all. constructPatch sweeps the loop
+/// star by star (PatchConstruction.h); a vertex w joined to two loop vertices otherwise (a chord
+/// between loop vertices, an "empty triangle" (a, b, w) that is no face, or w next to two loop
+/// vertices far apart along the loop) makes the later star touch the region at w, away from the
+/// part it is entered by, and the ball rule refuses it. Splitting the spoke (loop vertex, w) at
+/// its midpoint removes that contact without creating another: the midpoint is joined only to the
+/// spoke's ring. Per vertex w, the longest run of consecutive loop vertices whose loop edges all
+/// have w in their ring is kept; the spokes to the other loop vertices are split.
+std::vector<EdgeVertices> loopContactsToSplit(const TetMesh& mesh, const std::vector<Id>& loop)
+{
+  const std::size_t n = loop.size();
+  std::map<Id, std::size_t> position;
+  for (std::size_t p = 0; p < n; ++p)
+  {
+    position[loop[p]] = p;
+  }
+  std::vector<EdgeVertices> split;
+  std::map<Id, std::vector<std::size_t>> loopNeighbours; // w off the loop -> positions
+  for (std::size_t p = 0; p < n; ++p)
+  {
+    for (Id e : mesh.vertexEdges(loop[p]))
+    {
+      const Id w = mesh.otherVertex(e, loop[p]);
+      const auto it = position.find(w);
+      if (it == position.end())
+      {
+        loopNeighbours[w].push_back(p);
+      }
+      else if (p < it->second && it->second != p + 1 && !(p == 0 && it->second == n - 1))
+      {
+        split.push_back({ loop[p], w }); // a chord
+      }
+    }
+  }
+  for (auto& [w, positions] : loopNeighbours)
+  {
+    if (positions.size() < 2)
+    {
+      continue;
+    }
+    std::sort(positions.begin(), positions.end());
+    // Runs of consecutive positions joined through faces (loop[q], loop[q + 1], w), cyclically.
+    const std::size_t k = positions.size();
+    const auto joined = [&](std::size_t a, std::size_t b) {
+      return (positions[b] == (positions[a] + 1) % n) && mesh.findFace(loop[positions[a]], loop[positions[b]], w) != InvalidId;
+    };
+    std::size_t bestStart = 0, bestLength = 0;
+    for (std::size_t start = 0; start < k; ++start)
+    {
+      if (k > 1 && joined((start + k - 1) % k, start) && bestLength > 0)
+      {
+        continue; // not the start of a run (unless every position is joined)
+      }
+      std::size_t length = 1;
+      while (length < k && joined((start + length - 1) % k, (start + length) % k))
+      {
+        ++length;
+      }
+      if (length > bestLength)
+      {
+        bestStart = start;
+        bestLength = length;
+      }
+    }
+    for (std::size_t m = bestLength; m < k; ++m)
+    {
+      split.push_back({ loop[positions[(bestStart + m) % k]], w });
+    }
+  }
+  return split;
+}
+
+/// How often the loop's neighbourhood is refined into a tube before f is tried as it is.
+constexpr int MaxTubeRounds = 3;
+
+/// Makes the loop of f a tube (loopContactsToSplit), in bounded rounds; the skeleton lookups are
+/// rebuilt after any split. Returns an error or "".
+std::string refineAroundLoop(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton,
+  std::unique_ptr<PatchRegion>& region, Id f)
+{
+  for (int round = 0; round < MaxTubeRounds; ++round)
+  {
+    const std::vector<EdgeVertices> contacts = loopContactsToSplit(model.mesh, faceLoop(psi, skeleton, f));
+    if (contacts.empty() || splitSkeletonEdges(model, contacts) == 0)
+    {
+      return {};
+    }
+    region.reset();
+    std::string rebuilt = buildSkeleton(model, psi, skeleton);
+    rebuilt = rebuilt.empty() ? collectCurvePaths(model, psi, skeleton) : rebuilt;
+    if (!rebuilt.empty())
+    {
+      return describeTemplateFace(psi, f) + ": " + rebuilt;
+    }
+  }
+  return {};
+}
+
 std::string buildPatch(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton,
   std::unique_ptr<PatchRegion>& region, Id f)
 {
+  {
+    const std::string error = refineAroundLoop(model, psi, skeleton, region, f);
+    if (!error.empty())
+    {
+      return error;
+    }
+  }
   const std::vector<Id> loop = faceLoop(psi, skeleton, f); // splitting tets keeps every vertex
   PatchResult patch;
   for (ObstacleRule rule : { ObstacleRule::TouchesSkeleton, ObstacleRule::MeetsSkeleton })
   {
-    std::vector<char> forbidden;
-    const std::string error = prepareRoom(model, psi, skeleton, f, loop, rule, region, forbidden);
-    if (!error.empty())
+    // Contacts: skeleton vertices off the loop that a patch under this rule touched. They are
+    // banned (their tets forbidden) in the next round, after splitting their edges to free
+    // vertices so that the room next to them stays connected.
+    std::vector<Id> banned;
+    for (int round = 0; round <= MaxContactRounds; ++round)
     {
-      return describeTemplateFace(psi, f) + ": " + error;
-    }
-    region = region ? std::move(region) : std::make_unique<PatchRegion>(model.mesh);
-    patch = constructPatch(model, loop, forbidden, PatchOptions{}, *region);
-    const Id contact = patch.ok() ? foreignContact(model.mesh, skeleton, loop, patch.faces) : InvalidId;
-    if (contact != InvalidId)
-    {
-      patch.error = "the patch touches another curve or patch at vertex " + std::to_string(contact);
+      std::vector<char> forbidden;
+      const std::string error = prepareRoom(model, psi, skeleton, f, loop, rule, region, forbidden);
+      if (!error.empty())
+      {
+        return describeTemplateFace(psi, f) + ": " + error;
+      }
+      for (Id v : banned)
+      {
+        for (Id t : model.mesh.vertexTets(v))
+        {
+          forbidden[t] = 1;
+        }
+      }
+      region = region ? std::move(region) : std::make_unique<PatchRegion>(model.mesh);
+      PatchOptions options;
+      options.leastSurfaceWhenBothSides = true; // its surface vertices are contacts, banned next round
+      patch = constructPatch(model, loop, forbidden, options, *region);
+      const std::vector<Id> contacts = patch.ok() ? foreignContacts(model.mesh, skeleton, loop, patch.faces) : std::vector<Id>{};
+      if (!contacts.empty())
+      {
+        patch.error = "the patch touches another curve or patch at vertex " + std::to_string(contacts.front()) +
+                      (contacts.size() > 1 ? " (and " + std::to_string(contacts.size() - 1) + " more)" : "");
+      }
+      if (!patch.ok() && !contacts.empty() && rule != ObstacleRule::TouchesSkeleton && round < MaxContactRounds)
+      {
+        banned.insert(banned.end(), contacts.begin(), contacts.end());
+        if (splitFreeEdgesAt(model, skeleton, contacts) > 0)
+        {
+          region.reset();
+          std::string rebuilt = buildSkeleton(model, psi, skeleton);
+          rebuilt = rebuilt.empty() ? collectCurvePaths(model, psi, skeleton) : rebuilt;
+          if (!rebuilt.empty())
+          {
+            return describeTemplateFace(psi, f) + ": " + rebuilt;
+          }
+        }
+        continue;
+      }
+      break;
     }
     if (patch.ok())
     {
@@ -560,7 +760,7 @@ std::string buildPatch(ModelComplex& model, const TemplateComplex& psi, Skeleton
     model.patchFaces.push_back({ model.mesh.faceVertices(meshFace), f });
     addPatchFace(model.mesh, meshFace, f, skeleton);
   }
-  return {};
+  return keepSkeletonFull(model, psi, skeleton, region);
 }
 
 /// The next cell of the advancing front: not finished, with a built face, most faces built
@@ -676,6 +876,7 @@ VolumeDecompositionResult decomposeVolume(ModelComplex& model, const TemplateCom
   {
     return result;
   }
+  makeSkeletonFull(model); // room for the curves next to the boundary patches
   const auto curveProgress = [&](double x) { return !progress || progress(0.5 * x); };
   const CurveTracingResult curves = traceMissingInteriorCurves(model, psi, curveProgress);
   result.curvesTraced = curves.curvesTraced;
@@ -687,6 +888,7 @@ VolumeDecompositionResult decomposeVolume(ModelComplex& model, const TemplateCom
     return result;
   }
   stopwatch.restart();
+  makeSkeletonFull(model); // room for the patches next to the curves
   result.error = buildSkeleton(model, psi, skeleton); // tracing refined the mesh
   result.error = result.error.empty() ? collectCurvePaths(model, psi, skeleton) : result.error;
   if (result.error.empty())

@@ -5,7 +5,7 @@
 //   1. trace every missing interior curve (traceMissingInteriorCurves);
 //   2. repeatedly take the template cell adjacent to the front (a cell with a built face) that has
 //      the most faces built, and build its missing patches with constructPatch, forbidding the
-//      tets that touch other curves or patches and the tets in wrong sectors around the loop's
+//      tets next to other curves or patches and the tets in wrong sectors around the loop's
 //      curves;
 //   3. label the pieces between the patches with their cells (labelCPolys);
 //   4. check non-blocking: no anchor strictly inside a C-poly it is not a corner of.
@@ -13,24 +13,29 @@
 // Decisions:
 // - All curves are traced before any interior patch. A curve traced later could not cross an
 //   existing patch (the tracer's free-vertex rule), but tracing first keeps the tracer's mesh
-//   refinements away from the patches and leaves the mesh fixed while patches are built, so one
-//   set of face lookups serves all patches.
-// - Forbidden tets for face f, strict rule (paper Fig. 9): a tet with a vertex off the loop that is
-//   on a curve or patch, except the tets around a loop edge inside f's sector (the tet next to a
-//   neighbouring patch has its third vertex on that patch; without the exception a thin sector
-//   would forbid every tet on the loop edge). Tets around a loop edge outside the sector (between
-//   other patches, Fig. 3) are always forbidden. Sectors come from TetRing, the same walk as the
-//   oracle's cyclic-order check.
-// - The strict rule leaves no room along boundary curves (every tet off a boundary edge's fan
-//   touches a boundary patch), so a relaxed rule is tried second: forbid tets with a face on an
-//   interior patch or an edge on another curve (edges at f's corners excepted, since curves meet
-//   there); mesh-boundary faces are kept out by constructPatch itself. A relaxed patch that
-//   touches another curve or patch off its loop is refused (the oracle would reject it).
-// - Where no patch yet splits a loop curve's ring, only the half facing the loop's centroid is
-//   allowed (and the far side of its vertex stars), so the grown region cannot close around the
-//   curve; where f's sector has no face to a free vertex (a one-tet fan on a crease), a sector tet
-//   is split at its centroid (the paper's "refine the tetrahedra between the loop and the existing
-//   curves"), in bounded rounds.
+//   refinements away from the patches.
+// - Room is an invariant, not a repair (SkeletonRefinement.h): the skeleton is made full before
+//   tracing, after tracing and after every patch (no mesh edge or face joins skeleton vertices
+//   without being skeleton), so there is a layer of free vertices next to every curve and patch.
+// - Before a patch, its loop is made a tube (loopContactsToSplit): consecutive loop vertex stars
+//   meet exactly in their edge's ring and other stars not at all, which the growing's sweep needs
+//   (PatchGrowth.h). Spokes are split, never loop edges (that only moves a pinch along the loop).
+// - Sectors around a loop edge come from the built patches next to f in the template's cyclic
+//   order (TetRing, the same walk as the oracle's check 5). Where no patch is built yet the whole
+//   ring is f's: halving it by the direction to the loop's centroid (tried) gave inconsistent
+//   halves at the anchors. Along a boundary curve the far end tet of the open fan is excluded, so
+//   the membrane cannot start with a mesh-boundary face on both sides of the loop.
+// - Sectors with fewer than three tets or no face to a free vertex are split at tet centroids,
+//   and so is the one-tet-thick wedge of tets with a face on a patch at a loop vertex (the paper's
+//   "refine the tetrahedra between the loop and the existing curves or patches").
+// - Obstacles: the strict rule (paper Fig. 9: no tet with a vertex off the loop on a curve or
+//   patch) first; where that leaves no room (along boundary curves every tet next to the fan
+//   touches a boundary patch), the relaxed rule (no tet with a face on an interior patch or an edge
+//   on another curve away from f's corners) with contact bans: a skeleton vertex the patch touched
+//   off its loop is banned (its tets forbidden, its edges to free vertices split so the room next
+//   to it stays connected) and the patch is built again, in bounded rounds. When both disks of the
+//   membrane have mesh-boundary faces, the one with less is taken and its surface vertices become
+//   contacts.
 // - Blocking is only detected (an error naming the cell and the anchor); the paper's remedy,
 //   rebuilding the last patch in the restricted region, is still to come.
 #pragma once

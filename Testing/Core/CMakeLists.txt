@@ -18,6 +18,7 @@ set(crossvol_core_tests
   TestCPolyLabelling
   TestInteriorCurveTracer
   TestPatchConstruction
+  TestSkeletonRefinement
   TestVolumeDecomposition
 )
 foreach (test_name IN LISTS crossvol_core_tests)

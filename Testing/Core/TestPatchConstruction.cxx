@@ -4,6 +4,7 @@
 // disk to find) and of a facet TetGen had to keep inside a cube. Every result is checked again
 // here with FaceSetTopology, independently of the operator's own final check.
 #include "PatchConstruction.h"
+#include "PatchGrowth.h"
 #include "Stopwatch.h"
 
 #include "FaceSetTopology.h"
@@ -251,6 +252,71 @@ void printStats(const std::string& name, const PatchResult& result)
 
 // A square of grid lines on the plane z = 4: a disk bounded by it, with an area bound that the
 // current peeling order meets (it leaves a one-cube dip in the middle: area 16 + 5 sqrt 2).
+TEST(PatchGrowth, PocketRuleAgreesWithSphereCheck)
+{
+  const ModelComplex model = kuhnGridModel(4);
+  PatchRegion region(model.mesh);
+  std::mt19937 random(11);
+  region.add(Id(random() % model.mesh.numberOfTets()));
+  int singles = 0, pairsAccepted = 0, pairsRefused = 0;
+  for (int step = 0; step < 300; ++step)
+  {
+    const std::vector<Id> front = frontOf(region);
+    ASSERT_FALSE(front.empty());
+    const Id t = front[random() % front.size()];
+    // A single tet: the pocket rule must agree with the mirror test.
+    ASSERT_EQ(canAddPocket(region, { t }), region.canAdd(t)) << "tet " << t;
+    ++singles;
+    // t with a face neighbour outside S: checked against the boundary after adding both.
+    Id u = InvalidId;
+    for (int i = 0; i < 4 && u == InvalidId; ++i)
+    {
+      const Id c = model.mesh.neighbor(t, i);
+      u = (c != InvalidId && !region.contains(c)) ? c : InvalidId;
+    }
+    if (u != InvalidId)
+    {
+      const bool predicted = canAddPocket(region, { t, u });
+      const Id lt = region.add(t), lu = region.add(u);
+      const bool actual = boundaryIsSphere(region);
+      ASSERT_EQ(predicted, actual) << "pocket " << t << "," << u << " at step " << step;
+      region.remove(lu);
+      region.remove(lt);
+      (predicted ? pairsAccepted : pairsRefused) += 1;
+    }
+    if (region.canAdd(t))
+    {
+      region.add(t);
+    }
+  }
+  EXPECT_GT(pairsAccepted, 10);
+  EXPECT_GT(pairsRefused, 10);
+  std::cout << singles << " single tets, pockets of two accepted " << pairsAccepted << " refused " << pairsRefused << "\n";
+}
+
+TEST(PatchGrowth, GrowsABallThatCoversTheLoop)
+{
+  const int k = 6;
+  const ModelComplex model = kuhnGridModel(k);
+  // A non-planar loop (a saddle) and a planar one, each must be covered by a ball.
+  for (const std::vector<GridPoint>& corners : { std::vector<GridPoint>{ { 1, 1, 3 }, { 5, 1, 3 }, { 5, 5, 3 }, { 1, 5, 3 } },
+         std::vector<GridPoint>{ { 1, 1, 2 }, { 5, 1, 2 }, { 5, 1, 4 }, { 5, 5, 4 }, { 5, 5, 2 }, { 1, 5, 2 } } })
+  {
+    PatchLoop loop;
+    loop.vertices = gridLoop(k, corners);
+    loop.edges = loopEdges(model.mesh, loop.vertices);
+    for (std::size_t i = 0; i < loop.vertices.size(); ++i)
+    {
+      loop.position[loop.vertices[i]] = i;
+    }
+    PatchRegion region(model.mesh);
+    const GrowthResult growth = growAroundLoop(region, loop, {}, model.mesh.numberOfTets());
+    EXPECT_EQ(growth.covered, loop.edges.size()) << growth.strategy;
+    EXPECT_TRUE(boundaryIsSphere(region)) << growth.strategy;
+    EXPECT_FALSE(growth.strategy.empty());
+  }
+}
+
 TEST(PatchConstruction, FlatSquareGivesADiskNearTheFlatOne)
 {
   const int k = 8;

@@ -88,9 +88,10 @@ TEST(VolumeDecomposition, FourAnchorsOnASphereGiveOneCPoly)
   expectFullyDecomposed(model, built.psi, "sphere, 4 anchors");
 }
 
-// Not green yet: on both models the first interior patch (face 2, anchors 0,1,8) fails in
-// constructPatch's growing, which leaves 2-3 edges of the tracer's face-split curve chains
-// unreached (their ring tets meet the grown region in more than a disk); see the report of issue 4.
+// Not green yet: on both models the first interior patch is built, the second (face 4, anchors
+// 0,2,8) fails to close its last loop edge: the wedge between the first patch and the boundary is
+// too thin at one loop vertex for the grown ball to reach the closing ring tet from both ends
+// (Filters/Core/README.md has the diagnosis).
 TEST(VolumeDecomposition, DISABLED_CubeAndSphereWithEightCornersAndACentre)
 {
   const SurfaceMesh cube = test::loadSurface("cube.off");
@@ -123,10 +124,9 @@ TEST(VolumeDecomposition, DISABLED_CubeAndSphereWithEightCornersAndACentre)
 }
 
 // Four surface anchors and the centre: four cells around an interior anchor, so interior curves,
-// patches and the sectors between them are all exercised. Not green yet: the first interior patch
-// (along a boundary curve) is refused by constructPatch because both disks of its membrane run
-// along the mesh boundary.
-TEST(VolumeDecomposition, DISABLED_FourAnchorsAndTheCentreOnASphere)
+// patches along boundary curves, the sectors between patches around a curve and the closing of
+// the last cell are all exercised.
+TEST(VolumeDecomposition, FourAnchorsAndTheCentreOnASphere)
 {
   const SurfaceMesh sphere = test::loadSurface("sphere.off");
   std::vector<Anchor> anchors = farthestPointAnchors(sphere, 4);

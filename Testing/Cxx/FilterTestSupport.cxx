@@ -2,11 +2,13 @@
 #include "FilterTestSupport.h"
 
 #include "vtkCrossVolOFFReader.h"
+#include "vtkCrossVolTetGenMesher.h"
 
 #include <ExactPredicates.h>
 
 #include <vtkCallbackCommand.h>
 #include <vtkCellArray.h>
+#include <vtkCellData.h>
 #include <vtkCellType.h>
 #include <vtkDataArray.h>
 #include <vtkIdList.h>
@@ -19,8 +21,11 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
+#include <cmath>
 #include <fstream>
+#include <limits>
 #include <stdexcept>
 
 namespace crossvol::test
@@ -103,6 +108,41 @@ vtkSmartPointer<vtkPolyData> makeAnchors(
   return anchors;
 }
 
+std::vector<std::array<double, 3>> farthestPoints(vtkPolyData* surface, int count, vtkIdType start)
+{
+  const vtkIdType n = surface->GetNumberOfPoints();
+  std::vector<double> nearest(static_cast<size_t>(n), std::numeric_limits<double>::infinity());
+  std::vector<std::array<double, 3>> chosen;
+  vtkIdType next = start;
+  for (int k = 0; k < count; ++k)
+  {
+    std::array<double, 3> p;
+    surface->GetPoint(next, p.data());
+    chosen.push_back(p);
+    for (vtkIdType v = 0; v < n; ++v)
+    {
+      double q[3];
+      surface->GetPoint(v, q);
+      nearest[v] = std::min(nearest[v], std::hypot(q[0] - p[0], q[1] - p[1], q[2] - p[2]));
+    }
+    next = std::max_element(nearest.begin(), nearest.end()) - nearest.begin();
+  }
+  return chosen;
+}
+
+vtkSmartPointer<vtkUnstructuredGrid> meshModel(vtkPolyData* surface,
+  const std::vector<std::array<double, 3>>& anchors, const std::vector<long long>& ids, vtkIdType tets)
+{
+  vtkNew<vtkCrossVolTetGenMesher> mesher;
+  mesher->SetInputData(surface);
+  mesher->SetAnchorsData(makeAnchors(anchors, ids));
+  mesher->SetTargetNumberOfTets(tets);
+  EXPECT_TRUE(updateCollectingErrors(mesher).empty());
+  auto model = vtkSmartPointer<vtkUnstructuredGrid>::New();
+  model->ShallowCopy(mesher->GetOutput());
+  return model;
+}
+
 namespace
 {
 void collect(vtkObject*, unsigned long, void* clientData, void* callData)
@@ -121,6 +161,16 @@ std::vector<std::string> updateCollectingErrors(vtkAlgorithm* algorithm)
   algorithm->Update();
   algorithm->RemoveObserver(tag);
   return messages;
+}
+
+void recordProgress(vtkAlgorithm* algorithm, std::vector<double>& values)
+{
+  vtkNew<vtkCallbackCommand> callback;
+  callback->SetClientData(&values);
+  callback->SetCallback([](vtkObject*, unsigned long, void* clientData, void* callData) {
+    static_cast<std::vector<double>*>(clientData)->push_back(*static_cast<double*>(callData));
+  });
+  algorithm->AddObserver(vtkCommand::ProgressEvent, callback);
 }
 
 long long countTets(vtkUnstructuredGrid* grid)
@@ -163,6 +213,20 @@ long long countNonPositiveTets(vtkUnstructuredGrid* grid)
     count += crossvol::orientation(p[0], p[1], p[2], p[3]) <= 0 ? 1 : 0;
   }
   return count;
+}
+
+std::set<vtkIdType> domainsOf(vtkUnstructuredGrid* grid, int cellType)
+{
+  std::set<vtkIdType> domains;
+  vtkDataArray* domain = grid->GetCellData()->GetArray("DomainId");
+  for (vtkIdType c = 0; domain && c < grid->GetNumberOfCells(); ++c)
+  {
+    if (grid->GetCellType(c) == cellType)
+    {
+      domains.insert(static_cast<vtkIdType>(domain->GetTuple1(c)));
+    }
+  }
+  return domains;
 }
 
 std::array<double, 3> anchorPosition(vtkUnstructuredGrid* grid, long long id)

@@ -5,6 +5,7 @@
 #include <vtkSmartPointer.h>
 
 #include <array>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -29,14 +30,26 @@ vtkSmartPointer<vtkPolyData> unitCube();
 /// Anchors as a point set with point data AnchorId.
 vtkSmartPointer<vtkPolyData> makeAnchors(const std::vector<std::array<double, 3>>& positions,
   const std::vector<long long>& ids);
+/// `count` vertices of the surface by farthest-point sampling from vertex `start` (Euclidean),
+/// the way Examples/Python/farthest_point_anchors.py picks anchors.
+std::vector<std::array<double, 3>> farthestPoints(vtkPolyData* surface, int count, vtkIdType start = 0);
+/// A model grid: the surface meshed with the anchors by vtkCrossVolTetGenMesher (errors fail
+/// the test).
+vtkSmartPointer<vtkUnstructuredGrid> meshModel(vtkPolyData* surface,
+  const std::vector<std::array<double, 3>>& anchors, const std::vector<long long>& ids, vtkIdType tets = 3000);
 
 /// Updates the algorithm, returning the error messages it raised (empty when none).
 std::vector<std::string> updateCollectingErrors(vtkAlgorithm* algorithm);
+/// Appends every progress value the algorithm reports (its ProgressEvents) to `values`, which
+/// must outlive the algorithm's updates.
+void recordProgress(vtkAlgorithm* algorithm, std::vector<double>& values);
 
 /// Number of tets / of points with AnchorId >= 0 / of tets with non-positive exact orientation.
 long long countTets(vtkUnstructuredGrid* grid);
 long long countAnchors(vtkUnstructuredGrid* grid);
 long long countNonPositiveTets(vtkUnstructuredGrid* grid);
+/// Distinct DomainId values of the cells of one VTK cell type.
+std::set<vtkIdType> domainsOf(vtkUnstructuredGrid* grid, int cellType);
 /// The position of the vertex carrying anchor `id` (throws when absent or repeated).
 std::array<double, 3> anchorPosition(vtkUnstructuredGrid* grid, long long id);
 } // namespace crossvol::test

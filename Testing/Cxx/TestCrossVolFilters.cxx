@@ -10,7 +10,6 @@
 
 #include <TetMesh.h>
 
-#include <vtkCallbackCommand.h>
 #include <vtkCellData.h>
 #include <vtkCellType.h>
 #include <vtkIdList.h>
@@ -121,12 +120,7 @@ TEST(TetGenMesher, HandWithAnchorsHitsTargetAndKeepsAnchorsExact)
   mesher->SetTargetNumberOfTets(40000);
 
   std::vector<double> progress;
-  vtkNew<vtkCallbackCommand> onProgress;
-  onProgress->SetClientData(&progress);
-  onProgress->SetCallback([](vtkObject*, unsigned long, void* clientData, void* callData) {
-    static_cast<std::vector<double>*>(clientData)->push_back(*static_cast<double*>(callData));
-  });
-  mesher->AddObserver(vtkCommand::ProgressEvent, onProgress);
+  recordProgress(mesher, progress);
 
   ASSERT_TRUE(updateCollectingErrors(mesher).empty());
   vtkUnstructuredGrid* model = mesher->GetOutput();

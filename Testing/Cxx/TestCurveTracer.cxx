@@ -10,10 +10,7 @@
 #include "vtkCrossVolTemplateBuilder.h"
 #include "vtkCrossVolTetGenMesher.h"
 
-#include <vtkCallbackCommand.h>
-#include <vtkCellData.h>
 #include <vtkCellType.h>
-#include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkNew.h>
 #include <vtkPolyData.h>
@@ -46,21 +43,6 @@ void configureCubeMesher(vtkCrossVolTetGenMesher* mesher, bool withCentre)
   mesher->SetAnchorsData(makeAnchors(anchors, ids));
   mesher->SetTargetNumberOfTets(3000);
 }
-
-/// Template edge ids of the VTK_LINE cells of a grid (the template's edges, or a model's curves).
-std::set<vtkIdType> lineDomains(vtkUnstructuredGrid* grid)
-{
-  std::set<vtkIdType> domains;
-  vtkDataArray* domain = grid->GetCellData()->GetArray("DomainId");
-  for (vtkIdType c = 0; domain && c < grid->GetNumberOfCells(); ++c)
-  {
-    if (grid->GetCellType(c) == VTK_LINE)
-    {
-      domains.insert(static_cast<vtkIdType>(domain->GetTuple1(c)));
-    }
-  }
-  return domains;
-}
 } // namespace
 
 TEST(CurveTracer, CubeWithCentreAnchorGetsEveryCurve)
@@ -75,23 +57,19 @@ TEST(CurveTracer, CubeWithCentreAnchorGetsEveryCurve)
   vtkNew<vtkCrossVolCurveTracer> tracer;
   tracer->SetInputConnection(patches->GetOutputPort());
   tracer->SetTemplateConnection(builder->GetOutputPort());
-  double lastProgress = 0;
-  vtkNew<vtkCallbackCommand> onProgress;
-  onProgress->SetClientData(&lastProgress);
-  onProgress->SetCallback([](vtkObject*, unsigned long, void* last, void* progress) {
-    *static_cast<double*>(last) = *static_cast<double*>(progress);
-  });
-  tracer->AddObserver(vtkCommand::ProgressEvent, onProgress);
+  std::vector<double> progress;
+  recordProgress(tracer, progress);
   const std::vector<std::string> errors = updateCollectingErrors(tracer);
   ASSERT_TRUE(errors.empty()) << errors.front();
-  EXPECT_DOUBLE_EQ(lastProgress, 1.0);
+  ASSERT_FALSE(progress.empty());
+  EXPECT_DOUBLE_EQ(progress.back(), 1.0);
 
   vtkUnstructuredGrid* output = tracer->GetOutput();
   vtkUnstructuredGrid* psi = builder->GetOutput();
-  const std::set<vtkIdType> boundaryCurves = lineDomains(patches->GetOutput());
+  const std::set<vtkIdType> boundaryCurves = domainsOf(patches->GetOutput(), VTK_LINE);
   // Every template edge has a curve now; the new ones are the interior edges (centre to corners).
-  EXPECT_EQ(lineDomains(output), lineDomains(psi));
-  EXPECT_EQ(tracer->GetNumberOfCurves(), static_cast<vtkIdType>(lineDomains(psi).size() - boundaryCurves.size()));
+  EXPECT_EQ(domainsOf(output, VTK_LINE), domainsOf(psi, VTK_LINE));
+  EXPECT_EQ(tracer->GetNumberOfCurves(), static_cast<vtkIdType>(domainsOf(psi, VTK_LINE).size() - boundaryCurves.size()));
   EXPECT_GE(tracer->GetNumberOfCurves(), 8);
   EXPECT_NE(output->GetFieldData()->GetArray("NumberOfSplits"), nullptr);
   EXPECT_EQ(countNonPositiveTets(output), 0);

@@ -12,7 +12,6 @@
 
 #include <ExactPredicates.h>
 
-#include <vtkCallbackCommand.h>
 #include <vtkCellData.h>
 #include <vtkCellType.h>
 #include <vtkDataArray.h>
@@ -29,7 +28,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <limits>
 #include <set>
 
 using namespace crossvol::test;
@@ -37,30 +35,6 @@ using namespace crossvol::test;
 namespace
 {
 using Points = std::vector<std::array<double, 3>>;
-
-/// `count` vertices of the surface by farthest-point sampling from vertex `start` (Euclidean),
-/// the way Examples/Python/farthest_point_anchors.py picks anchors.
-Points farthestPoints(vtkPolyData* surface, int count, vtkIdType start = 0)
-{
-  const vtkIdType n = surface->GetNumberOfPoints();
-  std::vector<double> nearest(static_cast<size_t>(n), std::numeric_limits<double>::infinity());
-  Points chosen;
-  vtkIdType next = start;
-  for (int k = 0; k < count; ++k)
-  {
-    std::array<double, 3> p;
-    surface->GetPoint(next, p.data());
-    chosen.push_back(p);
-    for (vtkIdType v = 0; v < n; ++v)
-    {
-      double q[3];
-      surface->GetPoint(v, q);
-      nearest[v] = std::min(nearest[v], std::hypot(q[0] - p[0], q[1] - p[1], q[2] - p[2]));
-    }
-    next = std::max_element(nearest.begin(), nearest.end()) - nearest.begin();
-  }
-  return chosen;
-}
 
 std::vector<long long> idsFrom(long long first, size_t count)
 {
@@ -70,20 +44,6 @@ std::vector<long long> idsFrom(long long first, size_t count)
     ids[k] = first + static_cast<long long>(k);
   }
   return ids;
-}
-
-/// A model grid: the surface meshed with the anchors (errors fail the test).
-vtkSmartPointer<vtkUnstructuredGrid> meshModel(
-  vtkPolyData* surface, const Points& anchors, const std::vector<long long>& ids, vtkIdType tets = 3000)
-{
-  vtkNew<vtkCrossVolTetGenMesher> mesher;
-  mesher->SetInputData(surface);
-  mesher->SetAnchorsData(makeAnchors(anchors, ids));
-  mesher->SetTargetNumberOfTets(tets);
-  EXPECT_TRUE(updateCollectingErrors(mesher).empty());
-  auto model = vtkSmartPointer<vtkUnstructuredGrid>::New();
-  model->ShallowCopy(mesher->GetOutput());
-  return model;
 }
 
 struct FilterRun
@@ -143,21 +103,6 @@ long long countCells(vtkUnstructuredGrid* grid, int type)
     count += grid->GetCellType(c) == type ? 1 : 0;
   }
   return count;
-}
-
-/// Distinct DomainId values of the cells of one type.
-std::set<vtkIdType> domainsOf(vtkUnstructuredGrid* grid, int type)
-{
-  std::set<vtkIdType> domains;
-  vtkDataArray* domain = grid->GetCellData()->GetArray("DomainId");
-  for (vtkIdType c = 0; domain && c < grid->GetNumberOfCells(); ++c)
-  {
-    if (grid->GetCellType(c) == type)
-    {
-      domains.insert(static_cast<vtkIdType>(domain->GetTuple1(c)));
-    }
-  }
-  return domains;
 }
 
 /// Decomposes the model against the template, expects no error, every template boundary face
@@ -265,12 +210,7 @@ TEST(TemplateAndPatches, SphereWithFourAnchorsIsOneTet)
   vtkNew<vtkCrossVolTemplateBuilder> builder;
   builder->SetInputData(model);
   std::vector<double> progress;
-  vtkNew<vtkCallbackCommand> onProgress;
-  onProgress->SetClientData(&progress);
-  onProgress->SetCallback([](vtkObject*, unsigned long, void* clientData, void* callData) {
-    static_cast<std::vector<double>*>(clientData)->push_back(*static_cast<double*>(callData));
-  });
-  builder->AddObserver(vtkCommand::ProgressEvent, onProgress);
+  recordProgress(builder, progress);
   const std::vector<std::string> errors = updateCollectingErrors(builder);
   ASSERT_TRUE(errors.empty()) << errors.front();
   vtkUnstructuredGrid* psi = builder->GetOutput();

@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: AGPL-3.0-or-later
-"""Loads the CrossVol plugin headlessly and runs its reader, mesher and template builder proxies.
+"""Loads the CrossVol plugin headlessly and runs its reader, mesher, template builder, patch
+decomposition and Peeler proxies.
 
 usage: pvpython|pvbatch test_plugin.py PLUGIN.so MESH_DIR EXAMPLE_DATA_DIR
 """
@@ -44,5 +45,17 @@ psi = servermanager.Fetch(builder)
 print(f"plugin template builder: {psi.GetNumberOfPoints()} anchors, {psi.GetNumberOfCells()} cells")
 assert psi.GetNumberOfPoints() == 4, psi.GetNumberOfPoints()
 assert psi.GetNumberOfCells() == 1 + 4 + 6, psi.GetNumberOfCells()  # the tet, its faces and edges
-CrossVolPatchDecomposition(Input=tet_mesher, Template=builder)  # noqa: F821 (the proxy exists)
+
+# The whole decomposition of that one-cell model: boundary patches, then the Peeler, whose C-poly
+# labels reach every tet.
+patches = CrossVolPatchDecomposition(Input=tet_mesher, Template=builder)  # noqa: F821
+peeler = CrossVolPeeler(Input=patches, Template=builder)  # noqa: F821
+peeler.UpdatePipeline()
+decomposed = servermanager.Fetch(peeler)
+domain = decomposed.GetCellData().GetArray("DomainId")
+tet_domains = {domain.GetValue(c) for c in range(decomposed.GetNumberOfCells())
+               if decomposed.GetCellType(c) == VTK_TETRA}
+print(f"plugin peeler: {decomposed.GetNumberOfCells()} cells, C-polys of the tets: {sorted(tet_domains)}")
+assert tet_domains == {0}, tet_domains
+assert decomposed.GetFieldData().GetArray("NumberOfPatches") is not None
 print("plugin test passed")

@@ -6,7 +6,7 @@ set(crossvol_python_env
   "CROSSVOL_EXAMPLE_DATA_DIR=${PROJECT_SOURCE_DIR}/Examples/Data"
   "CROSSVOL_CLI=$<TARGET_FILE:crossvol>")
 
-foreach (suite IN ITEMS test_pipeline test_cli test_template)
+foreach (suite IN ITEMS test_pipeline test_cli test_template test_peeler)
   add_test(NAME "Python.${suite}"
     COMMAND "${Python3_EXECUTABLE}" -m pytest -q -p no:cacheprovider "${CMAKE_CURRENT_SOURCE_DIR}/${suite}.py")
   set_tests_properties("Python.${suite}" PROPERTIES LABELS "python" ENVIRONMENT "${crossvol_python_env}")

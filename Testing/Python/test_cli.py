@@ -1,5 +1,5 @@
 # SPDX-License-Identifier: AGPL-3.0-or-later
-"""The `crossvol` command-line app: help, the mesh and check commands, one-line errors."""
+"""The `crossvol` command-line app: help, the mesh, check and decompose commands, one-line errors."""
 import subprocess
 
 import pytest
@@ -96,3 +96,46 @@ def test_check_accepts_a_valid_model_and_rejects_a_broken_one(cli, tmp_path):
     result = run(cli, "check", tmp_path / "broken.vtu", "--template", tmp_path / "template.vtu")
     assert result.returncode == 1
     assert "check 3" in result.stdout
+
+
+@pytest.fixture
+def sphere_files(cli, mesh_dir, tmp_path):
+    """model.vtu (sphere.off with 4 farthest-point anchors, ~3000 tets) and its template psi.vtu."""
+    from test_template import farthest_points
+    anchors = tmp_path / "anchors.csv"
+    points = farthest_points(mesh_dir / "sphere.off", 4)
+    anchors.write_text("id,x,y,z\n" + "".join(f"{i},{x!r},{y!r},{z!r}\n" for i, (x, y, z) in enumerate(points)))
+    model, psi = tmp_path / "model.vtu", tmp_path / "psi.vtu"
+    result = run(cli, "mesh", mesh_dir / "sphere.off", "--anchors", anchors, "--target-tets", 3000, "-o", model)
+    assert result.returncode == 0, result.stderr
+    result = run(cli, "template", model, "-o", psi)
+    assert result.returncode == 0, result.stderr
+    return model, psi
+
+
+def tet_domains_of_file(path):
+    from vtkmodules.vtkCommonDataModel import VTK_TETRA
+    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
+
+    reader = vtkXMLUnstructuredGridReader()
+    reader.SetFileName(str(path))
+    reader.Update()
+    grid = reader.GetOutput()
+    domain = grid.GetCellData().GetArray("DomainId")
+    return {domain.GetValue(c) for c in range(grid.GetNumberOfCells()) if grid.GetCellType(c) == VTK_TETRA}
+
+
+@pytest.mark.parametrize("until, scope, tet_domains, figures", [
+    (["--until", "curves"], "boundary", {-1}, "0 interior curves traced"),
+    (["--until", "cpolys"], "full", {0}, "interior decomposed with 0 curves traced, 0 patches built"),
+    ([], "full", {0}, "interior decomposed with"),  # the default is the full decomposition
+])
+def test_decompose_runs_the_stages_and_the_oracle_in_their_scope(cli, sphere_files, tmp_path, until, scope,
+                                                                  tet_domains, figures):
+    model, psi = sphere_files
+    out = tmp_path / "out.vtu"
+    result = run(cli, "decompose", model, "--template", psi, "-o", out, *until)
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert figures in result.stdout
+    assert f"oracle ({scope}):\n0 violations" in result.stdout
+    assert tet_domains_of_file(out) == tet_domains

@@ -1,0 +1,51 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "vtkCrossVolPeeler.h"
+
+#include "CrossVolFieldData.h"
+#include "CrossVolProgress.h"
+#include "VolumeDecomposition.h"
+
+#include <vtkObjectFactory.h>
+
+vtkStandardNewMacro(vtkCrossVolPeeler);
+
+const char* vtkCrossVolPeeler::StageDescription() const
+{
+  return "decompose the interior";
+}
+
+std::string vtkCrossVolPeeler::RunStage(crossvol::ModelComplex& model, const crossvol::TemplateComplex& psi)
+{
+  // Counted from the mesh rather than taken from the result's newPoints, which are the curve
+  // tracer's only: the patch step refines the mesh too.
+  const crossvol::Id pointsBefore = model.mesh.numberOfPoints();
+  const crossvol::VolumeDecompositionResult result =
+    crossvol::decomposeVolume(model, psi, crossvol::vtkbridge::progressOf(this, 0.05, 0.95));
+  this->NumberOfSplits = model.mesh.numberOfPoints() - pointsBefore;
+  this->NumberOfCurves = result.curvesTraced;
+  this->NumberOfPatches = result.patchesBuilt;
+  this->CurveSeconds = result.curveSeconds;
+  this->PatchSeconds = result.patchSeconds;
+  this->LabelSeconds = result.labelSeconds;
+  return result.error;
+}
+
+void vtkCrossVolPeeler::AddFieldData(vtkFieldData* fieldData) const
+{
+  namespace bridge = crossvol::vtkbridge;
+  bridge::addFieldValue(fieldData, "NumberOfCurves", this->NumberOfCurves);
+  bridge::addFieldValue(fieldData, "NumberOfPatches", this->NumberOfPatches);
+  bridge::addFieldValue(fieldData, "CurveSeconds", this->CurveSeconds);
+  bridge::addFieldValue(fieldData, "PatchSeconds", this->PatchSeconds);
+  bridge::addFieldValue(fieldData, "LabelSeconds", this->LabelSeconds);
+}
+
+void vtkCrossVolPeeler::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "NumberOfCurves: " << this->NumberOfCurves << "\n";
+  os << indent << "NumberOfPatches: " << this->NumberOfPatches << "\n";
+  os << indent << "CurveSeconds: " << this->CurveSeconds << "\n";
+  os << indent << "PatchSeconds: " << this->PatchSeconds << "\n";
+  os << indent << "LabelSeconds: " << this->LabelSeconds << "\n";
+}

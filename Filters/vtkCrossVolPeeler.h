@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+/**
+ * @class vtkCrossVolPeeler
+ * @brief Decomposes a model's interior into the template's C-polys (paper sections 2.2, 3.2,
+ * 3.3): the advancing front from the boundary patches inward.
+ *
+ * Input port 0: a model grid whose boundary is decomposed: the output of
+ * vtkCrossVolPatchDecomposition, or of vtkCrossVolCurveTracer after it (curves that exist are
+ * kept; only the missing ones are traced).
+ * Input port 1: the template.
+ * Output: the model grid with the interior curves (VTK_LINE, `DomainId` = template edge id) and
+ * interior patches (VTK_TRIANGLE, `DomainId` = template face id) appended, and every tet's
+ * `DomainId` set to its C-poly (template cell id). Each missing curve is traced as by
+ * vtkCrossVolCurveTracer; each missing patch is grown around its loop and peeled (LMF); the
+ * pieces between the patches become the C-polys. Refinements append points, so the input's
+ * point ids stay valid. Field data: `NumberOfSplits` (points added), `NumberOfCurves`
+ * (interior curves traced), `NumberOfPatches` (interior patches built), `CurveSeconds`,
+ * `PatchSeconds`, `LabelSeconds` (wall-clock time of the three steps).
+ *
+ * Errors (a model whose boundary is not decomposed, a curve or patch that cannot be built, a
+ * C-poly that encloses a foreign anchor) are reported with the core's message, which names the
+ * template edge, face or cell at fault; the output is then empty. The construction is work in
+ * progress: Filters/Core/README.md says which templates decompose today.
+ */
+#pragma once
+
+#include "CrossVolFiltersModule.h"
+#include "vtkCrossVolStageAlgorithm.h"
+
+class CROSSVOLFILTERS_EXPORT vtkCrossVolPeeler : public vtkCrossVolStageAlgorithm
+{
+public:
+  static vtkCrossVolPeeler* New();
+  vtkTypeMacro(vtkCrossVolPeeler, vtkCrossVolStageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /// Figures of the last update: interior curves traced, interior patches built, and the
+  /// seconds spent on curves, patches and C-poly labelling.
+  vtkGetMacro(NumberOfCurves, vtkIdType);
+  vtkGetMacro(NumberOfPatches, vtkIdType);
+  vtkGetMacro(CurveSeconds, double);
+  vtkGetMacro(PatchSeconds, double);
+  vtkGetMacro(LabelSeconds, double);
+  ///@}
+
+protected:
+  vtkCrossVolPeeler() = default;
+  ~vtkCrossVolPeeler() override = default;
+  std::string RunStage(crossvol::ModelComplex& model, const crossvol::TemplateComplex& psi) override;
+  const char* StageDescription() const override;
+  void AddFieldData(vtkFieldData* fieldData) const override;
+
+  vtkIdType NumberOfCurves = 0;
+  vtkIdType NumberOfPatches = 0;
+  double CurveSeconds = 0;
+  double PatchSeconds = 0;
+  double LabelSeconds = 0;
+
+private:
+  vtkCrossVolPeeler(const vtkCrossVolPeeler&) = delete;
+  void operator=(const vtkCrossVolPeeler&) = delete;
+};

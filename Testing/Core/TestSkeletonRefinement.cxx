@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// makeSkeletonFull on real meshes: after it, no mesh edge or face joins skeleton vertices
+// without being skeleton itself, the mesh stays consistent, and the skeleton's vertex lists stay
+// valid (the boundary oracle still accepts the decomposition).
+#include "SkeletonRefinement.h"
+#include "TestMeshes.h"
+
+#include "AnchorSampling.h"
+#include "BoundaryDecomposition.h"
+#include "DecompositionValidator.h"
+#include "TetGenMeshing.h"
+
+#include <gtest/gtest.h>
+
+#include <set>
+
+using namespace crossvol;
+
+namespace
+{
+ModelComplex decomposedCube(TemplateComplex& psi)
+{
+  const SurfaceMesh cube = test::loadSurface("cube.off");
+  std::vector<Anchor> anchors;
+  for (std::size_t i = 0; i < cube.points.size(); ++i)
+  {
+    anchors.push_back({ static_cast<Id>(i), cube.points[i] });
+  }
+  MeshingOptions options;
+  options.targetTets = 5000;
+  MeshingResult meshed = tetrahedralizeSurface(cube, anchors, options);
+  EXPECT_EQ(meshed.error, "");
+  ModelComplex model = toModel(std::move(meshed));
+  const TemplateBuildResult built = buildTemplate(model);
+  EXPECT_EQ(built.error, "");
+  psi = built.psi;
+  EXPECT_EQ(decomposeBoundary(model, psi).error, "");
+  return model;
+}
+
+/// Edges and faces joining skeleton vertices that are not skeleton: the invariant's violations.
+std::pair<Id, Id> nonFullCount(const ModelComplex& model)
+{
+  std::set<std::pair<Id, Id>> skeletonEdges;
+  std::set<Triangle> skeletonFaces;
+  std::vector<char> onSkeleton(model.mesh.numberOfPoints(), 0);
+  for (Id v = 0; v < model.mesh.numberOfPoints(); ++v)
+  {
+    onSkeleton[v] = model.anchorOfPoint[v] != InvalidId ? 1 : 0;
+  }
+  for (const LabeledEdge& c : model.curveEdges)
+  {
+    onSkeleton[c.vertices[0]] = onSkeleton[c.vertices[1]] = 1;
+    skeletonEdges.insert(std::minmax(c.vertices[0], c.vertices[1]));
+  }
+  for (const LabeledFace& f : model.patchFaces)
+  {
+    Triangle t = f.vertices;
+    std::sort(t.begin(), t.end());
+    skeletonFaces.insert(t);
+    for (int i = 0; i < 3; ++i)
+    {
+      onSkeleton[t[i]] = 1;
+      skeletonEdges.insert(std::minmax(t[i], t[(i + 1) % 3]));
+    }
+  }
+  Id edges = 0, faces = 0;
+  for (Id e = 0; e < model.mesh.numberOfEdges(); ++e)
+  {
+    const EdgeVertices& v = model.mesh.edgeVertices(e);
+    edges += (onSkeleton[v[0]] && onSkeleton[v[1]] && !skeletonEdges.count(std::minmax(v[0], v[1]))) ? 1 : 0;
+  }
+  for (Id f = 0; f < model.mesh.numberOfFaces(); ++f)
+  {
+    const Triangle& v = model.mesh.faceVertices(f);
+    faces += (onSkeleton[v[0]] && onSkeleton[v[1]] && onSkeleton[v[2]] && !skeletonFaces.count(v)) ? 1 : 0;
+  }
+  return { edges, faces };
+}
+} // namespace
+
+TEST(SkeletonRefinement, MakesTheBoundarySkeletonFullAndKeepsItValid)
+{
+  TemplateComplex psi;
+  ModelComplex model = decomposedCube(psi);
+  const auto before = nonFullCount(model);
+  // A TetGen cube joins boundary vertices through the inside: the test needs something to fix.
+  ASSERT_GT(before.first, 0);
+  const Id points = model.mesh.numberOfPoints();
+  const SkeletonRefinementResult refined = makeSkeletonFull(model);
+  EXPECT_EQ(refined.refused, 0);
+  EXPECT_GE(refined.edgeSplits, before.first);
+  EXPECT_EQ(model.mesh.numberOfPoints(), points + refined.edgeSplits + refined.faceSplits);
+  EXPECT_EQ(nonFullCount(model), std::make_pair(Id(0), Id(0)));
+  EXPECT_TRUE(model.mesh.checkConsistency().empty());
+  EXPECT_EQ(model.anchorOfPoint.size(), std::size_t(model.mesh.numberOfPoints()));
+  EXPECT_EQ(model.tetDomain.size(), std::size_t(model.mesh.numberOfTets()));
+  const auto violations = validateDecomposition(model, psi, ValidationScope::BoundaryOnly);
+  EXPECT_TRUE(violations.empty()) << formatViolations(violations);
+  // Once full, it stays full: a second pass splits nothing.
+  const SkeletonRefinementResult again = makeSkeletonFull(model);
+  EXPECT_EQ(again.edgeSplits + again.faceSplits, 0);
+}
