@@ -81,6 +81,8 @@ struct PatchResult
   std::string error;     ///< empty on success
   /// When growing failed: the loop edges (mesh edge ids) no grown region reached, for refinement.
   std::vector<Id> uncoveredLoopEdges;
+  /// Their end vertices (filled by callers that refine the mesh, which renumbers edges).
+  std::vector<EdgeVertices> uncoveredEnds;
   PatchStats stats;
   bool ok() const { return error.empty(); }
 };

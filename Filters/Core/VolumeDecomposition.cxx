@@ -283,6 +283,7 @@ template <typename Visit>
 std::string visitLoopSectors(const TetMesh& mesh, const TemplateComplex& psi, const Skeleton& skeleton, Id f,
   Visit visit)
 {
+
   for (const auto& [e, backwards] : loopEdges(psi, f))
   {
     (void)backwards;
@@ -686,8 +687,51 @@ std::string refineAroundLoop(ModelComplex& model, const TemplateComplex& psi, Sk
   return {};
 }
 
+std::string attemptPatch(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton,
+  std::unique_ptr<PatchRegion>& region, Id f, PatchResult& patch);
+
+/// How often the stars at loop edges that could not be closed are refined before f is given up.
+constexpr int MaxClosingRefinements = 2;
+
+/// Builds the patch of template face f (attemptPatch). When the grown region could not close
+/// some loop edges, the tets of their end vertices' stars are split at their centroids, which
+/// subdivides those vertices' links (the room a closing needs there), and f is tried again.
 std::string buildPatch(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton,
   std::unique_ptr<PatchRegion>& region, Id f)
+{
+  for (int round = 0;; ++round)
+  {
+    PatchResult patch;
+    const std::string error = attemptPatch(model, psi, skeleton, region, f, patch);
+    if (error.empty() || patch.uncoveredLoopEdges.empty() || round == MaxClosingRefinements)
+    {
+      return error;
+    }
+    // Whole stars: restricting the split to the ring tets and their neighbours (tried) does
+    // not give the closing room; whole stars grow threefold per round, hence the low bound.
+    std::vector<Id> stars;
+    for (const EdgeVertices& ends : patch.uncoveredEnds)
+    {
+      for (Id v : ends)
+      {
+        stars.insert(stars.end(), model.mesh.vertexTets(v).begin(), model.mesh.vertexTets(v).end());
+      }
+    }
+    if (splitAtCentroids(model, stars) == 0)
+    {
+      return error;
+    }
+    region.reset();
+    const std::string rebuilt = buildSkeleton(model, psi, skeleton);
+    if (!rebuilt.empty())
+    {
+      return describeTemplateFace(psi, f) + ": " + rebuilt;
+    }
+  }
+}
+
+std::string attemptPatch(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton,
+  std::unique_ptr<PatchRegion>& region, Id f, PatchResult& patch)
 {
   {
     const std::string error = refineAroundLoop(model, psi, skeleton, region, f);
@@ -697,7 +741,6 @@ std::string buildPatch(ModelComplex& model, const TemplateComplex& psi, Skeleton
     }
   }
   const std::vector<Id> loop = faceLoop(psi, skeleton, f); // splitting tets keeps every vertex
-  PatchResult patch;
   for (ObstacleRule rule : { ObstacleRule::TouchesSkeleton, ObstacleRule::MeetsSkeleton })
   {
     // Contacts: skeleton vertices off the loop that a patch under this rule touched. They are
@@ -723,6 +766,10 @@ std::string buildPatch(ModelComplex& model, const TemplateComplex& psi, Skeleton
       PatchOptions options;
       options.leastSurfaceWhenBothSides = true; // its surface vertices are contacts, banned next round
       patch = constructPatch(model, loop, forbidden, options, *region);
+      for (Id e : patch.uncoveredLoopEdges)
+      {
+        patch.uncoveredEnds.push_back(model.mesh.edgeVertices(e));
+      }
       const std::vector<Id> contacts = patch.ok() ? foreignContacts(model.mesh, skeleton, loop, patch.faces) : std::vector<Id>{};
       if (!contacts.empty())
       {

@@ -28,6 +28,10 @@
 // - Sectors with fewer than three tets or no face to a free vertex are split at tet centroids,
 //   and so is the one-tet-thick wedge of tets with a face on a patch at a loop vertex (the paper's
 //   "refine the tetrahedra between the loop and the existing curves or patches").
+// - When growing cannot close some loop edges, the stars of their end vertices are split at tet
+//   centroids (which subdivides those vertices' links, the room a closing needs) and the patch is
+//   tried again, twice at most: whole stars triple per round, and splitting only the ring and its
+//   neighbours (tried) did not help.
 // - Obstacles: the strict rule (paper Fig. 9: no tet with a vertex off the loop on a curve or
 //   patch) first; where that leaves no room (along boundary curves every tet next to the fan
 //   touches a boundary patch), the relaxed rule (no tet with a face on an interior patch or an edge

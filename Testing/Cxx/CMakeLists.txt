@@ -19,7 +19,8 @@ gtest_discover_tests(TestCrossVolFilters TEST_PREFIX "Filters." DISCOVERY_TIMEOU
 # Image regression tests, the VTK way (settings in Testing/CMakeLists.txt).
 vtk_add_test_cxx(CrossVolImageTests image_tests
   TestMesherRendering.cxx
-  TestBoundaryPatchesRendering.cxx)
+  TestBoundaryPatchesRendering.cxx
+  TestCPolysRendering.cxx)
 vtk_test_cxx_executable(CrossVolImageTests image_tests RENDERING_FACTORY)
 target_link_libraries(CrossVolImageTests PRIVATE CrossVolScene VTK::IOXML VTK::TestingRendering
   VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::FiltersCore VTK::FiltersExtraction

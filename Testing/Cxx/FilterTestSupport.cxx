@@ -12,7 +12,6 @@
 #include <vtkCellType.h>
 #include <vtkDataArray.h>
 #include <vtkIdList.h>
-#include <vtkIdTypeArray.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -21,11 +20,8 @@
 
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <atomic>
-#include <cmath>
 #include <fstream>
-#include <limits>
 #include <stdexcept>
 
 namespace crossvol::test
@@ -88,46 +84,6 @@ vtkSmartPointer<vtkPolyData> unitCube()
                        { 1, 1, 1 }, { 0, 1, 1 } },
     { { 0, 2, 1 }, { 0, 3, 2 }, { 4, 5, 6 }, { 4, 6, 7 }, { 0, 1, 5 }, { 0, 5, 4 }, { 1, 2, 6 },
       { 1, 6, 5 }, { 2, 3, 7 }, { 2, 7, 6 }, { 3, 0, 4 }, { 3, 4, 7 } });
-}
-
-vtkSmartPointer<vtkPolyData> makeAnchors(
-  const std::vector<std::array<double, 3>>& positions, const std::vector<long long>& ids)
-{
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToDouble();
-  vtkNew<vtkIdTypeArray> anchorIds;
-  anchorIds->SetName("AnchorId");
-  for (size_t i = 0; i < positions.size(); ++i)
-  {
-    points->InsertNextPoint(positions[i].data());
-    anchorIds->InsertNextValue(static_cast<vtkIdType>(ids[i]));
-  }
-  auto anchors = vtkSmartPointer<vtkPolyData>::New();
-  anchors->SetPoints(points);
-  anchors->GetPointData()->AddArray(anchorIds);
-  return anchors;
-}
-
-std::vector<std::array<double, 3>> farthestPoints(vtkPolyData* surface, int count, vtkIdType start)
-{
-  const vtkIdType n = surface->GetNumberOfPoints();
-  std::vector<double> nearest(static_cast<size_t>(n), std::numeric_limits<double>::infinity());
-  std::vector<std::array<double, 3>> chosen;
-  vtkIdType next = start;
-  for (int k = 0; k < count; ++k)
-  {
-    std::array<double, 3> p;
-    surface->GetPoint(next, p.data());
-    chosen.push_back(p);
-    for (vtkIdType v = 0; v < n; ++v)
-    {
-      double q[3];
-      surface->GetPoint(v, q);
-      nearest[v] = std::min(nearest[v], std::hypot(q[0] - p[0], q[1] - p[1], q[2] - p[2]));
-    }
-    next = std::max_element(nearest.begin(), nearest.end()) - nearest.begin();
-  }
-  return chosen;
 }
 
 vtkSmartPointer<vtkUnstructuredGrid> meshModel(vtkPolyData* surface,
@@ -213,20 +169,6 @@ long long countNonPositiveTets(vtkUnstructuredGrid* grid)
     count += crossvol::orientation(p[0], p[1], p[2], p[3]) <= 0 ? 1 : 0;
   }
   return count;
-}
-
-std::set<vtkIdType> domainsOf(vtkUnstructuredGrid* grid, int cellType)
-{
-  std::set<vtkIdType> domains;
-  vtkDataArray* domain = grid->GetCellData()->GetArray("DomainId");
-  for (vtkIdType c = 0; domain && c < grid->GetNumberOfCells(); ++c)
-  {
-    if (grid->GetCellType(c) == cellType)
-    {
-      domains.insert(static_cast<vtkIdType>(domain->GetTuple1(c)));
-    }
-  }
-  return domains;
 }
 
 std::array<double, 3> anchorPosition(vtkUnstructuredGrid* grid, long long id)

@@ -2,6 +2,8 @@
 // Helpers for the filter tests: data paths, pipelines with error capture, model inspection.
 #pragma once
 
+#include "ModelTestSupport.h" // makeAnchors, farthestPoints, domainsOf
+
 #include <vtkSmartPointer.h>
 
 #include <array>
@@ -27,12 +29,6 @@ vtkSmartPointer<vtkPolyData> makeSurface(
   const std::vector<std::array<double, 3>>& points, const std::vector<std::array<int, 3>>& triangles);
 /// The closed unit cube [0,1]^3 as 12 outward triangles.
 vtkSmartPointer<vtkPolyData> unitCube();
-/// Anchors as a point set with point data AnchorId.
-vtkSmartPointer<vtkPolyData> makeAnchors(const std::vector<std::array<double, 3>>& positions,
-  const std::vector<long long>& ids);
-/// `count` vertices of the surface by farthest-point sampling from vertex `start` (Euclidean),
-/// the way Examples/Python/farthest_point_anchors.py picks anchors.
-std::vector<std::array<double, 3>> farthestPoints(vtkPolyData* surface, int count, vtkIdType start = 0);
 /// A model grid: the surface meshed with the anchors by vtkCrossVolTetGenMesher (errors fail
 /// the test).
 vtkSmartPointer<vtkUnstructuredGrid> meshModel(vtkPolyData* surface,
@@ -48,8 +44,6 @@ void recordProgress(vtkAlgorithm* algorithm, std::vector<double>& values);
 long long countTets(vtkUnstructuredGrid* grid);
 long long countAnchors(vtkUnstructuredGrid* grid);
 long long countNonPositiveTets(vtkUnstructuredGrid* grid);
-/// Distinct DomainId values of the cells of one VTK cell type.
-std::set<vtkIdType> domainsOf(vtkUnstructuredGrid* grid, int cellType);
 /// The position of the vertex carrying anchor `id` (throws when absent or repeated).
 std::array<double, 3> anchorPosition(vtkUnstructuredGrid* grid, long long id);
 } // namespace crossvol::test

@@ -1,19 +1,23 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// Benchmark and acceptance table of the boundary stage (issue: template + boundary patches):
-// for each case, a base model and an independently meshed deformed copy with the same anchors,
-// the template from the base model's layout, and both boundary decompositions judged by the
-// oracle's boundary mode. Prints one row per case with times, sizes and the verdict.
+// Benchmark and acceptance table of the decomposition (issues: template + boundary patches,
+// volumetric construction): for each case, a base model and an independently meshed deformed copy
+// with the same anchors, the template from the base model's layout, and both models decomposed
+// (boundary, then interior curves, patches and C-polys) and judged by the full oracle. Prints one
+// row per model with per-stage times, sizes, peak memory and the verdict or the reason the
+// construction stopped.
 //
-//   crossvol_boundary_benchmark MESH_DIR [--quick] [--only TEXT]
+//   crossvol_decomposition_benchmark MESH_DIR [--quick] [--boundary-only] [--only TEXT]
 //
-// Not a test: times are only reported. --quick runs fewer random anchor sets; --only runs the
-// cases whose name contains TEXT.
+// Not a test: times are only reported. --quick runs fewer random anchor sets; --boundary-only
+// stops after the boundary stage (the oracle's boundary mode); --only runs the cases whose name
+// contains TEXT.
 #include "AnchorSampling.h"
 #include "BoundaryDecomposition.h"
 #include "DecompositionValidator.h"
 #include "MeshQuality.h"
 #include "Stopwatch.h"
 #include "TetGenMeshing.h"
+#include "VolumeDecomposition.h"
 
 #include <sys/resource.h>
 
@@ -64,7 +68,7 @@ ModelComplex meshModel(const SurfaceMesh& surface, const std::vector<Anchor>& an
 }
 
 /// Runs one case; returns whether both decompositions pass the oracle.
-bool runCase(const std::string& meshDir, const Case& c)
+bool runCase(const std::string& meshDir, const Case& c, bool boundaryOnly)
 {
   SurfaceMesh surface;
   std::string error = readOff(meshDir + "/" + c.surface, surface);
@@ -92,13 +96,16 @@ bool runCase(const std::string& meshDir, const Case& c)
   }
   std::vector<Anchor> baseAnchors = c.anchors;
   baseAnchors.insert(baseAnchors.end(), c.interiorAnchors.begin(), c.interiorAnchors.end());
-  targetAnchors.insert(targetAnchors.end(), c.interiorAnchors.begin(), c.interiorAnchors.end());
+  for (Anchor a : c.interiorAnchors)
+  {
+    a.position = c.sphereTarget ? a.position : bendAcross(surface, 0.6)(a.position); // moved with the solid
+    targetAnchors.push_back(a);
+  }
 
   ModelComplex base;
   ModelComplex deformed;
   TemplateComplex psi;
-  double tMesh = 0, tLayout = 0, tBase = 0, tDeformed = 0;
-  std::string verdict;
+  double tMesh = 0, tLayout = 0;
   tMesh = seconds([&] {
     if (error.empty())
       base = meshModel(surface, baseAnchors, c.baseTets, 1e-6, error);
@@ -118,29 +125,38 @@ bool runCase(const std::string& meshDir, const Case& c)
     psi = built.psi;
     convex = built.convexRealization;
   }
-  Id violations = 0;
-  for (auto [model, time] : { std::make_pair(&base, &tBase), std::make_pair(&deformed, &tDeformed) })
+  bool allPassed = error.empty();
+  const char* names[2] = { "base", "copy" };
+  int index = 0;
+  for (ModelComplex* model : { &base, &deformed })
   {
-    if (!error.empty())
+    std::string verdict = error;
+    double tBoundary = 0;
+    VolumeDecompositionResult volume;
+    if (verdict.empty())
     {
-      break;
+      BoundaryDecompositionResult boundary;
+      tBoundary = seconds([&] { boundary = decomposeBoundary(*model, psi); });
+      verdict = boundary.error;
     }
-    BoundaryDecompositionResult result;
-    *time = seconds([&] { result = decomposeBoundary(*model, psi); });
-    error = result.error;
-    if (error.empty())
+    if (verdict.empty() && !boundaryOnly)
     {
-      const auto found = validateDecomposition(*model, psi, ValidationScope::BoundaryOnly);
-      violations += static_cast<Id>(found.size());
-      if (!found.empty())
-        error = "oracle: " + formatViolations(found).substr(0, 200);
+      volume = decomposeVolume(*model, psi);
+      verdict = volume.error;
     }
+    if (verdict.empty())
+    {
+      const auto found = validateDecomposition(*model, psi, boundaryOnly ? ValidationScope::BoundaryOnly : ValidationScope::Full);
+      verdict = found.empty() ? "" : "oracle: " + formatViolations(found).substr(0, 200);
+    }
+    allPassed = allPassed && verdict.empty();
+    std::printf("%-28s %4s %4zu %8d %6.2f %6.2f %6s %6.2f %6.2f %6.2f %5d %7.0f  %s\n", c.name.c_str(), names[index++],
+      c.anchors.size() + c.interiorAnchors.size(), model->mesh.numberOfTets(), tMesh, tLayout, convex ? "convex" : "-",
+      tBoundary, volume.curveSeconds, volume.patchSeconds + volume.labelSeconds, volume.patchesBuilt, peakMegabytes(),
+      verdict.empty() ? "PASS" : ("FAIL " + verdict).c_str());
+    std::fflush(stdout);
   }
-  std::printf("%-28s %4zu %8d %8d %6.2f %6.2f %6s %6.2f %6.2f %7.0f  %s\n", c.name.c_str(), c.anchors.size(),
-    base.mesh.numberOfTets(), deformed.mesh.numberOfTets(), tMesh, tLayout, convex ? "convex" : "-", tBase, tDeformed,
-    peakMegabytes(), error.empty() ? "PASS" : ("FAIL " + error).c_str());
-  std::fflush(stdout);
-  return error.empty();
+  return allPassed;
 }
 } // namespace
 
@@ -148,17 +164,20 @@ int main(int argc, char* argv[])
 {
   if (argc < 2)
   {
-    std::fprintf(stderr, "usage: %s MESH_DIR [--quick]\n", argv[0]);
+    std::fprintf(stderr, "usage: %s MESH_DIR [--quick] [--boundary-only] [--only TEXT]\n", argv[0]);
     return 2;
   }
   const std::string meshDir = argv[1];
   bool quick = false;
+  bool boundaryOnly = false;
   std::string only;
   for (int i = 2; i < argc; ++i)
   {
     const std::string arg = argv[i];
     if (arg == "--quick")
       quick = true;
+    else if (arg == "--boundary-only")
+      boundaryOnly = true;
     else if (arg == "--only" && i + 1 < argc)
       only = argv[++i];
   }
@@ -179,6 +198,13 @@ int main(int argc, char* argv[])
   cases.push_back({ "cube / sphere, 8+1 anchors", "cube.off", corners, { { 8, { 0.0, 0.0, 0.0 } } }, 20000, 1.0, true });
   const SurfaceMesh sphere = surfaceOf("sphere.off");
   cases.push_back({ "sphere, 4 anchors / bent", "sphere.off", farthestPointAnchors(sphere, 4), {}, 0, 2.0 });
+  {
+    const std::vector<Anchor> four = farthestPointAnchors(sphere, 4);
+    Vec3 centroid{ 0, 0, 0 };
+    for (const Anchor& a : four)
+      centroid = centroid + 0.25 * a.position;
+    cases.push_back({ "sphere, 4+1 anchors / bent", "sphere.off", four, { { 4, centroid } }, 20000, 1.5 });
+  }
   const int seeds = quick ? 3 : 10;
   for (const char* name : { "hand.off", "homer.off" })
   {
@@ -192,8 +218,8 @@ int main(int argc, char* argv[])
         farthestPointAnchors(s, count, start), {}, 0, 1.5 });
     }
   }
-  std::printf("%-28s %4s %8s %8s %6s %6s %6s %6s %6s %7s  %s\n", "case", "anch", "tets", "tets2", "mesh",
-    "tmpl", "embed", "dec1", "dec2", "peakMB", "verdict");
+  std::printf("%-28s %4s %4s %8s %6s %6s %6s %6s %6s %6s %5s %7s  %s\n", "case", "model", "anch", "tets", "mesh",
+    "tmpl", "embed", "bound", "curves", "patch", "built", "peakMB", "verdict");
   int passed = 0;
   int run = 0;
   for (const Case& c : cases)
@@ -201,7 +227,7 @@ int main(int argc, char* argv[])
     if (c.name.find(only) == std::string::npos)
       continue;
     ++run;
-    passed += runCase(meshDir, c) ? 1 : 0;
+    passed += runCase(meshDir, c, boundaryOnly) ? 1 : 0;
   }
   std::printf("%d passed, %d failed\n", passed, run - passed);
   return passed == run ? 0 : 1;
