@@ -23,11 +23,13 @@ set(crossvol_core_sources
   AnchorSampling.cxx
   TemplateFromModel.cxx
   CPolyLabelling.cxx
+  CurvePaths.cxx
   PatchRegion.cxx
   PatchConstruction.cxx
   PatchGrowth.cxx
   PatchTightening.cxx
   TetRing.cxx
+  SkeletonParameterization.cxx
   SkeletonRefinement.cxx
   VolumeDecomposition.cxx
 )

@@ -19,6 +19,7 @@ set(crossvol_core_tests
   TestInteriorCurveTracer
   TestPatchConstruction
   TestSkeletonRefinement
+  TestSkeletonParameterization
   TestVolumeDecomposition
 )
 foreach (test_name IN LISTS crossvol_core_tests)
