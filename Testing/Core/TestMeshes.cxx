@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "TestMeshes.h"
 
+#include "AnchorSampling.h"
 #include "ExactPredicates.h"
+#include "TetGenMeshing.h"
 
 #include <tetgen.h>
 
@@ -588,5 +590,25 @@ SurfaceMesh boundarySurface(const TetMesh& mesh)
     return ::testing::AssertionSuccess();
   }
   return ::testing::AssertionFailure() << "'" << text << "' does not contain '" << part << "'";
+}
+ModelComplex meshedModel(const SurfaceMesh& surface, const std::vector<Anchor>& anchors, Id targetTets)
+{
+  MeshingOptions options;
+  options.targetTets = targetTets;
+  MeshingResult meshed = tetrahedralizeSurface(surface, anchors, options);
+  EXPECT_EQ(meshed.error, "");
+  return toModel(std::move(meshed));
+}
+
+std::vector<Anchor> fourAnchorsAndCentre(const SurfaceMesh& sphere)
+{
+  std::vector<Anchor> anchors = farthestPointAnchors(sphere, 4);
+  Vec3 centroid{ 0, 0, 0 };
+  for (const Anchor& a : anchors)
+  {
+    centroid = centroid + 0.25 * a.position;
+  }
+  anchors.push_back({ 4, centroid });
+  return anchors;
 }
 } // namespace crossvol::test

@@ -70,6 +70,7 @@ ModelComplex uniformlyRefinedModel(const TemplateComplex& psi, Id minTets);
 // ---- Surfaces (TestSurfaceMesh, TestTetGenMeshing) ----
 } // namespace crossvol::test
 
+#include "AnchorSet.h"
 #include "SurfaceMesh.h"
 
 #include <gtest/gtest.h>
@@ -89,6 +90,13 @@ SurfaceMesh tetSurface(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& 
 SurfaceMesh mergedSurface(const SurfaceMesh& first, const SurfaceMesh& second);
 /// The boundary faces of `mesh`, outward, over all of its points.
 SurfaceMesh boundarySurface(const TetMesh& mesh);
+/// The TetGen model of `surface` with `anchors` at about `targetTets` tets (0: TetGen's own
+/// size); records a test failure when meshing fails.
+ModelComplex meshedModel(const SurfaceMesh& surface, const std::vector<Anchor>& anchors, Id targetTets);
+/// The 4 farthest-point anchors of `sphere` (ids 0..3) and anchor 4 at their centroid (inside
+/// the straight tet of the four, where the origin may not be): four cells around an interior
+/// anchor.
+std::vector<Anchor> fourAnchorsAndCentre(const SurfaceMesh& sphere);
 /// Success when `text` contains `part`; the failure message shows both.
 ::testing::AssertionResult contains(const std::string& text, const std::string& part);
 } // namespace crossvol::test

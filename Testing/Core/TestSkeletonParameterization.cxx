@@ -8,7 +8,6 @@
 
 #include "AnchorSampling.h"
 #include "BoundaryDecomposition.h"
-#include "TetGenMeshing.h"
 #include "VolumeDecomposition.h"
 
 #include <gtest/gtest.h>
@@ -19,15 +18,6 @@ using namespace crossvol;
 
 namespace
 {
-ModelComplex meshModel(const SurfaceMesh& surface, const std::vector<Anchor>& anchors, Id targetTets)
-{
-  MeshingOptions options;
-  options.targetTets = targetTets;
-  MeshingResult meshed = tetrahedralizeSurface(surface, anchors, options);
-  EXPECT_EQ(meshed.error, "");
-  return toModel(std::move(meshed));
-}
-
 double area(const Vec3& a, const Vec3& b, const Vec3& c)
 {
   return 0.5 * norm(cross(b - a, c - a));
@@ -92,7 +82,7 @@ int expectPatchesCoverTheirTriangles(const ModelComplex& model, const TemplateCo
 TEST(SkeletonParameterization, BoundaryPatchesOfFourAnchorsCoverTheTetFaces)
 {
   const SurfaceMesh sphere = test::loadSurface("sphere.off");
-  ModelComplex model = meshModel(sphere, farthestPointAnchors(sphere, 4), 0);
+  ModelComplex model = test::meshedModel(sphere, farthestPointAnchors(sphere, 4), 0);
   const TemplateBuildResult built = buildTemplate(model);
   ASSERT_EQ(built.error, "");
   ASSERT_EQ(decomposeBoundary(model, built.psi).error, "");
@@ -102,14 +92,7 @@ TEST(SkeletonParameterization, BoundaryPatchesOfFourAnchorsCoverTheTetFaces)
 TEST(SkeletonParameterization, InteriorPatchesOfTheCentredSphereCoverTheirTriangles)
 {
   const SurfaceMesh sphere = test::loadSurface("sphere.off");
-  std::vector<Anchor> anchors = farthestPointAnchors(sphere, 4);
-  Vec3 centroid{ 0, 0, 0 };
-  for (const Anchor& a : anchors)
-  {
-    centroid = centroid + 0.25 * a.position;
-  }
-  anchors.push_back({ 4, centroid });
-  ModelComplex model = meshModel(sphere, anchors, 20000);
+  ModelComplex model = test::meshedModel(sphere, test::fourAnchorsAndCentre(sphere), 20000);
   const TemplateBuildResult built = buildTemplate(model);
   ASSERT_EQ(built.error, "");
   ASSERT_EQ(decomposeBoundary(model, built.psi).error, "");
@@ -120,7 +103,7 @@ TEST(SkeletonParameterization, InteriorPatchesOfTheCentredSphereCoverTheirTriang
 TEST(SkeletonParameterization, AModelWithoutCurvesIsAnError)
 {
   const SurfaceMesh sphere = test::loadSurface("sphere.off");
-  const ModelComplex model = meshModel(sphere, farthestPointAnchors(sphere, 4), 0);
+  const ModelComplex model = test::meshedModel(sphere, farthestPointAnchors(sphere, 4), 0);
   const TemplateBuildResult built = buildTemplate(model);
   ASSERT_EQ(built.error, "");
   const SkeletonParameterization map = parameterizeSkeleton(model, built.psi);

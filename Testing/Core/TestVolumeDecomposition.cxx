@@ -129,14 +129,7 @@ TEST(VolumeDecomposition, DISABLED_CubeAndSphereWithEightCornersAndACentre)
 TEST(VolumeDecomposition, FourAnchorsAndTheCentreOnASphere)
 {
   const SurfaceMesh sphere = test::loadSurface("sphere.off");
-  std::vector<Anchor> anchors = farthestPointAnchors(sphere, 4);
-  Vec3 centroid{ 0, 0, 0 };
-  for (const Anchor& a : anchors)
-  {
-    centroid = centroid + 0.25 * a.position;
-  }
-  anchors.push_back({ 4, centroid }); // inside the straight tet of the four (the origin may not be)
-  const ModelComplex model = meshModel(sphere, anchors, aroundTets(20000));
+  const ModelComplex model = test::meshedModel(sphere, test::fourAnchorsAndCentre(sphere), 20000);
   const TemplateBuildResult built = buildTemplate(model);
   ASSERT_EQ(built.error, "");
   ASSERT_EQ(built.psi.cellFaces.size(), 4u);
