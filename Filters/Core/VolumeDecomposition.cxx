@@ -89,7 +89,7 @@ std::string checkBoundaryDecomposed(const TemplateComplex& psi, const Skeleton& 
     if (psi.isBoundaryFace(f) && !skeleton.faceBuilt[f])
     {
       return "the boundary is not decomposed: boundary " + describeTemplateFace(psi, f) +
-             " has no patch (run decomposeBoundary first)";
+             " has no patch (decompose the boundary first: decomposeBoundary, or vtkCrossVolPatchDecomposition in a pipeline)";
     }
   }
   return {};

@@ -144,7 +144,7 @@ TEST(VolumeDecomposition, AnUndecomposedBoundaryIsReported)
   ASSERT_EQ(built.error, "");
   const VolumeDecompositionResult result = decomposeVolume(model, built.psi);
   EXPECT_TRUE(test::contains(result.error, "the boundary is not decomposed"));
-  EXPECT_TRUE(test::contains(result.error, "run decomposeBoundary first"));
+  EXPECT_TRUE(test::contains(result.error, "decompose the boundary first"));
   EXPECT_TRUE(model.patchFaces.empty());
 }
 

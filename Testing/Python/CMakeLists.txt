@@ -20,10 +20,17 @@ vtk_add_test_python(TestMesherRenderingPython.py NO_RT)
 set_tests_properties("CrossVol::FiltersPython-TestMesherRenderingPython"
   PROPERTIES ENVIRONMENT "${crossvol_python_env}")
 
-# The Python example runs as a test too, so the README's pipeline stays true.
+# The Python example runs as a test too, so the README's pipeline stays true: up to the boundary
+# on the hand, and the full decomposition on the sphere with four anchors and its centre.
 add_test(NAME "Python.example_decompose_boundary"
-  COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/decompose_boundary.py"
+  COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/decompose.py"
           "${CROSSVOL_TEST_MESH_DIR}/hand.off" "${PROJECT_SOURCE_DIR}/Examples/Data/hand-21.anchors.csv"
-          "${CMAKE_BINARY_DIR}/Testing/Temporary/example_decompose_boundary")
+          "${CMAKE_BINARY_DIR}/Testing/Temporary/example_decompose_boundary" --until boundary)
 set_tests_properties("Python.example_decompose_boundary" PROPERTIES LABELS "python"
-  ENVIRONMENT "${crossvol_python_env}" PASS_REGULAR_EXPRESSION "\n0 violations")
+  ENVIRONMENT "${crossvol_python_env}" PASS_REGULAR_EXPRESSION "\n0 violations \\(boundary oracle\\)")
+add_test(NAME "Python.example_decompose_cpolys"
+  COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/decompose.py"
+          "${CROSSVOL_TEST_MESH_DIR}/sphere.off" "${PROJECT_SOURCE_DIR}/Examples/Data/sphere-4+centre.anchors.csv"
+          "${CMAKE_BINARY_DIR}/Testing/Temporary/example_decompose_cpolys" --tets 20000 --until cpolys)
+set_tests_properties("Python.example_decompose_cpolys" PROPERTIES LABELS "python"
+  ENVIRONMENT "${crossvol_python_env}" PASS_REGULAR_EXPRESSION "\n0 violations \\(full oracle\\)")

@@ -1,11 +1,13 @@
 #!/usr/bin/env python3
 # SPDX-License-Identifier: AGPL-3.0-or-later
-"""A VTK Python pipeline through CrossVol's stages so far: read a surface and its anchors, mesh
+"""A VTK Python pipeline through CrossVol's decomposition: read a surface and its anchors, mesh
 it with TetGen, build the template from it, decompose its boundary consistently with the
-template, check the result with the oracle and write the grids.
+template, then (unless --until boundary) its interior into C-polys, check the result with the
+oracle (boundary or full scope) and write the grids.
 
     PYTHONPATH=build/lib/python3/dist-packages /usr/bin/python3 \\
-        Examples/Python/decompose_boundary.py SURFACE.off ANCHORS.csv OUTDIR [--tets N]
+        Examples/Python/decompose.py SURFACE.off ANCHORS.csv OUTDIR [--tets N]
+        [--until boundary|cpolys]
 """
 import argparse
 import os
@@ -30,6 +32,8 @@ def main(argv):
     parser.add_argument("anchors")
     parser.add_argument("outdir")
     parser.add_argument("--tets", type=int, default=0, help="target tet count (default: TetGen's)")
+    parser.add_argument("--until", choices=["boundary", "cpolys"], default="boundary",
+                        help="last stage (default: boundary)")
     args = parser.parse_args(argv)
     os.makedirs(args.outdir, exist_ok=True)
 
@@ -46,20 +50,25 @@ def main(argv):
     patches = crossvol.vtkCrossVolPatchDecomposition()
     patches.SetInputConnection(mesher.GetOutputPort())
     patches.SetTemplateConnection(template.GetOutputPort())
+    last = patches
+    if args.until == "cpolys":
+        last = crossvol.vtkCrossVolPeeler()
+        last.SetInputConnection(patches.GetOutputPort())
+        last.SetTemplateConnection(template.GetOutputPort())
     oracle = crossvol.vtkCrossVolDecompositionValidator()
-    oracle.SetInputConnection(patches.GetOutputPort())
+    oracle.SetInputConnection(last.GetOutputPort())
     oracle.SetTemplateConnection(template.GetOutputPort())
-    oracle.BoundaryOnlyOn()
+    oracle.SetBoundaryOnly(args.until == "boundary")
     oracle.Update()  # runs the whole pipeline; errors are printed by VTK
 
     if oracle.GetNumberOfViolations() < 0:
         return 1
     write(mesher.GetOutput(), os.path.join(args.outdir, "model.vtu"))
     write(template.GetOutput(), os.path.join(args.outdir, "template.vtu"))
-    write(patches.GetOutput(), os.path.join(args.outdir, "boundary.vtu"))
+    write(last.GetOutput(), os.path.join(args.outdir, args.until + ".vtu"))
     for i in range(oracle.GetNumberOfViolations()):
         print(oracle.GetViolation(i))
-    print(f"{oracle.GetNumberOfViolations()} violations")
+    print(f"{oracle.GetNumberOfViolations()} violations ({'boundary' if args.until == 'boundary' else 'full'} oracle)")
     return 0 if oracle.GetNumberOfViolations() == 0 else 1
 
 
