@@ -4,6 +4,7 @@ set(classes
   vtkCrossVolAnchorReader
   vtkCrossVolCurveTracer
   vtkCrossVolDecompositionValidator
+  vtkCrossVolMVCWarp
   vtkCrossVolOFFReader
   vtkCrossVolPatchDecomposition
   vtkCrossVolPeeler

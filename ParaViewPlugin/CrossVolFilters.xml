@@ -150,5 +150,33 @@
         <Documentation>The template grid.</Documentation>
       </InputProperty>
     </SourceProxy>
+    <SourceProxy name="CrossVolMVCWarp" class="vtkCrossVolMVCWarp" label="CrossVol MVC Warp">
+      <Documentation short_help="Warps a decomposed source model into a decomposed target through their template.">
+        Maps each model onto the template (skeleton by arc length and mean-value patch maps, C-poly interiors by
+        3D mean value coordinates), locates every source point in the target's domain image within its C-poly and
+        maps it back with barycentric coordinates. Output: the source grid with warped points, point data
+        SourcePosition, cell data Inverted; field data InvertedTets, AnchorError, BoundaryFit, UnlocatedPoints,
+        SourceDomainInverted, TargetDomainInverted, MapSeconds.
+      </Documentation>
+      <InputProperty name="Source" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid"/></DataTypeDomain>
+        <Documentation>The source model, decomposed into C-polys (CrossVol Peeler).</Documentation>
+      </InputProperty>
+      <InputProperty name="Target" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid"/></DataTypeDomain>
+        <Documentation>The target model, decomposed against the same template.</Documentation>
+      </InputProperty>
+      <InputProperty name="Template" port_index="2" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid"/></DataTypeDomain>
+        <Documentation>The template grid.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="LocationTolerance" command="SetLocationTolerance" number_of_elements="1" default_values="1e-9">
+        <DoubleRangeDomain name="range" min="0" max="0.1"/>
+        <Documentation>How far outside a domain-image tet (barycentric) a point may lie and still be located in it.</Documentation>
+      </DoubleVectorProperty>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+/**
+ * @class vtkCrossVolMVCWarp
+ * @brief The cross-parameterization map (paper section 2.3; issue 5): warps a decomposed source
+ * model into a decomposed target model through their common template.
+ *
+ * Input port 0: the source model, fully decomposed (output of vtkCrossVolPeeler).
+ * Input port 1: the target model, fully decomposed against the same template.
+ * Input port 2: the template (output of vtkCrossVolTemplateBuilder).
+ *
+ * Each model is mapped onto the template's geometry: its skeleton (anchors, curves, patches) by
+ * crossvol::parameterizeSkeleton, every other point of C-poly c by the 3D mean value coordinates
+ * (vtkMeanValueCoordinatesInterpolator) of c's boundary mesh - the patch faces of c's template
+ * faces, in the model's own coordinates, oriented outward from c - applied to those boundary
+ * points' template positions. The target's tets with these template positions are its "domain
+ * image". Each source point's template position is located in the domain image among the tets
+ * of the same C-poly (a vtkStaticCellLocator; the candidate with the largest smallest barycentric
+ * coordinate wins, accepted down to -LocationTolerance), and mapped back with the located tet's
+ * barycentric coordinates applied to the target's own positions.
+ *
+ * Output: the source grid (same points in the same order, same cells, point and cell data) with
+ * the warped positions as points; point data `SourcePosition` (the input positions); cell data
+ * `Inverted` (1 for a warped tet whose exact orientation is not positive, 0 otherwise); field
+ * data `InvertedTets`, `AnchorError` (largest distance of a warped source anchor to the target
+ * anchor with the same AnchorId, over the target's bounding-box diagonal), `UnlocatedPoints`
+ * (source points found in no tet of their C-poly; they keep their source position),
+ * `BoundaryFit` (largest distance of a warped source boundary point to the target's boundary
+ * surface, over the diagonal), `SourceDomainInverted` and `TargetDomainInverted` (tets of each
+ * domain image whose exact orientation is not positive: a non-zero target count makes locations
+ * ambiguous; no untangling is done yet) and `MapSeconds`.
+ *
+ * Unlocated points raise one vtkErrorMacro (the output is still written, so that the failure
+ * can be inspected); an inverted target domain image raises a warning. Bad input (a missing or
+ * empty port, a model that is not decomposed, a template that does not belong to a model) raises
+ * one vtkErrorMacro naming the problem and leaves the output empty.
+ */
+#pragma once
+
+#include "CrossVolFiltersModule.h"
+
+#include <vtkUnstructuredGridAlgorithm.h>
+
+class CROSSVOLFILTERS_EXPORT vtkCrossVolMVCWarp : public vtkUnstructuredGridAlgorithm
+{
+public:
+  static vtkCrossVolMVCWarp* New();
+  vtkTypeMacro(vtkCrossVolMVCWarp, vtkUnstructuredGridAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  void SetSourceConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(0, output); }
+  void SetSourceData(vtkDataObject* source) { this->SetInputData(0, source); }
+  void SetTargetConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+  void SetTargetData(vtkDataObject* target) { this->SetInputData(1, target); }
+  void SetTemplateConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(2, output); }
+  void SetTemplateData(vtkDataObject* psi) { this->SetInputData(2, psi); }
+
+  ///@{
+  /// How far outside a domain-image tet (in barycentric coordinates) a point may lie and still
+  /// be located in it (default 1e-9); the coordinates are then clamped to the tet.
+  vtkSetClampMacro(LocationTolerance, double, 0.0, 0.1);
+  vtkGetMacro(LocationTolerance, double);
+  ///@}
+
+  ///@{
+  /// Figures of the last update (also in the output's field data).
+  vtkGetMacro(InvertedTets, vtkIdType);
+  vtkGetMacro(UnlocatedPoints, vtkIdType);
+  vtkGetMacro(SourceDomainInverted, vtkIdType);
+  vtkGetMacro(TargetDomainInverted, vtkIdType);
+  vtkGetMacro(AnchorError, double);
+  vtkGetMacro(BoundaryFit, double);
+  vtkGetMacro(MapSeconds, double);
+  ///@}
+
+protected:
+  vtkCrossVolMVCWarp();
+  ~vtkCrossVolMVCWarp() override = default;
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  double LocationTolerance = 1e-9;
+  vtkIdType InvertedTets = 0;
+  vtkIdType UnlocatedPoints = 0;
+  vtkIdType SourceDomainInverted = 0;
+  vtkIdType TargetDomainInverted = 0;
+  double AnchorError = 0;
+  double BoundaryFit = 0;
+  double MapSeconds = 0;
+
+private:
+  vtkCrossVolMVCWarp(const vtkCrossVolMVCWarp&) = delete;
+  void operator=(const vtkCrossVolMVCWarp&) = delete;
+};
