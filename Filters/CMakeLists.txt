@@ -8,6 +8,7 @@ set(classes
   vtkCrossVolOFFReader
   vtkCrossVolPatchDecomposition
   vtkCrossVolPeeler
+  vtkCrossVolStretcher
   vtkCrossVolStageAlgorithm
   vtkCrossVolTemplateBuilder
   vtkCrossVolTetGenMesher

@@ -150,6 +150,31 @@
         <Documentation>The template grid.</Documentation>
       </InputProperty>
     </SourceProxy>
+    <SourceProxy name="CrossVolStretcher" class="vtkCrossVolStretcher" label="CrossVol Stretcher">
+      <Documentation short_help="Straightens interior curves and smooths interior patches of a decomposed model.">
+        Paper section 4: curve vertices move by eq. 2, patch vertices by eq. 3, free vertices within three rings
+        by the relaxed uniform Laplacian; surface vertices and anchors never move, and a move that would make a
+        tet non-positive is refused. Field data: StretchSweeps, StretchMoves, StretchRefused.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid"/></DataTypeDomain>
+        <Documentation>The model decomposed into C-polys (CrossVol Peeler).</Documentation>
+      </InputProperty>
+      <InputProperty name="Template" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid"/></DataTypeDomain>
+        <Documentation>The template grid.</Documentation>
+      </InputProperty>
+      <DoubleVectorProperty name="Lambda" command="SetLambda" number_of_elements="1" default_values="0.25">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Relaxation factor of eq. 2 and 3.</Documentation>
+      </DoubleVectorProperty>
+      <IntVectorProperty name="MaximumSweeps" command="SetMaximumSweeps" number_of_elements="1" default_values="200">
+        <IntRangeDomain name="range" min="0" max="100000"/>
+        <Documentation>Upper bound on the sweeps (they stop earlier once the moves are trivial).</Documentation>
+      </IntVectorProperty>
+    </SourceProxy>
     <SourceProxy name="CrossVolMVCWarp" class="vtkCrossVolMVCWarp" label="CrossVol MVC Warp">
       <Documentation short_help="Warps a decomposed source model into a decomposed target through their template.">
         Maps each model onto the template (skeleton by arc length and mean-value patch maps, C-poly interiors by

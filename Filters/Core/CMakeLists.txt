@@ -31,6 +31,7 @@ set(crossvol_core_sources
   TetRing.cxx
   SkeletonParameterization.cxx
   SkeletonRefinement.cxx
+  Stretching.cxx
   VolumeDecomposition.cxx
 )
 add_library(CrossVolCore ${crossvol_core_sources})

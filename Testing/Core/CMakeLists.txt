@@ -20,6 +20,7 @@ set(crossvol_core_tests
   TestPatchConstruction
   TestSkeletonRefinement
   TestSkeletonParameterization
+  TestStretching
   TestVolumeDecomposition
 )
 foreach (test_name IN LISTS crossvol_core_tests)

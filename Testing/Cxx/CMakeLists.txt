@@ -7,6 +7,7 @@ add_executable(TestCrossVolFilters
   TestTemplateAndPatches.cxx
   TestCurveTracer.cxx
   TestPeeler.cxx
+  TestStretcher.cxx
   TestMVCWarp.cxx
   FilterTestSupport.cxx)
 target_link_libraries(TestCrossVolFilters PRIVATE CrossVol::Filters CrossVol::Core VTK::CommonCore VTK::CommonDataModel

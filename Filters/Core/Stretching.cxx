@@ -1,0 +1,161 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "Stretching.h"
+
+#include <algorithm>
+#include <map>
+#include <set>
+
+namespace crossvol
+{
+namespace
+{
+enum class Role : char
+{
+  Fixed, ///< on the surface or an anchor
+  Curve,
+  Patch,
+  Free,  ///< within `rings` of the skeleton, on no curve or patch
+  Far    ///< farther: not moved
+};
+
+double boundingDiagonal(const TetMesh& mesh)
+{
+  Vec3 low = mesh.point(0), high = mesh.point(0);
+  for (const Vec3& p : mesh.points())
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      low[i] = std::min(low[i], p[i]);
+      high[i] = std::max(high[i], p[i]);
+    }
+  }
+  return distance(low, high);
+}
+} // namespace
+
+StretchingResult stretchSkeleton(ModelComplex& model, const StretchingOptions& options)
+{
+  TetMesh& mesh = model.mesh;
+  const Id n = mesh.numberOfPoints();
+  StretchingResult result;
+  if (n == 0)
+  {
+    return result;
+  }
+  std::vector<Role> role(n, Role::Far);
+  // Neighbours along curves (per vertex, its two curve neighbours) and on patches.
+  std::vector<std::vector<Id>> curveNeighbours(n), patchNeighbours(n);
+  for (const LabeledEdge& c : model.curveEdges)
+  {
+    curveNeighbours[c.vertices[0]].push_back(c.vertices[1]);
+    curveNeighbours[c.vertices[1]].push_back(c.vertices[0]);
+    role[c.vertices[0]] = role[c.vertices[1]] = Role::Curve;
+  }
+  for (const LabeledFace& f : model.patchFaces)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      const Id v = f.vertices[i];
+      role[v] = role[v] == Role::Curve ? Role::Curve : Role::Patch;
+      for (int j = 1; j < 3; ++j)
+      {
+        patchNeighbours[v].push_back(f.vertices[(i + j) % 3]);
+      }
+    }
+  }
+  for (Id v = 0; v < n; ++v)
+  {
+    std::sort(patchNeighbours[v].begin(), patchNeighbours[v].end());
+    patchNeighbours[v].erase(std::unique(patchNeighbours[v].begin(), patchNeighbours[v].end()), patchNeighbours[v].end());
+    const bool fixed = mesh.vertexTets(v).empty() || mesh.isBoundaryVertex(v) || model.anchorOfPoint[v] != InvalidId ||
+                       (role[v] == Role::Curve && curveNeighbours[v].size() != 2);
+    role[v] = fixed ? Role::Fixed : role[v];
+  }
+  // Free vertices within `rings` of a moving skeleton vertex.
+  std::vector<Id> front;
+  for (Id v = 0; v < n; ++v)
+  {
+    if (role[v] == Role::Curve || role[v] == Role::Patch)
+    {
+      front.push_back(v);
+    }
+  }
+  for (int ring = 0; ring < options.rings; ++ring)
+  {
+    std::vector<Id> next;
+    for (Id v : front)
+    {
+      for (Id e : mesh.vertexEdges(v))
+      {
+        const Id w = mesh.otherVertex(e, v);
+        if (role[w] == Role::Far && !mesh.isBoundaryVertex(w))
+        {
+          role[w] = Role::Free;
+          next.push_back(w);
+        }
+      }
+    }
+    front.swap(next);
+  }
+  const double diagonal = boundingDiagonal(mesh);
+  const auto average = [&](const std::vector<Id>& neighbours) {
+    Vec3 sum{ 0, 0, 0 };
+    for (Id w : neighbours)
+    {
+      sum = sum + mesh.point(w);
+    }
+    return (1.0 / double(neighbours.size())) * sum;
+  };
+  std::vector<Id> edgeNeighbours;
+  for (result.sweeps = 0; result.sweeps < options.maxSweeps; ++result.sweeps)
+  {
+    double largest = 0;
+    for (Role pass : { Role::Curve, Role::Patch, Role::Free })
+    {
+      for (Id v = 0; v < n; ++v)
+      {
+        if (role[v] != pass)
+        {
+          continue;
+        }
+        Vec3 target;
+        if (pass == Role::Curve)
+        {
+          target = average(curveNeighbours[v]); // eq. 2: the midpoint of its two curve neighbours
+        }
+        else if (pass == Role::Patch)
+        {
+          target = average(patchNeighbours[v]); // eq. 3
+        }
+        else
+        {
+          edgeNeighbours.clear();
+          for (Id e : mesh.vertexEdges(v))
+          {
+            edgeNeighbours.push_back(mesh.otherVertex(e, v));
+          }
+          target = average(edgeNeighbours); // the uniform Laplacian
+        }
+        const Vec3 from = mesh.point(v);
+        const Vec3 to = from + options.lambda * (target - from);
+        if (mesh.tryMovePoint(v, to))
+        {
+          ++result.moves;
+          largest = std::max(largest, distance(from, to));
+        }
+        else
+        {
+          ++result.refused;
+        }
+      }
+    }
+    result.lastMove = diagonal > 0 ? largest / diagonal : 0;
+    if (result.lastMove < options.tolerance)
+    {
+      ++result.sweeps;
+      break;
+    }
+  }
+  return result;
+}
+} // namespace crossvol

@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The stretching operators of paper section 4 (issue 5): straighten the interior curves and
+// smooth the interior patches of a decomposed model, so that its C-polys are closer to the
+// template's straight cells and the mean-value maps distort less.
+//
+//   curve stretching (eq. 2): v_k <- v_k + lambda ((v_{k-1} + v_{k+1}) / 2 - v_k) on each curve;
+//   patch stretching (eq. 3): v <- v + lambda (avg of v's one-ring on its patch - v);
+//   both followed by the relaxed uniform Laplacian of the free vertices within three rings.
+//
+// Decisions:
+// - lambda = 0.25 (the paper's). Vertices on the model's surface never move (paper), nor do
+//   anchors. Curve vertices move by eq. 2 only, patch vertices (off curves) by eq. 3 only, free
+//   vertices (on no curve or patch) by the Laplacian only, so every skeleton element keeps its
+//   own rule.
+// - A move that would make any tet around the vertex non-positive (exact orientation) is refused
+//   (TetMesh::tryMovePoint), which also keeps curves and patches from crossing (paper).
+// - Sweeps alternate curves, patches and free vertices until the largest move of a sweep is below
+//   `tolerance` times the bounding-box diagonal, or `maxSweeps` sweeps: every loop is bounded.
+#pragma once
+
+#include "CellComplex.h"
+
+namespace crossvol
+{
+struct StretchingOptions
+{
+  double lambda = 0.25;
+  int rings = 3;          ///< free vertices within this many rings of the skeleton move too
+  int maxSweeps = 200;
+  double tolerance = 1e-5; ///< of the bounding-box diagonal
+};
+
+struct StretchingResult
+{
+  int sweeps = 0;
+  Id moves = 0;      ///< accepted moves
+  Id refused = 0;    ///< moves refused by the orientation guard
+  double lastMove = 0; ///< largest move of the last sweep, over the diagonal
+};
+
+/// Stretches the interior curves and patches of a decomposed model in place (points only; the
+/// mesh connectivity and all labels stay as they are).
+StretchingResult stretchSkeleton(ModelComplex& model, const StretchingOptions& options = {});
+} // namespace crossvol

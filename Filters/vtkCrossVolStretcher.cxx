@@ -1,0 +1,50 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "vtkCrossVolStretcher.h"
+
+#include "CrossVolFieldData.h"
+#include "Stretching.h"
+
+#include <vtkObjectFactory.h>
+
+#include <algorithm>
+
+vtkStandardNewMacro(vtkCrossVolStretcher);
+
+const char* vtkCrossVolStretcher::StageDescription() const
+{
+  return "stretch the curves and patches";
+}
+
+std::string vtkCrossVolStretcher::RunStage(crossvol::ModelComplex& model, const crossvol::TemplateComplex&)
+{
+  if (std::all_of(model.tetDomain.begin(), model.tetDomain.end(), [](crossvol::Id d) { return d == crossvol::InvalidId; }))
+  {
+    return "the model is not decomposed into C-polys (run vtkCrossVolPeeler first)";
+  }
+  crossvol::StretchingOptions options;
+  options.lambda = this->Lambda;
+  options.maxSweeps = this->MaximumSweeps;
+  const crossvol::StretchingResult result = crossvol::stretchSkeleton(model, options);
+  this->Sweeps = result.sweeps;
+  this->Moves = result.moves;
+  this->Refused = result.refused;
+  return {};
+}
+
+void vtkCrossVolStretcher::AddFieldData(vtkFieldData* fieldData) const
+{
+  namespace bridge = crossvol::vtkbridge;
+  bridge::addFieldValue(fieldData, "StretchSweeps", static_cast<vtkIdType>(this->Sweeps));
+  bridge::addFieldValue(fieldData, "StretchMoves", this->Moves);
+  bridge::addFieldValue(fieldData, "StretchRefused", this->Refused);
+}
+
+void vtkCrossVolStretcher::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Lambda: " << this->Lambda << "\n";
+  os << indent << "MaximumSweeps: " << this->MaximumSweeps << "\n";
+  os << indent << "Sweeps: " << this->Sweeps << "\n";
+  os << indent << "Moves: " << this->Moves << "\n";
+  os << indent << "Refused: " << this->Refused << "\n";
+}

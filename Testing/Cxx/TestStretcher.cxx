@@ -1,0 +1,100 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The Stretcher in a pipeline: the sphere with 4 anchors and its centre, decomposed by the
+// Peeler, then stretched. Same points in the same order and same cells; anchors do not move,
+// interior points do; no tet becomes non-positive; the full oracle still accepts the model. A model that is not decomposed into C-polys is refused.
+#include "FilterTestSupport.h"
+
+#include "vtkCrossVolDecompositionValidator.h"
+#include "vtkCrossVolPatchDecomposition.h"
+#include "vtkCrossVolPeeler.h"
+#include "vtkCrossVolStretcher.h"
+#include "vtkCrossVolTemplateBuilder.h"
+
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkMath.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkUnstructuredGrid.h>
+
+#include <gtest/gtest.h>
+
+#include <array>
+
+using namespace crossvol::test;
+using Point = std::array<double, 3>;
+
+TEST(Stretcher, MovesOnlyInteriorPointsOfTheCentredSphere)
+{
+  vtkSmartPointer<vtkPolyData> sphere = readOff(meshPath("sphere.off"));
+  std::vector<Point> anchors = farthestPoints(sphere, 4);
+  Point centre{ 0, 0, 0 };
+  for (const Point& a : anchors)
+  {
+    vtkMath::Add(centre.data(), a.data(), centre.data());
+  }
+  vtkMath::MultiplyScalar(centre.data(), 0.25);
+  anchors.push_back(centre);
+  vtkSmartPointer<vtkUnstructuredGrid> model = meshModel(sphere, anchors, { 0, 1, 2, 3, 4 }, 20000);
+  vtkNew<vtkCrossVolTemplateBuilder> builder;
+  builder->SetInputData(model);
+  vtkNew<vtkCrossVolPatchDecomposition> patches;
+  patches->SetInputData(model);
+  patches->SetTemplateConnection(builder->GetOutputPort());
+  vtkNew<vtkCrossVolPeeler> peeler;
+  peeler->SetInputConnection(patches->GetOutputPort());
+  peeler->SetTemplateConnection(builder->GetOutputPort());
+  vtkNew<vtkCrossVolStretcher> stretcher;
+  stretcher->SetInputConnection(peeler->GetOutputPort());
+  stretcher->SetTemplateConnection(builder->GetOutputPort());
+  const std::vector<std::string> errors = updateCollectingErrors(stretcher);
+  ASSERT_TRUE(errors.empty()) << errors.front();
+
+  vtkUnstructuredGrid* before = peeler->GetOutput();
+  vtkUnstructuredGrid* after = stretcher->GetOutput();
+  ASSERT_EQ(after->GetNumberOfPoints(), before->GetNumberOfPoints());
+  ASSERT_EQ(after->GetNumberOfCells(), before->GetNumberOfCells());
+  EXPECT_GT(stretcher->GetMoves(), 0);
+  EXPECT_LE(stretcher->GetSweeps(), stretcher->GetMaximumSweeps());
+  // Anchors never move (surface points neither: checked in the core test, Testing/Core/TestStretching).
+  vtkDataArray* anchorIds = after->GetPointData()->GetArray("AnchorId");
+  ASSERT_NE(anchorIds, nullptr);
+  vtkIdType moved = 0, anchorsMoved = 0;
+  for (vtkIdType p = 0; p < after->GetNumberOfPoints(); ++p)
+  {
+    const bool same = vtkMath::Distance2BetweenPoints(after->GetPoint(p), before->GetPoint(p)) == 0.0;
+    moved += same ? 0 : 1;
+    anchorsMoved += (!same && anchorIds->GetTuple1(p) >= 0) ? 1 : 0;
+  }
+  EXPECT_GT(moved, 0);
+  EXPECT_EQ(anchorsMoved, 0);
+  EXPECT_EQ(countNonPositiveTets(after), 0);
+  for (const char* name : { "StretchSweeps", "StretchMoves", "StretchRefused" })
+  {
+    EXPECT_NE(after->GetFieldData()->GetArray(name), nullptr) << name;
+  }
+  vtkNew<vtkCrossVolDecompositionValidator> validator;
+  validator->SetInputConnection(stretcher->GetOutputPort());
+  validator->SetTemplateConnection(builder->GetOutputPort());
+  validator->Update();
+  EXPECT_EQ(validator->GetNumberOfViolations(), 0);
+}
+
+TEST(Stretcher, AModelWithoutCPolysIsAnError)
+{
+  vtkSmartPointer<vtkPolyData> sphere = readOff(meshPath("sphere.off"));
+  vtkSmartPointer<vtkUnstructuredGrid> model = meshModel(sphere, farthestPoints(sphere, 4), { 0, 1, 2, 3 });
+  vtkNew<vtkCrossVolTemplateBuilder> builder;
+  builder->SetInputData(model);
+  vtkNew<vtkCrossVolPatchDecomposition> patches;
+  patches->SetInputData(model);
+  patches->SetTemplateConnection(builder->GetOutputPort());
+  vtkNew<vtkCrossVolStretcher> stretcher;
+  stretcher->SetInputConnection(patches->GetOutputPort());
+  stretcher->SetTemplateConnection(builder->GetOutputPort());
+  const std::vector<std::string> errors = updateCollectingErrors(stretcher);
+  ASSERT_EQ(errors.size(), 1u);
+  EXPECT_NE(errors.front().find("not decomposed into C-polys"), std::string::npos) << errors.front();
+  EXPECT_EQ(stretcher->GetOutput()->GetNumberOfCells(), 0);
+}
