@@ -3,7 +3,9 @@
 
 #include "AnchorSampling.h"
 #include "ExactPredicates.h"
+#include "BoundaryDecomposition.h"
 #include "TetGenMeshing.h"
+#include "VolumeDecomposition.h"
 
 #include <tetgen.h>
 
@@ -610,5 +612,16 @@ std::vector<Anchor> fourAnchorsAndCentre(const SurfaceMesh& sphere)
   }
   anchors.push_back({ 4, centroid });
   return anchors;
+}
+ModelComplex decomposedCentredSphere(TemplateComplex& psi)
+{
+  const SurfaceMesh sphere = loadSurface("sphere.off");
+  ModelComplex model = meshedModel(sphere, fourAnchorsAndCentre(sphere), 20000);
+  const TemplateBuildResult built = buildTemplate(model);
+  EXPECT_EQ(built.error, "");
+  psi = built.psi;
+  EXPECT_EQ(decomposeBoundary(model, psi).error, "");
+  EXPECT_EQ(decomposeVolume(model, psi).error, "");
+  return model;
 }
 } // namespace crossvol::test

@@ -97,6 +97,9 @@ ModelComplex meshedModel(const SurfaceMesh& surface, const std::vector<Anchor>& 
 /// the straight tet of the four, where the origin may not be): four cells around an interior
 /// anchor.
 std::vector<Anchor> fourAnchorsAndCentre(const SurfaceMesh& sphere);
+/// The sphere with fourAnchorsAndCentre meshed at 20000 target tets, its template in `psi`, and
+/// fully decomposed (boundary, then volume); construction errors fail the test.
+ModelComplex decomposedCentredSphere(TemplateComplex& psi);
 /// Success when `text` contains `part`; the failure message shows both.
 ::testing::AssertionResult contains(const std::string& text, const std::string& part);
 } // namespace crossvol::test

@@ -91,12 +91,9 @@ TEST(SkeletonParameterization, BoundaryPatchesOfFourAnchorsCoverTheTetFaces)
 
 TEST(SkeletonParameterization, InteriorPatchesOfTheCentredSphereCoverTheirTriangles)
 {
-  const SurfaceMesh sphere = test::loadSurface("sphere.off");
-  ModelComplex model = test::meshedModel(sphere, test::fourAnchorsAndCentre(sphere), 20000);
-  const TemplateBuildResult built = buildTemplate(model);
-  ASSERT_EQ(built.error, "");
-  ASSERT_EQ(decomposeBoundary(model, built.psi).error, "");
-  ASSERT_EQ(decomposeVolume(model, built.psi).error, "");
+  TemplateBuildResult built;
+  ModelComplex model = test::decomposedCentredSphere(built.psi);
+  ASSERT_FALSE(::testing::Test::HasFailure());
   EXPECT_EQ(expectPatchesCoverTheirTriangles(model, built.psi), 10); // 4 boundary + 6 interior
 }
 

@@ -43,12 +43,9 @@ double interiorPatchArea(const ModelComplex& model, const TemplateComplex& psi)
 
 TEST(Stretching, StraightensCurvesAndSmoothsPatchesOfTheCentredSphere)
 {
-  const SurfaceMesh sphere = test::loadSurface("sphere.off");
-  ModelComplex model = test::meshedModel(sphere, test::fourAnchorsAndCentre(sphere), 20000);
-  const TemplateBuildResult built = buildTemplate(model);
-  ASSERT_EQ(built.error, "");
-  ASSERT_EQ(decomposeBoundary(model, built.psi).error, "");
-  ASSERT_EQ(decomposeVolume(model, built.psi).error, "");
+  TemplateBuildResult built;
+  ModelComplex model = test::decomposedCentredSphere(built.psi);
+  ASSERT_FALSE(::testing::Test::HasFailure());
   const double lengthBefore = interiorCurveLength(model, built.psi);
   const double areaBefore = interiorPatchArea(model, built.psi);
   const std::vector<Vec3> before = model.mesh.points();
