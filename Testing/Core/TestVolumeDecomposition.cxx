@@ -88,10 +88,9 @@ TEST(VolumeDecomposition, FourAnchorsOnASphereGiveOneCPoly)
   expectFullyDecomposed(model, built.psi, "sphere, 4 anchors");
 }
 
-// Not green yet: on both models the first interior patch is built, the second (face 4, anchors
-// 0,2,8) fails to close its last loop edge: the wedge between the first patch and the boundary is
-// too thin at one loop vertex for the grown ball to reach the closing ring tet from both ends
-// (Filters/Core/README.md has the diagnosis).
+// Not green yet: 5 of the cube's 18 interior patches are built and 8 of the larger sphere's, then
+// a loop edge cannot be closed: the grown ball reaches its two ends from different parts of their
+// rings (Filters/Core/README.md has the diagnosis; crossvol_decomposition_benchmark the figures).
 TEST(VolumeDecomposition, DISABLED_CubeAndSphereWithEightCornersAndACentre)
 {
   const SurfaceMesh cube = test::loadSurface("cube.off");
