@@ -4,6 +4,7 @@
 #include "CrossVolFieldData.h"
 #include "CrossVolGridConversion.h"
 #include "ExactPredicates.h"
+#include "MapQuality.h"
 #include "SkeletonParameterization.h"
 #include "Stopwatch.h"
 
@@ -19,6 +20,8 @@
 #include <vtkMeanValueCoordinatesInterpolator.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
+
+#include <tuple>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -459,6 +462,38 @@ vtkIdType writeWarped(vtkUnstructuredGrid* sourceGrid,
   return count;
 }
 
+/// Adds cell data `L2Stretch` (crossvol::measureMap, DESIGN.md section 6: both solids at equal
+/// volume; 0 for non-tet cells) and returns its volume-weighted mean and maximum over the
+/// non-inverted tets.
+std::pair<double, double> addStretch(vtkUnstructuredGrid* output, const std::vector<Vec3>& sourcePoints,
+  const std::vector<Vec3>& warped)
+{
+  std::vector<crossvol::Tet> tets;
+  std::vector<vtkIdType> cellOfTet;
+  vtkNew<vtkIdList> cellPoints;
+  for (vtkIdType c = 0; c < output->GetNumberOfCells(); ++c)
+  {
+    if (output->GetCellType(c) == VTK_TETRA)
+    {
+      output->GetCellPoints(c, cellPoints);
+      tets.push_back({ static_cast<Id>(cellPoints->GetId(0)), static_cast<Id>(cellPoints->GetId(1)),
+        static_cast<Id>(cellPoints->GetId(2)), static_cast<Id>(cellPoints->GetId(3)) });
+      cellOfTet.push_back(c);
+    }
+  }
+  const crossvol::MapQuality quality = crossvol::measureMap(sourcePoints, warped, tets);
+  vtkNew<vtkDoubleArray> stretch;
+  stretch->SetName("L2Stretch");
+  stretch->SetNumberOfTuples(output->GetNumberOfCells());
+  stretch->Fill(0.0);
+  for (std::size_t k = 0; k < tets.size(); ++k)
+  {
+    stretch->SetValue(cellOfTet[k], quality.l2Stretch[k]);
+  }
+  output->GetCellData()->AddArray(stretch);
+  return { quality.l2StretchMean, quality.l2StretchMax };
+}
+
 /// Largest distance of a warped source anchor to the target anchor of the same id.
 double largestAnchorGap(const crossvol::ModelComplex& source,
   const crossvol::ModelComplex& target,
@@ -607,6 +642,7 @@ int vtkCrossVolMVCWarp::RequestData(vtkInformation*,
   }
 
   this->InvertedTets = writeWarped(grids[0], sourceMesh.points(), warped, output);
+  std::tie(this->L2StretchMean, this->L2StretchMax) = addStretch(output, sourceMesh.points(), warped);
   const double diagonal = boundingBoxDiagonal(target.mesh);
   this->AnchorError = largestAnchorGap(source, target, warped) / diagonal;
   this->BoundaryFit = largestBoundaryGap(sourceMesh, target.mesh, warped) / diagonal;
@@ -619,6 +655,8 @@ int vtkCrossVolMVCWarp::RequestData(vtkInformation*,
   bridge::addFieldValue(fieldData, "BoundaryFit", this->BoundaryFit);
   bridge::addFieldValue(fieldData, "SourceDomainInverted", this->SourceDomainInverted);
   bridge::addFieldValue(fieldData, "TargetDomainInverted", this->TargetDomainInverted);
+  bridge::addFieldValue(fieldData, "L2StretchMean", this->L2StretchMean);
+  bridge::addFieldValue(fieldData, "L2StretchMax", this->L2StretchMax);
   bridge::addFieldValue(fieldData, "MapSeconds", this->MapSeconds);
   output->SetFieldData(fieldData);
   if (this->UnlocatedPoints > 0)
@@ -640,6 +678,8 @@ void vtkCrossVolMVCWarp::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "LocationTolerance: " << this->LocationTolerance << "\n";
   os << indent << "InvertedTets: " << this->InvertedTets << "\n";
+  os << indent << "L2StretchMean: " << this->L2StretchMean << "\n";
+  os << indent << "L2StretchMax: " << this->L2StretchMax << "\n";
   os << indent << "UnlocatedPoints: " << this->UnlocatedPoints << "\n";
   os << indent << "SourceDomainInverted: " << this->SourceDomainInverted << "\n";
   os << indent << "TargetDomainInverted: " << this->TargetDomainInverted << "\n";

@@ -27,7 +27,8 @@
  * `BoundaryFit` (largest distance of a warped source boundary point to the target's boundary
  * surface, over the diagonal), `SourceDomainInverted` and `TargetDomainInverted` (tets of each
  * domain image whose exact orientation is not positive: a non-zero target count makes locations
- * ambiguous; no untangling is done yet) and `MapSeconds`.
+ * ambiguous; no untangling is done yet), `L2StretchMean`, `L2StretchMax` (cell data `L2Stretch`:
+ * crossvol::measureMap, both solids at equal volume) and `MapSeconds`.
  *
  * Unlocated points raise one vtkErrorMacro (the output is still written, so that the failure
  * can be inspected); an inverted target domain image raises a warning. Bad input (a missing or
@@ -70,6 +71,10 @@ public:
   vtkGetMacro(AnchorError, double);
   vtkGetMacro(BoundaryFit, double);
   vtkGetMacro(MapSeconds, double);
+  /// L2 stretch of the warp (DESIGN.md section 6), volume-weighted mean and maximum over the
+  /// non-inverted tets; per tet in cell data `L2Stretch`.
+  vtkGetMacro(L2StretchMean, double);
+  vtkGetMacro(L2StretchMax, double);
   ///@}
 
 protected:
@@ -86,6 +91,8 @@ protected:
   double AnchorError = 0;
   double BoundaryFit = 0;
   double MapSeconds = 0;
+  double L2StretchMean = 0;
+  double L2StretchMax = 0;
 
 private:
   vtkCrossVolMVCWarp(const vtkCrossVolMVCWarp&) = delete;

@@ -12,6 +12,7 @@ set(crossvol_core_sources
   TetGenMeshing.cxx
   AnchorAttachment.cxx
   SurfaceGeometry.cxx
+  MapQuality.cxx
   MeshQuality.cxx
   TemplateTopology.cxx
   TemplateBuilder.cxx

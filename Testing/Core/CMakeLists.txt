@@ -21,6 +21,7 @@ set(crossvol_core_tests
   TestSkeletonRefinement
   TestSkeletonParameterization
   TestStretching
+  TestMapQuality
   TestVolumeDecomposition
 )
 foreach (test_name IN LISTS crossvol_core_tests)

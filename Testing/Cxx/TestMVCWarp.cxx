@@ -25,6 +25,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include <iostream>
 
 using namespace crossvol::test;
@@ -171,6 +174,25 @@ TEST(MVCWarp, SphereIntoItsBentCopy)
   EXPECT_EQ(invertedTets, 0);
   EXPECT_EQ(invertedTets, invertedSum);
   EXPECT_EQ(invertedTets, static_cast<double>(countNonPositiveTets(output)));
+
+  // L2 stretch: present on every tet, positive and finite, and the summary agrees with the cells.
+  vtkDataArray* stretch = output->GetCellData()->GetArray("L2Stretch");
+  ASSERT_NE(stretch, nullptr);
+  double largest = 0;
+  for (vtkIdType c = 0; c < stretch->GetNumberOfTuples(); ++c)
+  {
+    if (output->GetCellType(c) == VTK_TETRA)
+    {
+      largest = std::max(largest, stretch->GetTuple1(c));
+    }
+  }
+  const double mean = fieldValue(output, "L2StretchMean");
+  std::cout << "L2 stretch mean " << mean << ", max " << fieldValue(output, "L2StretchMax") << "\n";
+  EXPECT_GT(mean, 0.0);
+  EXPECT_LE(mean, fieldValue(output, "L2StretchMax"));
+  EXPECT_TRUE(std::isfinite(largest));
+  EXPECT_DOUBLE_EQ(fieldValue(output, "L2StretchMax"), largest);
+  EXPECT_DOUBLE_EQ(warp->GetL2StretchMax(), largest);
 }
 
 TEST(MVCWarp, MissingTemplateIsAnError)
