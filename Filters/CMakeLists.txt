@@ -9,6 +9,7 @@ set(classes
   vtkCrossVolPatchDecomposition
   vtkCrossVolPeeler
   vtkCrossVolStretcher
+  vtkCrossVolWarpQuality
   vtkCrossVolStageAlgorithm
   vtkCrossVolTemplateBuilder
   vtkCrossVolTetGenMesher

@@ -175,6 +175,21 @@
         <Documentation>Upper bound on the sweeps (they stop earlier once the moves are trivial).</Documentation>
       </IntVectorProperty>
     </SourceProxy>
+    <SourceProxy name="CrossVolWarpQuality" class="vtkCrossVolWarpQuality" label="CrossVol Warp Quality">
+      <Documentation short_help="Scores a warp against its source: exact inversions and L2 stretch per tet.">
+        Input: a grid whose points are warped positions, with the source positions in a point-data array
+        (SourcePosition, as CrossVol MVC Warp writes it). Output: cell data Inverted and L2Stretch (both solids at
+        equal volume); field data InvertedTets, InvertedFraction, L2StretchMean, L2StretchMax.
+      </Documentation>
+      <InputProperty name="Input" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid"/></DataTypeDomain>
+        <Documentation>The warped grid.</Documentation>
+      </InputProperty>
+      <StringVectorProperty name="SourcePositionArray" command="SetSourcePositionArray" number_of_elements="1" default_values="SourcePosition">
+        <Documentation>Point-data array with the source positions (3 components).</Documentation>
+      </StringVectorProperty>
+    </SourceProxy>
     <SourceProxy name="CrossVolMVCWarp" class="vtkCrossVolMVCWarp" label="CrossVol MVC Warp">
       <Documentation short_help="Warps a decomposed source model into a decomposed target through their template.">
         Maps each model onto the template (skeleton by arc length and mean-value patch maps, C-poly interiors by

@@ -8,6 +8,7 @@ add_executable(TestCrossVolFilters
   TestCurveTracer.cxx
   TestPeeler.cxx
   TestStretcher.cxx
+  TestWarpQuality.cxx
   TestMVCWarp.cxx
   FilterTestSupport.cxx)
 target_link_libraries(TestCrossVolFilters PRIVATE CrossVol::Filters CrossVol::Core VTK::CommonCore VTK::CommonDataModel
