@@ -15,8 +15,8 @@ set(classes
   vtkCrossVolTetGenMesher
 )
 # Not wrapped: these expose core types.
-set(sources CrossVolGridConversion.cxx)
-set(private_headers CrossVolFieldData.h CrossVolGridConversion.h CrossVolProgress.h)
+set(sources CrossVolGridConversion.cxx CrossVolMapScores.cxx)
+set(private_headers CrossVolFieldData.h CrossVolGridConversion.h CrossVolMapScores.h CrossVolProgress.h)
 
 vtk_module_add_module(CrossVol::Filters
   CLASSES         ${classes}

@@ -4,7 +4,7 @@
 #include "CrossVolFieldData.h"
 #include "CrossVolGridConversion.h"
 #include "ExactPredicates.h"
-#include "MapQuality.h"
+#include "CrossVolMapScores.h"
 #include "SkeletonParameterization.h"
 #include "Stopwatch.h"
 
@@ -20,13 +20,10 @@
 #include <vtkMeanValueCoordinatesInterpolator.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
-
-#include <tuple>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkStaticCellLocator.h>
-#include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
 
 #include <algorithm>
@@ -414,9 +411,8 @@ private:
   vtkNew<vtkIdList> Candidates;
 };
 
-/// Writes the source grid with the warped points, SourcePosition and Inverted; returns the
-/// number of inverted tets.
-vtkIdType writeWarped(vtkUnstructuredGrid* sourceGrid,
+/// Writes the source grid with the warped points and SourcePosition.
+void writeWarped(vtkUnstructuredGrid* sourceGrid,
   const std::vector<Vec3>& sourcePoints,
   const std::vector<Vec3>& warped,
   vtkUnstructuredGrid* output)
@@ -439,59 +435,6 @@ vtkIdType writeWarped(vtkUnstructuredGrid* sourceGrid,
   }
   output->SetPoints(warpedPoints);
   output->GetPointData()->AddArray(sourcePosition);
-
-  vtkNew<vtkUnsignedCharArray> inverted;
-  inverted->SetName("Inverted");
-  inverted->SetNumberOfTuples(output->GetNumberOfCells());
-  vtkNew<vtkIdList> cellPoints;
-  vtkIdType count = 0;
-  for (vtkIdType c = 0; c < output->GetNumberOfCells(); ++c)
-  {
-    unsigned char flag = 0;
-    if (output->GetCellType(c) == VTK_TETRA)
-    {
-      output->GetCellPoints(c, cellPoints);
-      const auto p = [&](int k) -> const Vec3&
-      { return warped[static_cast<size_t>(cellPoints->GetId(k))]; };
-      flag = crossvol::orientation(p(0), p(1), p(2), p(3)) <= 0 ? 1 : 0;
-    }
-    inverted->SetValue(c, flag);
-    count += flag;
-  }
-  output->GetCellData()->AddArray(inverted);
-  return count;
-}
-
-/// Adds cell data `L2Stretch` (crossvol::measureMap, DESIGN.md section 6: both solids at equal
-/// volume; 0 for non-tet cells) and returns its volume-weighted mean and maximum over the
-/// non-inverted tets.
-std::pair<double, double> addStretch(vtkUnstructuredGrid* output, const std::vector<Vec3>& sourcePoints,
-  const std::vector<Vec3>& warped)
-{
-  std::vector<crossvol::Tet> tets;
-  std::vector<vtkIdType> cellOfTet;
-  vtkNew<vtkIdList> cellPoints;
-  for (vtkIdType c = 0; c < output->GetNumberOfCells(); ++c)
-  {
-    if (output->GetCellType(c) == VTK_TETRA)
-    {
-      output->GetCellPoints(c, cellPoints);
-      tets.push_back({ static_cast<Id>(cellPoints->GetId(0)), static_cast<Id>(cellPoints->GetId(1)),
-        static_cast<Id>(cellPoints->GetId(2)), static_cast<Id>(cellPoints->GetId(3)) });
-      cellOfTet.push_back(c);
-    }
-  }
-  const crossvol::MapQuality quality = crossvol::measureMap(sourcePoints, warped, tets);
-  vtkNew<vtkDoubleArray> stretch;
-  stretch->SetName("L2Stretch");
-  stretch->SetNumberOfTuples(output->GetNumberOfCells());
-  stretch->Fill(0.0);
-  for (std::size_t k = 0; k < tets.size(); ++k)
-  {
-    stretch->SetValue(cellOfTet[k], quality.l2Stretch[k]);
-  }
-  output->GetCellData()->AddArray(stretch);
-  return { quality.l2StretchMean, quality.l2StretchMax };
 }
 
 /// Largest distance of a warped source anchor to the target anchor of the same id.
@@ -641,8 +584,11 @@ int vtkCrossVolMVCWarp::RequestData(vtkInformation*,
     }
   }
 
-  this->InvertedTets = writeWarped(grids[0], sourceMesh.points(), warped, output);
-  std::tie(this->L2StretchMean, this->L2StretchMax) = addStretch(output, sourceMesh.points(), warped);
+  writeWarped(grids[0], sourceMesh.points(), warped, output);
+  const crossvol::MapQuality scores = bridge::addMapScores(output, sourceMesh.points(), warped);
+  this->InvertedTets = scores.invertedTets;
+  this->L2StretchMean = scores.l2StretchMean;
+  this->L2StretchMax = scores.l2StretchMax;
   const double diagonal = boundingBoxDiagonal(target.mesh);
   this->AnchorError = largestAnchorGap(source, target, warped) / diagonal;
   this->BoundaryFit = largestBoundaryGap(sourceMesh, target.mesh, warped) / diagonal;

@@ -2,20 +2,15 @@
 #include "vtkCrossVolWarpQuality.h"
 
 #include "CrossVolFieldData.h"
-#include "MapQuality.h"
+#include "CrossVolMapScores.h"
 
-#include <vtkCellData.h>
-#include <vtkCellType.h>
 #include <vtkDataArray.h>
-#include <vtkDoubleArray.h>
 #include <vtkFieldData.h>
-#include <vtkIdList.h>
 #include <vtkInformation.h>
 #include <vtkInformationVector.h>
 #include <vtkNew.h>
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
-#include <vtkUnsignedCharArray.h>
 #include <vtkUnstructuredGrid.h>
 
 #include <vector>
@@ -42,47 +37,20 @@ int vtkCrossVolWarpQuality::RequestData(vtkInformation*, vtkInformationVector** 
     source->GetTuple(v, sourcePoints[v].data());
     input->GetPoint(v, warpedPoints[v].data());
   }
-  std::vector<crossvol::Tet> tets;
-  std::vector<vtkIdType> cellOfTet;
-  vtkNew<vtkIdList> cellPoints;
-  for (vtkIdType c = 0; c < input->GetNumberOfCells(); ++c)
+  output->ShallowCopy(input);
+  const crossvol::MapQuality quality = crossvol::vtkbridge::addMapScores(output, sourcePoints, warpedPoints);
+  if (quality.inverted.empty())
   {
-    if (input->GetCellType(c) == VTK_TETRA)
-    {
-      input->GetCellPoints(c, cellPoints);
-      tets.push_back({ static_cast<crossvol::Id>(cellPoints->GetId(0)), static_cast<crossvol::Id>(cellPoints->GetId(1)),
-        static_cast<crossvol::Id>(cellPoints->GetId(2)), static_cast<crossvol::Id>(cellPoints->GetId(3)) });
-      cellOfTet.push_back(c);
-    }
-  }
-  if (tets.empty())
-  {
+    output->Initialize();
     vtkErrorMacro(<< "Cannot score the warp: the input has no tetrahedra");
     return 1;
   }
-  const crossvol::MapQuality quality = crossvol::measureMap(sourcePoints, warpedPoints, tets);
-  output->ShallowCopy(input);
-  vtkNew<vtkUnsignedCharArray> inverted;
-  inverted->SetName("Inverted");
-  inverted->SetNumberOfTuples(input->GetNumberOfCells());
-  inverted->Fill(0);
-  vtkNew<vtkDoubleArray> stretch;
-  stretch->SetName("L2Stretch");
-  stretch->SetNumberOfTuples(input->GetNumberOfCells());
-  stretch->Fill(0.0);
-  for (std::size_t k = 0; k < tets.size(); ++k)
-  {
-    inverted->SetValue(cellOfTet[k], quality.inverted[k]);
-    stretch->SetValue(cellOfTet[k], quality.l2Stretch[k]);
-  }
-  output->GetCellData()->AddArray(inverted);
-  output->GetCellData()->AddArray(stretch);
   this->InvertedTets = quality.invertedTets;
   this->L2StretchMean = quality.l2StretchMean;
   this->L2StretchMax = quality.l2StretchMax;
   vtkNew<vtkFieldData> fieldData;
   crossvol::vtkbridge::addFieldValue(fieldData, "InvertedTets", this->InvertedTets);
-  crossvol::vtkbridge::addFieldValue(fieldData, "InvertedFraction", double(this->InvertedTets) / double(tets.size()));
+  crossvol::vtkbridge::addFieldValue(fieldData, "InvertedFraction", double(this->InvertedTets) / double(quality.inverted.size()));
   crossvol::vtkbridge::addFieldValue(fieldData, "L2StretchMean", this->L2StretchMean);
   crossvol::vtkbridge::addFieldValue(fieldData, "L2StretchMax", this->L2StretchMax);
   output->SetFieldData(fieldData);
