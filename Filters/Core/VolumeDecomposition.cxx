@@ -27,7 +27,6 @@ struct Skeleton
 {
   std::vector<Id> patchOfFace;             ///< per mesh face: template face or InvalidId
   std::vector<char> vertexOnSkeleton;      ///< per mesh vertex: on a curve edge or patch face
-  std::vector<char> vertexOnCurve;         ///< per mesh vertex: on a curve edge
   std::vector<Id> curveOfEdge;             ///< per mesh edge: template edge or InvalidId
   std::vector<std::vector<Id>> curvePaths; ///< per template edge: anchor edges[e][0] -> edges[e][1]
   std::vector<char> faceBuilt;             ///< per template face
@@ -54,7 +53,6 @@ std::string buildSkeleton(const ModelComplex& model, const TemplateComplex& psi,
   const TetMesh& mesh = model.mesh;
   skeleton.patchOfFace.assign(mesh.numberOfFaces(), InvalidId);
   skeleton.vertexOnSkeleton.assign(mesh.numberOfPoints(), 0);
-  skeleton.vertexOnCurve.assign(mesh.numberOfPoints(), 0);
   skeleton.curveOfEdge.assign(mesh.numberOfEdges(), InvalidId);
   skeleton.faceBuilt.assign(psi.faces.size(), 0);
   for (const LabeledFace& f : model.patchFaces)
@@ -69,7 +67,6 @@ std::string buildSkeleton(const ModelComplex& model, const TemplateComplex& psi,
   for (const LabeledEdge& c : model.curveEdges)
   {
     skeleton.vertexOnSkeleton[c.vertices[0]] = skeleton.vertexOnSkeleton[c.vertices[1]] = 1;
-    skeleton.vertexOnCurve[c.vertices[0]] = skeleton.vertexOnCurve[c.vertices[1]] = 1;
     const Id meshEdge = mesh.findEdge(c.vertices[0], c.vertices[1]);
     if (meshEdge == InvalidId)
     {

@@ -30,9 +30,7 @@ ModelComplex meshModel(const SurfaceMesh& surface, const std::vector<Anchor>& an
 {
   MeshingOptions options;
   options.maxVolume = maxVolume;
-  MeshingResult meshed = tetrahedralizeSurface(surface, anchors, options);
-  EXPECT_EQ(meshed.error, "");
-  return toModel(std::move(meshed));
+  return test::meshedModel(surface, anchors, options);
 }
 
 /// A template from a layout by coning every layout triangle to one interior anchor (valid when

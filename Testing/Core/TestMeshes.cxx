@@ -593,13 +593,18 @@ SurfaceMesh boundarySurface(const TetMesh& mesh)
   }
   return ::testing::AssertionFailure() << "'" << text << "' does not contain '" << part << "'";
 }
+ModelComplex meshedModel(const SurfaceMesh& surface, const std::vector<Anchor>& anchors, const MeshingOptions& options)
+{
+  MeshingResult meshed = tetrahedralizeSurface(surface, anchors, options);
+  EXPECT_EQ(meshed.error, "");
+  return toModel(std::move(meshed));
+}
+
 ModelComplex meshedModel(const SurfaceMesh& surface, const std::vector<Anchor>& anchors, Id targetTets)
 {
   MeshingOptions options;
   options.targetTets = targetTets;
-  MeshingResult meshed = tetrahedralizeSurface(surface, anchors, options);
-  EXPECT_EQ(meshed.error, "");
-  return toModel(std::move(meshed));
+  return meshedModel(surface, anchors, options);
 }
 
 std::vector<Anchor> fourAnchorsAndCentre(const SurfaceMesh& sphere)

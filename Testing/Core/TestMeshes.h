@@ -71,6 +71,7 @@ ModelComplex uniformlyRefinedModel(const TemplateComplex& psi, Id minTets);
 } // namespace crossvol::test
 
 #include "AnchorSet.h"
+#include "TetGenMeshing.h"
 #include "SurfaceMesh.h"
 
 #include <gtest/gtest.h>
@@ -90,8 +91,10 @@ SurfaceMesh tetSurface(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& 
 SurfaceMesh mergedSurface(const SurfaceMesh& first, const SurfaceMesh& second);
 /// The boundary faces of `mesh`, outward, over all of its points.
 SurfaceMesh boundarySurface(const TetMesh& mesh);
-/// The TetGen model of `surface` with `anchors` at about `targetTets` tets (0: TetGen's own
-/// size); records a test failure when meshing fails.
+/// The TetGen model of `surface` with `anchors` under `options`; records a test failure when
+/// meshing fails.
+ModelComplex meshedModel(const SurfaceMesh& surface, const std::vector<Anchor>& anchors, const MeshingOptions& options);
+/// The same at about `targetTets` tets (0: TetGen's own size).
 ModelComplex meshedModel(const SurfaceMesh& surface, const std::vector<Anchor>& anchors, Id targetTets);
 /// The 4 farthest-point anchors of `sphere` (ids 0..3) and anchor 4 at their centroid (inside
 /// the straight tet of the four, where the origin may not be): four cells around an interior

@@ -19,13 +19,6 @@ using namespace crossvol;
 
 namespace
 {
-ModelComplex meshModel(const SurfaceMesh& surface, const std::vector<Anchor>& anchors, const MeshingOptions& options)
-{
-  MeshingResult meshed = tetrahedralizeSurface(surface, anchors, options);
-  EXPECT_EQ(meshed.error, "");
-  return toModel(std::move(meshed));
-}
-
 MeshingOptions aroundTets(Id targetTets)
 {
   MeshingOptions options;
@@ -81,7 +74,7 @@ std::vector<Anchor> cubeAnchors(const SurfaceMesh& cube)
 TEST(VolumeDecomposition, FourAnchorsOnASphereGiveOneCPoly)
 {
   const SurfaceMesh sphere = test::loadSurface("sphere.off");
-  const ModelComplex model = meshModel(sphere, farthestPointAnchors(sphere, 4), MeshingOptions{});
+  const ModelComplex model = test::meshedModel(sphere, farthestPointAnchors(sphere, 4), MeshingOptions{});
   const TemplateBuildResult built = buildTemplate(model);
   ASSERT_EQ(built.error, "");
   ASSERT_EQ(built.psi.cellFaces.size(), 1u);
@@ -96,7 +89,7 @@ TEST(VolumeDecomposition, DISABLED_CubeAndSphereWithEightCornersAndACentre)
   const SurfaceMesh cube = test::loadSurface("cube.off");
   const SurfaceMesh sphere = test::loadSurface("larger_sphere.off");
   const std::vector<Anchor> anchors = cubeAnchors(cube);
-  const ModelComplex cubeModel = meshModel(cube, anchors, aroundTets(20000));
+  const ModelComplex cubeModel = test::meshedModel(cube, anchors, aroundTets(20000));
   const TemplateBuildResult built = buildTemplate(cubeModel);
   ASSERT_EQ(built.error, "");
   const TemplateComplex& psi = built.psi;
@@ -119,7 +112,7 @@ TEST(VolumeDecomposition, DISABLED_CubeAndSphereWithEightCornersAndACentre)
   }
   MeshingOptions options = aroundTets(20000);
   options.surfaceTolerance = 0.01;
-  expectFullyDecomposed(meshModel(sphere, sphereAnchors, options), psi, "sphere, 8+1 anchors");
+  expectFullyDecomposed(test::meshedModel(sphere, sphereAnchors, options), psi, "sphere, 8+1 anchors");
 }
 
 // Four surface anchors and the centre: four cells around an interior anchor, so interior curves,
@@ -138,7 +131,7 @@ TEST(VolumeDecomposition, FourAnchorsAndTheCentreOnASphere)
 TEST(VolumeDecomposition, AnUndecomposedBoundaryIsReported)
 {
   const SurfaceMesh sphere = test::loadSurface("sphere.off");
-  ModelComplex model = meshModel(sphere, farthestPointAnchors(sphere, 4), MeshingOptions{});
+  ModelComplex model = test::meshedModel(sphere, farthestPointAnchors(sphere, 4), MeshingOptions{});
   const TemplateBuildResult built = buildTemplate(model);
   ASSERT_EQ(built.error, "");
   const VolumeDecompositionResult result = decomposeVolume(model, built.psi);
@@ -150,7 +143,7 @@ TEST(VolumeDecomposition, AnUndecomposedBoundaryIsReported)
 TEST(VolumeDecomposition, AbortingStopsWithAMessage)
 {
   const SurfaceMesh cube = test::loadSurface("cube.off");
-  ModelComplex model = meshModel(cube, cubeAnchors(cube), aroundTets(5000));
+  ModelComplex model = test::meshedModel(cube, cubeAnchors(cube), aroundTets(5000));
   const TemplateBuildResult built = buildTemplate(model);
   ASSERT_EQ(built.error, "");
   ASSERT_EQ(decomposeBoundary(model, built.psi).error, "");
