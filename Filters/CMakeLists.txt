@@ -9,6 +9,7 @@ set(classes
   vtkCrossVolPatchDecomposition
   vtkCrossVolPeeler
   vtkCrossVolStretcher
+  vtkCrossVolStructureTransfer
   vtkCrossVolWarpQuality
   vtkCrossVolStageAlgorithm
   vtkCrossVolTemplateBuilder

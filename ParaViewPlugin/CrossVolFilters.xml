@@ -218,5 +218,35 @@
         <Documentation>How far outside a domain-image tet (barycentric) a point may lie and still be located in it.</Documentation>
       </DoubleVectorProperty>
     </SourceProxy>
+    <SourceProxy name="CrossVolStructureTransfer" class="vtkCrossVolStructureTransfer" label="CrossVol Structure Transfer">
+      <Documentation short_help="Carries a structure embedded in the source solid (a surface, curves, points) into the target through a warp.">
+        Each structure point is located in the source tets of the warp (their SourcePosition coordinates) and mapped
+        with its barycentric coordinates onto the tet's warped positions. The output has the structure's type,
+        cells and attributes, with point data SourcePosition and Located (0 for points in no source tet) and field
+        data UnlocatedPoints. Points outside the source solid raise an error (they keep their positions) or, with
+        OutsidePolicy ClampToNearestTet, are mapped from the closest point of the nearest tet.
+      </Documentation>
+      <InputProperty name="Input" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkPointSet"/></DataTypeDomain>
+        <Documentation>The structure, in source coordinates (any point set: polydata, unstructured grid, ...).</Documentation>
+      </InputProperty>
+      <InputProperty name="Warp" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid"/></DataTypeDomain>
+        <Documentation>The warp: the output of CrossVol MVC Warp (warped points, point data SourcePosition).</Documentation>
+      </InputProperty>
+      <IntVectorProperty name="OutsidePolicy" command="SetOutsidePolicy" number_of_elements="1" default_values="0">
+        <EnumerationDomain name="enum">
+          <Entry value="0" text="Error on outside"/>
+          <Entry value="1" text="Clamp to nearest tet"/>
+        </EnumerationDomain>
+        <Documentation>What happens to points in no source tet: an error (they keep their positions), or the closest point of the nearest tet is mapped.</Documentation>
+      </IntVectorProperty>
+      <DoubleVectorProperty name="LocationTolerance" command="SetLocationTolerance" number_of_elements="1" default_values="1e-9">
+        <DoubleRangeDomain name="range" min="0" max="0.1"/>
+        <Documentation>How far outside a source tet (barycentric) a point may lie and still be located in it.</Documentation>
+      </DoubleVectorProperty>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -10,6 +10,7 @@ add_executable(TestCrossVolFilters
   TestStretcher.cxx
   TestWarpQuality.cxx
   TestMVCWarp.cxx
+  TestStructureTransfer.cxx
   FilterTestSupport.cxx)
 target_link_libraries(TestCrossVolFilters PRIVATE CrossVol::Filters CrossVol::Core VTK::CommonCore VTK::CommonDataModel
   VTK::IOXML VTK::TestingCore GTest::GTest GTest::Main)
@@ -23,9 +24,11 @@ gtest_discover_tests(TestCrossVolFilters TEST_PREFIX "Filters." DISCOVERY_TIMEOU
 vtk_add_test_cxx(CrossVolImageTests image_tests
   TestMesherRendering.cxx
   TestBoundaryPatchesRendering.cxx
-  TestCPolysRendering.cxx)
+  TestCPolysRendering.cxx
+  TestStructureTransferRendering.cxx)
 vtk_test_cxx_executable(CrossVolImageTests image_tests RENDERING_FACTORY)
-target_link_libraries(CrossVolImageTests PRIVATE CrossVolScene VTK::IOXML VTK::TestingRendering
+# CrossVol::Core for the bend of BentSphereWarp.h.
+target_link_libraries(CrossVolImageTests PRIVATE CrossVolScene CrossVol::Core VTK::IOXML VTK::TestingRendering
   VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::FiltersCore VTK::FiltersExtraction
   VTK::FiltersGeometry VTK::RenderingCore)
 target_compile_definitions(CrossVolImageTests PRIVATE

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: AGPL-3.0-or-later
 """Loads the CrossVol plugin headlessly and runs its reader, mesher, template builder, patch
-decomposition and Peeler proxies.
+decomposition, Peeler, MVC warp and structure transfer proxies.
 
 usage: pvpython|pvbatch test_plugin.py PLUGIN.so MESH_DIR EXAMPLE_DATA_DIR
 """
@@ -58,4 +58,27 @@ tet_domains = {domain.GetValue(c) for c in range(decomposed.GetNumberOfCells())
 print(f"plugin peeler: {decomposed.GetNumberOfCells()} cells, C-polys of the tets: {sorted(tet_domains)}")
 assert tet_domains == {0}, tet_domains
 assert decomposed.GetFieldData().GetArray("NumberOfPatches") is not None
+
+# The one-cell model warped onto itself (the identity), and a structure carried through it: the
+# tetrahedron's surface shrunken about its centroid (0.25, 0.25, 0.25) stays where it is.
+from paraview.simple import Transform  # noqa: E402
+
+warp = CrossVolMVCWarp(Source=peeler, Target=peeler, Template=builder)  # noqa: F821
+inner = Transform(Input=tet_reader)
+inner.Transform.Translate = [0.125, 0.125, 0.125]
+inner.Transform.Scale = [0.5, 0.5, 0.5]
+transfer = CrossVolStructureTransfer(Input=inner, Warp=warp)  # noqa: F821
+transfer.OutsidePolicy = "Clamp to nearest tet"
+transfer.UpdatePipeline()
+carried = servermanager.Fetch(transfer)
+expected = servermanager.Fetch(inner)
+unlocated = carried.GetFieldData().GetArray("UnlocatedPoints").GetValue(0)
+gap = max(abs(carried.GetPoint(p)[k] - expected.GetPoint(p)[k])
+          for p in range(expected.GetNumberOfPoints()) for k in range(3))
+print(f"plugin structure transfer: {carried.GetClassName()}, {carried.GetNumberOfPoints()} points, "
+      f"{unlocated} unlocated, largest move {gap}")
+assert carried.IsA("vtkPolyData"), carried.GetClassName()
+assert carried.GetNumberOfPoints() == 4 and carried.GetNumberOfPolys() == 4
+assert unlocated == 0, unlocated
+assert gap < 1e-12, gap
 print("plugin test passed")

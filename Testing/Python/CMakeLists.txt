@@ -34,3 +34,10 @@ add_test(NAME "Python.example_decompose_cpolys"
           "${CMAKE_BINARY_DIR}/Testing/Temporary/example_decompose_cpolys" --tets 20000 --until cpolys)
 set_tests_properties("Python.example_decompose_cpolys" PROPERTIES LABELS "python"
   ENVIRONMENT "${crossvol_python_env}" PASS_REGULAR_EXPRESSION "\n0 violations \\(full oracle\\)")
+# The structure-transfer example on the pair that warps today (the sphere with 4 anchors into its
+# bent copy): every point of the shrunken boundary must be carried into the target.
+add_test(NAME "Python.example_transfer_structure"
+  COMMAND "${Python3_EXECUTABLE}" "${PROJECT_SOURCE_DIR}/Examples/Python/transfer_structure.py"
+          "${CROSSVOL_TEST_MESH_DIR}/sphere.off" "${CMAKE_BINARY_DIR}/Testing/Temporary/example_transfer_structure")
+set_tests_properties("Python.example_transfer_structure" PROPERTIES LABELS "python"
+  ENVIRONMENT "${crossvol_python_env}" PASS_REGULAR_EXPRESSION "\n[0-9]+ structure points, 0 unlocated points")

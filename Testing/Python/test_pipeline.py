@@ -32,7 +32,8 @@ def count_tets(grid):
 
 def test_package_exposes_the_filters():
     for name in ("vtkCrossVolOFFReader", "vtkCrossVolAnchorReader", "vtkCrossVolTetGenMesher",
-                 "vtkCrossVolAnchorAttacher", "vtkCrossVolDecompositionValidator"):
+                 "vtkCrossVolAnchorAttacher", "vtkCrossVolDecompositionValidator",
+                 "vtkCrossVolMVCWarp", "vtkCrossVolStructureTransfer"):
         assert name in crossvol.__all__
 
 
