@@ -43,8 +43,9 @@ using Point = std::array<double, 3>;
 class SourceTets
 {
 public:
-  /// Reads the warp; returns what is wrong with it (empty when usable).
-  std::string read(vtkUnstructuredGrid* warp)
+  /// Reads the warp; returns what is wrong with it (empty when usable). Points are located in
+  /// tets down to barycentric -tolerance.
+  std::string read(vtkUnstructuredGrid* warp, double tolerance)
   {
     if (!warp || warp->GetNumberOfPoints() == 0)
     {
@@ -88,7 +89,29 @@ public:
     }
     this->Locator->SetDataSet(this->Grid);
     this->Locator->BuildLocator();
-    this->SearchRadius = std::sqrt(this->Grid->GetLength2());
+    // The points whose barycentric coordinates are all >= -tolerance form the tet scaled by
+    // 1 + 4 tolerance about its centroid, so they are within 4 tolerance times its diameter
+    // (at most the grid's diagonal) of it.
+    this->Tolerance = tolerance;
+    this->SearchRadius = 4 * std::max(tolerance, 1e-12) * std::sqrt(this->Grid->GetLength2());
+    // The tets' bounds grown by that radius: a cheap rejection of most of the locator's
+    // candidates (those of the bins the point is in, about 80 per point on the test meshes).
+    this->Bounds.reserve(this->Tets.size());
+    for (const std::array<vtkIdType, 4>& tet : this->Tets)
+    {
+      std::array<double, 6> box;
+      for (int axis = 0; axis < 3; ++axis)
+      {
+        box[2 * axis] = std::numeric_limits<double>::infinity();
+        box[2 * axis + 1] = -std::numeric_limits<double>::infinity();
+        for (vtkIdType v : tet)
+        {
+          box[2 * axis] = std::min(box[2 * axis], this->Source[v][axis] - this->SearchRadius);
+          box[2 * axis + 1] = std::max(box[2 * axis + 1], this->Source[v][axis] + this->SearchRadius);
+        }
+      }
+      this->Bounds.push_back(box);
+    }
     return {};
   }
 
@@ -107,11 +130,9 @@ public:
   /// The tet containing p: the candidate with the largest smallest barycentric coordinate,
   /// accepted down to -tolerance (a point on a shared face or edge is in several tets, and all
   /// give the same image). -1 when none.
-  vtkIdType locate(const double p[3], double tolerance, vtkIdList* candidates, double w[4]) const
+  vtkIdType locate(const double p[3], vtkIdList* candidates, double w[4]) const
   {
-    // A point outside a tet by barycentric -tolerance is within tolerance times the tet's
-    // height of it, so this box reaches every tet that may take it.
-    const double r = std::max(tolerance, 1e-12) * this->SearchRadius;
+    const double r = this->SearchRadius;
     double box[6] = { p[0] - r, p[0] + r, p[1] - r, p[1] + r, p[2] - r, p[2] + r };
     this->Locator->FindCellsWithinBounds(box, candidates);
     double best = -std::numeric_limits<double>::infinity();
@@ -120,6 +141,11 @@ public:
     {
       double c[4];
       const vtkIdType t = candidates->GetId(k);
+      const std::array<double, 6>& b = this->Bounds[t];
+      if (p[0] < b[0] || p[0] > b[1] || p[1] < b[2] || p[1] > b[3] || p[2] < b[4] || p[2] > b[5])
+      {
+        continue;
+      }
       if (this->barycentric(p, t, c) && *std::min_element(c, c + 4) > best)
       {
         best = *std::min_element(c, c + 4);
@@ -127,7 +153,7 @@ public:
         std::copy(c, c + 4, w);
       }
     }
-    return best >= -tolerance ? bestTet : -1;
+    return best >= -this->Tolerance ? bestTet : -1;
   }
 
   /// The nearest tet to p and the barycentric coordinates of its closest point to p.
@@ -170,8 +196,10 @@ private:
   std::vector<Point> Source;
   std::vector<Point> Warped;
   vtkNew<vtkUnstructuredGrid> Grid; ///< the tets on Source, for the locator
+  std::vector<std::array<double, 6>> Bounds; ///< per tet, grown by SearchRadius
   vtkNew<vtkStaticCellLocator> Locator;
-  double SearchRadius = 0; ///< the grid's diagonal
+  double Tolerance = 0;
+  double SearchRadius = 0;
 };
 
 /// Maps a range of structure points (the body of the vtkSMPTools loop): the locator's queries
@@ -181,13 +209,11 @@ struct TransferPoints
   TransferPoints(const SourceTets& tets,
     vtkPoints* input,
     bool clamp,
-    double tolerance,
     std::vector<Point>& output,
     std::vector<unsigned char>& located)
     : Tets(tets)
     , Input(input)
     , Clamp(clamp)
-    , Tolerance(tolerance)
     , Output(output)
     , Located(located)
   {
@@ -196,7 +222,6 @@ struct TransferPoints
   const SourceTets& Tets;
   vtkPoints* Input;
   const bool Clamp;
-  const double Tolerance;
   std::vector<Point>& Output;
   std::vector<unsigned char>& Located;
   vtkSMPThreadLocalObject<vtkIdList> Candidates;
@@ -212,7 +237,7 @@ struct TransferPoints
       double p[3];
       this->Input->GetPoint(v, p);
       double w[4];
-      vtkIdType t = this->Tets.locate(p, this->Tolerance, candidates, w);
+      vtkIdType t = this->Tets.locate(p, candidates, w);
       this->Located[v] = t >= 0 ? 1 : 0;
       if (t < 0 && this->Clamp)
       {
@@ -308,7 +333,8 @@ int vtkCrossVolStructureTransfer::RequestData(vtkInformation*,
     return 1;
   }
   SourceTets tets;
-  const std::string error = tets.read(vtkUnstructuredGrid::GetData(inputVector[1], 0));
+  const std::string error =
+    tets.read(vtkUnstructuredGrid::GetData(inputVector[1], 0), this->LocationTolerance);
   if (!error.empty())
   {
     vtkErrorMacro("Cannot transfer: " << error);
@@ -319,8 +345,8 @@ int vtkCrossVolStructureTransfer::RequestData(vtkInformation*,
   const vtkIdType n = input->GetNumberOfPoints();
   std::vector<Point> transferred(static_cast<size_t>(n));
   std::vector<unsigned char> located(static_cast<size_t>(n), 0);
-  TransferPoints body(tets, input->GetPoints(), this->OutsidePolicy == ClampToNearestTet,
-    this->LocationTolerance, transferred, located);
+  TransferPoints body(
+    tets, input->GetPoints(), this->OutsidePolicy == ClampToNearestTet, transferred, located);
   // In blocks, so that progress and abort are handled between the parallel loops (neither is
   // thread-safe inside them).
   const vtkIdType block = 4096;

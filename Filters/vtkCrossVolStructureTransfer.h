@@ -14,8 +14,9 @@
  * the warp's tets at their SourcePosition coordinates (a vtkStaticCellLocator gives the
  * candidates; the candidate with the largest smallest barycentric coordinate wins, accepted down
  * to -LocationTolerance and clamped to the tet), and its barycentric coordinates are applied to
- * the tet's warped positions. A point at a source vertex lands exactly on that vertex's warped
- * position.
+ * the tet's warped positions (vtkTetra::BarycentricCoords). A point at a source vertex lands on
+ * that vertex's warped position up to rounding. The search costs about 17 us per point on one
+ * thread (the warp of a 2700-tet sphere; the loop runs on vtkSMPTools).
  *
  * Points in no tet (outside the source solid) follow OutsidePolicy:
  * - ErrorOnOutside (default): one vtkErrorMacro counting them; they keep their positions, so the

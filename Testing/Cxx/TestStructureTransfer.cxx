@@ -248,6 +248,26 @@ TEST(StructureTransfer, PointOutsideTheSourceFollowsThePolicy)
   }
 }
 
+TEST(StructureTransfer, LocationToleranceTakesPointsJustOutside)
+{
+  // Beyond the cube's face x = 1 by 2e-4 and 5e-3: barycentric -2e-4 and -5e-3 in the tets on
+  // that face (the cube's edges have length 1).
+  const std::vector<Point> points = { { 0.2, 0.3, 0.4 }, { 1.0002, 0.5, 0.3 }, { 1.005, 0.5, 0.3 } };
+  vtkNew<vtkCrossVolStructureTransfer> transfer;
+  transfer->SetLocationTolerance(1e-3);
+  transfer->SetInputData(structureOf(points));
+  transfer->SetWarpData(cubeWarp());
+  expectOneErrorMatching(updateCollectingErrors(transfer), "1 of 3 structure points");
+  vtkPointSet* output = transfer->GetOutput();
+  vtkDataArray* located = output->GetPointData()->GetArray("Located");
+  EXPECT_EQ(located->GetTuple1(1), 1);
+  EXPECT_EQ(located->GetTuple1(2), 0);
+  // Its coordinates clamped to the tet: mapped from a point of the face, within its offset of
+  // the projection (1, 0.5, 0.3).
+  EXPECT_LE(distance(pointOf(output, 1), affine({ 1, 0.5, 0.3 })), 1e-3);
+  EXPECT_EQ(pointOf(output, 2), points[2]);
+}
+
 TEST(StructureTransfer, BadInputIsAnErrorWithAnEmptyOutput)
 {
   const std::vector<Point> points = { { 0.2, 0.3, 0.4 }, { 0.6, 0.1, 0.3 }, { 0.5, 0.5, 0.9 } };
