@@ -61,8 +61,8 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter Development)
 # ParaView only loads the VTK modules it needs itself; ask for ours so that their own
 # dependencies (X11, GLEW, ...) are found as well. This resolves to ParaView's bundled VTK.
 find_package(VTK REQUIRED COMPONENTS
-  CommonCore CommonDataModel CommonExecutionModel CommonMisc CommonSystem
-  FiltersCore FiltersExtraction FiltersGeneral FiltersGeometry FiltersSources
+  CommonCore CommonDataModel CommonExecutionModel CommonMisc CommonSystem CommonTransforms
+  FiltersCore FiltersExtraction FiltersGeneral FiltersGeometry FiltersModeling FiltersSources
   IOCore IOGeometry IOImage IOLegacy IOPLY IOXML
   InteractionStyle RenderingCore RenderingOpenGL2 TestingCore TestingRendering
   WrappingPythonCore)

@@ -13,10 +13,11 @@ set(classes
   vtkCrossVolStageAlgorithm
   vtkCrossVolTemplateBuilder
   vtkCrossVolTetGenMesher
+  vtkCrossVolThinPlateSplineWarp
 )
 # Not wrapped: these expose core types.
-set(sources CrossVolGridConversion.cxx CrossVolMapScores.cxx)
-set(private_headers CrossVolFieldData.h CrossVolGridConversion.h CrossVolMapScores.h CrossVolProgress.h)
+set(sources CrossVolGridConversion.cxx CrossVolMapFit.cxx CrossVolMapScores.cxx)
+set(private_headers CrossVolFieldData.h CrossVolGridConversion.h CrossVolMapFit.h CrossVolMapScores.h CrossVolProgress.h)
 
 vtk_module_add_module(CrossVol::Filters
   CLASSES         ${classes}

@@ -218,5 +218,24 @@
         <Documentation>How far outside a domain-image tet (barycentric) a point may lie and still be located in it.</Documentation>
       </DoubleVectorProperty>
     </SourceProxy>
+    <SourceProxy name="CrossVolThinPlateSplineWarp" class="vtkCrossVolThinPlateSplineWarp" label="CrossVol Thin Plate Spline Warp">
+      <Documentation short_help="Warps a source model into a target by the thin-plate spline through their anchors (the baseline).">
+        vtkThinPlateSplineTransform with the R basis on the anchor pairs matched by AnchorId. It interpolates the
+        anchors but ignores the target's boundary. Output: the source grid with warped points, point data
+        SourcePosition, cell data Inverted and L2Stretch; field data InvertedTets, AnchorError, BoundaryFit,
+        OutsideShare (share of warped points outside the target solid), L2StretchMean, L2StretchMax, Landmarks,
+        MapSeconds.
+      </Documentation>
+      <InputProperty name="Source" port_index="0" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid"/></DataTypeDomain>
+        <Documentation>The source model (tets with AnchorId).</Documentation>
+      </InputProperty>
+      <InputProperty name="Target" port_index="1" command="SetInputConnection">
+        <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
+        <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid"/></DataTypeDomain>
+        <Documentation>The target model, with anchors of the same ids.</Documentation>
+      </InputProperty>
+    </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -15,11 +15,10 @@
 #include "BoundaryDecomposition.h"
 #include "DecompositionValidator.h"
 #include "MeshQuality.h"
+#include "PeakMemory.h"
 #include "Stopwatch.h"
 #include "TetGenMeshing.h"
 #include "VolumeDecomposition.h"
-
-#include <sys/resource.h>
 
 #include <cstdio>
 #include <functional>
@@ -36,13 +35,6 @@ double seconds(const std::function<void()>& work)
   const Stopwatch stopwatch;
   work();
   return stopwatch.seconds();
-}
-
-double peakMegabytes()
-{
-  rusage usage{};
-  getrusage(RUSAGE_SELF, &usage);
-  return static_cast<double>(usage.ru_maxrss) / 1024.0;
 }
 
 struct Case

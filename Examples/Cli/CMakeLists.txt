@@ -14,7 +14,11 @@ add_executable(crossvol
   MeshCommand.cxx
   TemplateCommand.cxx
   DecomposeCommand.cxx
-  CheckCommand.cxx)
+  CheckCommand.cxx
+  MapCommand.cxx
+  MapReport.cxx
+  JsonWriter.cxx
+  BendCommand.cxx)
 target_link_libraries(crossvol PRIVATE CrossVol::Filters CrossVol::Core CrossVolScene
   VTK::IOXML VTK::IOGeometry VTK::IOPLY VTK::IOLegacy VTK::FiltersCore)
 install(TARGETS crossvol RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

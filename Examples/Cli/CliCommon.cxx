@@ -1,14 +1,17 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "CliCommon.h"
 
+#include "vtkCrossVolAnchorAttacher.h"
 #include "vtkCrossVolAnchorReader.h"
 #include "vtkCrossVolOFFReader.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
+#include <vtkDataArray.h>
 #include <vtkNew.h>
 #include <vtkOBJReader.h>
 #include <vtkPLYReader.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataReader.h>
 #include <vtkSTLReader.h>
@@ -240,5 +243,35 @@ vtkSmartPointer<vtkPolyData> readAnchorFile(const std::string& path)
 {
   requireReadable(path);
   return runReader<vtkCrossVolAnchorReader>(path);
+}
+
+bool isGridPath(const std::string& path)
+{
+  return lowerExtension(path) == ".vtu";
+}
+
+bool hasAnchors(vtkUnstructuredGrid* model)
+{
+  vtkDataArray* ids = model->GetPointData()->GetArray("AnchorId");
+  return ids && ids->GetNumberOfTuples() > 0 && ids->GetRange(0)[1] >= 0;
+}
+
+vtkSmartPointer<vtkUnstructuredGrid> readModelFile(
+  const std::string& path, const std::string& anchorsPath, const std::string& anchorsOption)
+{
+  vtkSmartPointer<vtkUnstructuredGrid> model = readGridFile(path);
+  if (anchorsPath.empty())
+  {
+    return model;
+  }
+  if (hasAnchors(model))
+  {
+    throw CliError(path + " already has anchors; " + anchorsOption + " is only for a model without them", 2);
+  }
+  vtkNew<vtkCrossVolAnchorAttacher> attacher;
+  attacher->SetInputData(model);
+  attacher->SetAnchorsData(readAnchorFile(anchorsPath));
+  updateOrThrow(attacher, "cannot attach the anchors of " + anchorsPath);
+  return attacher->GetOutput();
 }
 } // namespace crossvol::cli

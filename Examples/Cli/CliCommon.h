@@ -69,4 +69,13 @@ vtkSmartPointer<vtkUnstructuredGrid> readGridFile(const std::string& path);
 void writeGridFile(vtkUnstructuredGrid* grid, const std::string& path);
 /// Anchors: an id,x,y,z CSV (vtkCrossVolAnchorReader).
 vtkSmartPointer<vtkPolyData> readAnchorFile(const std::string& path);
+
+/// True for the extensions readGridFile takes as a tet grid rather than a surface (.vtu).
+bool isGridPath(const std::string& path);
+/// Whether any point of the grid carries an AnchorId >= 0.
+bool hasAnchors(vtkUnstructuredGrid* model);
+/// A model grid with the anchors of `anchorsPath` attached (vtkCrossVolAnchorAttacher) when it
+/// is not empty; a grid that has anchors already is then a usage error naming `anchorsOption`.
+vtkSmartPointer<vtkUnstructuredGrid> readModelFile(
+  const std::string& path, const std::string& anchorsPath, const std::string& anchorsOption);
 } // namespace crossvol::cli

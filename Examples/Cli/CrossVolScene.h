@@ -20,4 +20,11 @@ void setUpWindow(vtkRenderWindow* window, vtkUnstructuredGrid* model, int width,
 
 /// Renders the model offscreen into a PNG file. Empty string on success, else the reason.
 std::string writePng(vtkUnstructuredGrid* model, const std::string& path, int width = 800, int height = 600);
+
+/// The picture of a map: on the left the target model, on the right the mapped source (the
+/// warp's output) seen by the same camera, its boundary coloured by the cell data `L2Stretch`
+/// (blue = least stretched tet, red = most), both with their anchors. Offscreen into a PNG file;
+/// empty string on success, else the reason.
+std::string writeMapPng(vtkUnstructuredGrid* mapped, vtkUnstructuredGrid* target, const std::string& path,
+  int width = 1200, int height = 600);
 } // namespace crossvol::scene

@@ -5,7 +5,6 @@
 #include "Commands.h"
 #include "Stopwatch.h"
 
-#include "vtkCrossVolAnchorAttacher.h"
 #include "vtkCrossVolCurveTracer.h"
 #include "vtkCrossVolPatchDecomposition.h"
 #include "vtkCrossVolPeeler.h"
@@ -65,32 +64,6 @@ std::string requestedStage(const Arguments& arguments)
   return stage;
 }
 
-bool hasAnchors(vtkUnstructuredGrid* model)
-{
-  vtkDataArray* ids = model->GetPointData()->GetArray("AnchorId");
-  return ids && ids->GetNumberOfTuples() > 0 && ids->GetRange(0)[1] >= 0;
-}
-
-/// The model, with the anchors of --anchors attached when given.
-vtkSmartPointer<vtkUnstructuredGrid> readModel(const Arguments& arguments)
-{
-  vtkSmartPointer<vtkUnstructuredGrid> model = readGridFile(arguments.positional()[0]);
-  if (!arguments.has("--anchors"))
-  {
-    return model;
-  }
-  if (hasAnchors(model))
-  {
-    throw CliError(arguments.positional()[0] +
-        " already has anchors; --anchors is only for a model without them", 2);
-  }
-  vtkNew<vtkCrossVolAnchorAttacher> attacher;
-  attacher->SetInputData(model);
-  attacher->SetAnchorsData(readAnchorFile(arguments.value("--anchors")));
-  updateOrThrow(attacher, "cannot attach the anchors");
-  return attacher->GetOutput();
-}
-
 /// Runs the stage after the boundary decomposition (the curve tracer or the Peeler) and appends
 /// its figures to `figures`.
 vtkSmartPointer<vtkUnstructuredGrid> runInteriorStage(const std::string& stage,
@@ -133,7 +106,8 @@ int decomposeCommand(const std::vector<std::string>& args)
   const crossvol::Stopwatch stopwatch;
   vtkSmartPointer<vtkUnstructuredGrid> psi = readGridFile(arguments.value("--template"));
   vtkNew<vtkCrossVolPatchDecomposition> boundary;
-  boundary->SetInputData(readModel(arguments));
+  boundary->SetInputData(
+    readModelFile(arguments.positional()[0], arguments.value("--anchors"), "--anchors"));
   boundary->SetTemplateData(psi);
   updateOrThrow(boundary, "cannot decompose");
   std::ostringstream figures;

@@ -18,6 +18,8 @@ commands:
   template   build the template (base domains) from a base model, or verify a user template
   decompose  decompose a model consistently with a template (boundary, curves, C-polys)
   check      run the decomposition oracle on a model against a template
+  map        warp a source solid into a target (the cross-parameterization), with a report
+  bend       bend a surface and its anchors: the deformed partner of a model pair
 
 Run 'crossvol <command> --help' for the options of a command.
 )";
@@ -35,7 +37,7 @@ int main(int argc, char* argv[])
   using namespace crossvol::cli;
   const Command commands[] = { { "mesh", meshCommand, MeshUsage },
     { "template", templateCommand, TemplateUsage }, { "decompose", decomposeCommand, DecomposeUsage },
-    { "check", checkCommand, CheckUsage } };
+    { "check", checkCommand, CheckUsage }, { "map", mapCommand, MapUsage }, { "bend", bendCommand, BendUsage } };
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help")
   {

@@ -534,4 +534,24 @@ std::string readOff(const std::string& path, SurfaceMesh& surface)
 {
   return OffParser(path).parse(surface);
 }
+
+std::string writeOff(const std::string& path, const SurfaceMesh& surface)
+{
+  std::ofstream out(path);
+  if (!out)
+  {
+    return "cannot write " + path;
+  }
+  out << "OFF\n" << surface.points.size() << ' ' << surface.triangles.size() << " 0\n";
+  for (const Vec3& p : surface.points)
+  {
+    out << text::formatExact(p[0]) << ' ' << text::formatExact(p[1]) << ' ' << text::formatExact(p[2]) << '\n';
+  }
+  for (const Triangle& t : surface.triangles)
+  {
+    out << "3 " << t[0] << ' ' << t[1] << ' ' << t[2] << '\n';
+  }
+  out.close();
+  return out ? std::string() : "cannot write " + path;
+}
 } // namespace crossvol

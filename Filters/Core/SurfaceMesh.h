@@ -27,4 +27,8 @@ long eulerCharacteristic(const SurfaceMesh& surface);
 /// Parses OFF text (OFF header, optional comments, polygons fan-triangulated). Returns an empty
 /// string on success, else a message with the line number.
 std::string readOff(const std::string& path, SurfaceMesh& surface);
+
+/// Writes the surface as OFF with coordinates that read back exactly (so anchors placed on its
+/// vertices stay on them). Empty string on success, else why not.
+std::string writeOff(const std::string& path, const SurfaceMesh& surface);
 } // namespace crossvol

@@ -182,6 +182,21 @@ INSTANTIATE_TEST_SUITE_P(Rejected,
       ":6: face 0: expected 4 vertex indices, found 3" }),
   [](const auto& info) { return std::string(info.param.name); });
 
+TEST(SurfaceMeshOff, WrittenSurfacesReadBackExactly)
+{
+  SurfaceMesh sphere;
+  ASSERT_EQ(readOff(test::meshPath("sphere.off"), sphere), "");
+  // Coordinates that 6 or 15 digits would not keep.
+  sphere.points[0] = { 0.1 + 1e-17 * 3, 1.0 / 3.0, -2.0 / 7.0 };
+  const std::string path = ::testing::TempDir() + "/crossvol_written.off";
+  ASSERT_EQ(writeOff(path, sphere), "");
+  SurfaceMesh back;
+  ASSERT_EQ(readOff(path, back), "");
+  EXPECT_EQ(back.points, sphere.points);
+  EXPECT_EQ(back.triangles, sphere.triangles);
+  EXPECT_TRUE(test::contains(writeOff("/nonexistent/dir/x.off", sphere), "cannot write"));
+}
+
 TEST(SurfaceMeshOff, MissingFile)
 {
   SurfaceMesh surface;

@@ -10,6 +10,7 @@ add_executable(TestCrossVolFilters
   TestStretcher.cxx
   TestWarpQuality.cxx
   TestMVCWarp.cxx
+  TestThinPlateSplineWarp.cxx
   FilterTestSupport.cxx)
 target_link_libraries(TestCrossVolFilters PRIVATE CrossVol::Filters CrossVol::Core VTK::CommonCore VTK::CommonDataModel
   VTK::IOXML VTK::TestingCore GTest::GTest GTest::Main)

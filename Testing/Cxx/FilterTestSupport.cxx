@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "FilterTestSupport.h"
 
+#include "AnchorSampling.h"
 #include "vtkCrossVolOFFReader.h"
 #include "vtkCrossVolTetGenMesher.h"
 
@@ -97,6 +98,30 @@ vtkSmartPointer<vtkUnstructuredGrid> meshModel(vtkPolyData* surface,
   auto model = vtkSmartPointer<vtkUnstructuredGrid>::New();
   model->ShallowCopy(mesher->GetOutput());
   return model;
+}
+
+BentCopy bentCopy(vtkPolyData* surface, const std::vector<std::array<double, 3>>& anchors, double maxAngle)
+{
+  double bounds[6];
+  surface->GetBounds(bounds);
+  crossvol::Bend bend;
+  bend.xMin = bounds[0];
+  bend.xMax = bounds[1];
+  bend.maxAngle = maxAngle;
+  BentCopy bent;
+  bent.surface = vtkSmartPointer<vtkPolyData>::New();
+  bent.surface->DeepCopy(surface);
+  for (vtkIdType p = 0; p < bent.surface->GetNumberOfPoints(); ++p)
+  {
+    crossvol::Vec3 x;
+    bent.surface->GetPoint(p, x.data());
+    bent.surface->GetPoints()->SetPoint(p, bend(x).data());
+  }
+  for (const std::array<double, 3>& a : anchors)
+  {
+    bent.anchors.push_back(bend(a));
+  }
+  return bent;
 }
 
 namespace

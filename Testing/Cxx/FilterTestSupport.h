@@ -34,6 +34,15 @@ vtkSmartPointer<vtkPolyData> unitCube();
 vtkSmartPointer<vtkUnstructuredGrid> meshModel(vtkPolyData* surface,
   const std::vector<std::array<double, 3>>& anchors, const std::vector<long long>& ids, vtkIdType tets = 3000);
 
+/// A surface and its anchors bent by crossvol::Bend across the surface's x range (what
+/// crossvol::bendAcross gives): the deformed copy of a model pair, anchors still on its vertices.
+struct BentCopy
+{
+  vtkSmartPointer<vtkPolyData> surface;
+  std::vector<std::array<double, 3>> anchors;
+};
+BentCopy bentCopy(vtkPolyData* surface, const std::vector<std::array<double, 3>>& anchors, double maxAngle);
+
 /// Updates the algorithm, returning the error messages it raised (empty when none).
 std::vector<std::string> updateCollectingErrors(vtkAlgorithm* algorithm);
 /// Appends every progress value the algorithm reports (its ProgressEvents) to `values`, which

@@ -6,8 +6,6 @@
 // target surface; and a missing template must be refused.
 #include "FilterTestSupport.h"
 
-#include "AnchorSampling.h"
-
 #include "vtkCrossVolMVCWarp.h"
 #include "vtkCrossVolPatchDecomposition.h"
 #include "vtkCrossVolPeeler.h"
@@ -49,29 +47,10 @@ struct BentSpherePair
   {
     vtkSmartPointer<vtkPolyData> sphere = readOff(meshPath("sphere.off"));
     const std::vector<std::array<double, 3>> anchors = farthestPoints(sphere, 4);
-    double bounds[6];
-    sphere->GetBounds(bounds);
-    crossvol::Bend bend; // what crossvol::bendAcross(surface, 0.6) gives: the surface's x range
-    bend.xMin = bounds[0];
-    bend.xMax = bounds[1];
-    bend.maxAngle = 0.6;
-
-    vtkNew<vtkPolyData> bent;
-    bent->DeepCopy(sphere);
-    for (vtkIdType p = 0; p < bent->GetNumberOfPoints(); ++p)
-    {
-      crossvol::Vec3 x;
-      bent->GetPoint(p, x.data());
-      bent->GetPoints()->SetPoint(p, bend(x).data());
-    }
-    std::vector<std::array<double, 3>> bentAnchors;
-    for (const std::array<double, 3>& a : anchors)
-    {
-      bentAnchors.push_back(bend(a));
-    }
+    const BentCopy bent = bentCopy(sphere, anchors, 0.6);
 
     source = meshModel(sphere, anchors, { 0, 1, 2, 3 });
-    target = meshModel(bent, bentAnchors, { 0, 1, 2, 3 }, 6000); // independently, more densely
+    target = meshModel(bent.surface, bent.anchors, { 0, 1, 2, 3 }, 6000); // independently, more densely
     builder->SetInputData(source);
     sourcePatches->SetInputData(source);
     sourcePatches->SetTemplateConnection(builder->GetOutputPort());

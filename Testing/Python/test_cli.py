@@ -139,3 +139,127 @@ def test_decompose_runs_the_stages_and_the_oracle_in_their_scope(cli, sphere_fil
     assert figures in result.stdout
     assert f"oracle ({scope}):\n0 violations" in result.stdout
     assert tet_domains_of_file(out) == tet_domains
+
+
+# ---- crossvol bend and crossvol map: the README's main job on the bundled default pair ----
+
+@pytest.fixture
+def bent_pair(cli, mesh_dir, example_dir, tmp_path):
+    """sphere.off with Examples/Data/sphere-4.anchors.csv and its copy made by `crossvol bend`."""
+    bent, bent_anchors = tmp_path / "bent.off", tmp_path / "bent.anchors.csv"
+    anchors = example_dir / "sphere-4.anchors.csv"
+    result = run(cli, "bend", mesh_dir / "sphere.off", "--anchors", anchors, "--angle", 0.6,
+                 "-o", bent, "--out-anchors", bent_anchors)
+    assert result.returncode == 0, result.stderr
+    assert "4 anchors" in result.stdout
+    return mesh_dir / "sphere.off", anchors, bent, bent_anchors
+
+
+def read_grid(path):
+    from vtkmodules.vtkIOXML import vtkXMLUnstructuredGridReader
+
+    reader = vtkXMLUnstructuredGridReader()
+    reader.SetFileName(str(path))
+    reader.Update()
+    return reader.GetOutput()
+
+
+def count_tets(grid):
+    from vtkmodules.vtkCommonDataModel import VTK_TETRA
+    return sum(1 for c in range(grid.GetNumberOfCells()) if grid.GetCellType(c) == VTK_TETRA)
+
+
+def test_bend_moves_the_anchors_with_the_surface(bent_pair):
+    import math
+    sphere, anchors, bent, bent_anchors = bent_pair
+    vertices = read_off_points(bent)
+    moved = read_anchor_rows(bent_anchors)
+    assert [row[0] for row in moved] == [0, 1, 2, 3]
+    for row in moved:
+        assert tuple(row[1:]) in vertices  # still exactly a vertex of the bent surface
+    # The far end turns by the whole angle about the axis through the smallest x: not a copy.
+    assert max(math.dist(a[1:], b[1:]) for a, b in zip(moved, read_anchor_rows(anchors))) > 0.1
+
+
+def read_off_points(path):
+    words = path.read_text().split()
+    count = int(words[1])
+    return {tuple(float(v) for v in words[4 + 3 * k:7 + 3 * k]) for k in range(count)}
+
+
+def read_anchor_rows(path):
+    rows = [line.split(",") for line in path.read_text().splitlines()[1:] if line.strip()]
+    return [(int(r[0]), float(r[1]), float(r[2]), float(r[3])) for r in rows]
+
+
+@pytest.mark.parametrize("stretch", [True, False])
+def test_map_warps_the_sphere_into_its_bent_copy(cli, bent_pair, tmp_path, stretch):
+    import json
+    sphere, anchors, bent, bent_anchors = bent_pair
+    # The source as a model grid (the .vtu path), the target as a surface meshed by map at twice the
+    # source's size (--target-density 2, the default): the pair TestMVCWarp checks.
+    source = tmp_path / "sphere.vtu"
+    result = run(cli, "mesh", sphere, "--anchors", anchors, "--target-tets", 3000, "-o", source)
+    assert result.returncode == 0, result.stderr
+    mapped, report_path = tmp_path / "mapped.vtu", tmp_path / "report.json"
+    result = run(cli, "map", "--source", source, "--target", bent, "--target-anchors", bent_anchors,
+                 "--target-tets", 3000, "-o", mapped, "--report", report_path, "--png", tmp_path / "mapped.png",
+                 *([] if stretch else ["--no-stretch"]))
+    assert result.returncode == 0, result.stdout + result.stderr
+    report = json.loads(report_path.read_text())
+    assert report["ok"] is True and report["stretch"] is stretch
+    mvc, tps = report["mvc"], report["tps"]
+    assert mvc["InvertedTets"] == 0
+    assert mvc["AnchorError"] <= 1e-12
+    assert mvc["BoundaryFit"] <= 1e-9
+    assert mvc["UnlocatedPoints"] == 0
+    # The baseline interpolates the anchors too, but misses the bent boundary.
+    assert tps["AnchorError"] <= 1e-12
+    assert tps["BoundaryFit"] > 100 * mvc["BoundaryFit"] and tps["BoundaryFit"] > 1e-3
+    assert 0 < tps["OutsideShare"] < 1
+    expected_stages = ["mesh", "template", "boundary", "curves", "cpolys"] + (["stretch"] if stretch else []) + \
+        ["map", "tps", "total"]
+    assert list(report["stage_seconds"]) == expected_stages
+    assert all(seconds >= 0 for seconds in report["stage_seconds"].values())
+    assert report["peak_rss_mb"] > 0
+    # The mapped mesh is the source's (decomposed) mesh: every source tet is there, in the target.
+    grid = read_grid(mapped)
+    source_tets = count_tets(read_grid(source))
+    assert report["counts"]["source_tets"] == source_tets
+    assert count_tets(grid) == report["counts"]["mapped_tets"] >= source_tets
+    assert grid.GetPointData().GetArray("SourcePosition") is not None
+    assert grid.GetFieldData().GetArray("InvertedTets").GetValue(0) == 0
+    assert (tmp_path / "mapped.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert "MVC warp: 0 inverted tets" in result.stdout
+
+
+def test_map_with_anchors_that_do_not_correspond_fails_with_its_stage(cli, bent_pair, tmp_path):
+    import json
+    sphere, anchors, bent, bent_anchors = bent_pair
+    three = tmp_path / "three.csv"
+    three.write_text("".join(bent_anchors.read_text().splitlines(keepends=True)[:4]))  # header + ids 0..2
+    report_path = tmp_path / "report.json"
+    result = run(cli, "map", "--source", sphere, "--source-anchors", anchors, "--target", bent,
+                 "--target-anchors", three, "--target-tets", 2000, "-o", tmp_path / "x.vtu",
+                 "--report", report_path)
+    assert result.returncode == 1
+    first_line = result.stderr.splitlines()[0]
+    assert "the anchors do not correspond: the source has 4 (ids 0, 1, 2, 3), the target 3 (ids 0, 1, 2)" \
+        in first_line, result.stderr
+    assert not (tmp_path / "x.vtu").exists()
+    report = json.loads(report_path.read_text())
+    assert report["ok"] is False and report["failed_stage"] == "mesh"
+    assert "do not correspond" in report["error"]
+
+
+@pytest.mark.parametrize("args, reason", [
+    (["map", "--target", "t.off", "-o", "x.vtu"], "expected --source S and --target T"),
+    (["map", "--source", "{sphere}", "--target", "{sphere}", "-o", "x.vtu"], "its anchors are needed"),
+    (["bend", "{sphere}", "-o", "x.off", "--anchors", "a.csv"], "go together"),
+])
+def test_map_and_bend_usage_errors(cli, mesh_dir, tmp_path, args, reason):
+    values = dict(sphere=mesh_dir / "sphere.off")
+    result = subprocess.run([cli, *[a.format(**values) for a in args]], capture_output=True, text=True,
+                            timeout=300, cwd=tmp_path)
+    assert result.returncode == 2
+    assert reason in result.stderr.splitlines()[0], result.stderr

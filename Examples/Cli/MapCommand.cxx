@@ -1,0 +1,363 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// crossvol map: source + target (+ template) -> the source warped into the target through their
+// common template (decomposition, stretching, the mean-value warp), the thin-plate spline on the
+// same anchor pairs as the baseline, a JSON report and a picture.
+#include "CliCommon.h"
+#include "Commands.h"
+#include "CrossVolScene.h"
+#include "MapReport.h"
+#include "PeakMemory.h"
+
+#include "vtkCrossVolCurveTracer.h"
+#include "vtkCrossVolMVCWarp.h"
+#include "vtkCrossVolPatchDecomposition.h"
+#include "vtkCrossVolPeeler.h"
+#include "vtkCrossVolStretcher.h"
+#include "vtkCrossVolTemplateBuilder.h"
+#include "vtkCrossVolTetGenMesher.h"
+#include "vtkCrossVolThinPlateSplineWarp.h"
+
+#include <vtkCellType.h>
+#include <vtkDataArray.h>
+#include <vtkFieldData.h>
+#include <vtkNew.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkUnstructuredGrid.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <set>
+#include <sstream>
+
+namespace crossvol::cli
+{
+const char* const MapUsage = R"(usage: crossvol map --source S --source-anchors SA.csv --target T --target-anchors TA.csv
+                    -o MAPPED.vtu [--template TPL.vtu] [--no-stretch] [--target-tets N]
+                    [--target-density F] [--report REPORT.json] [--png PICTURE.png]
+
+Warps the source solid S into the target solid T (the cross-parameterization of Kwok & Wang):
+both are decomposed consistently with one template, their curves and patches stretched, and
+every source point mapped through the template by mean value coordinates. MAPPED has the
+source's (decomposed) tets with the warped positions. The thin-plate spline through the same
+anchor pairs runs too, as the baseline. Stages: mesh, template, boundary, curves, cpolys,
+stretch, map, tps. A stage that fails stops the run with its error (exit 1); the report is
+still written, naming the stage.
+
+  --source S, --target T   tet meshes (.vtu, e.g. from 'crossvol mesh') or closed surfaces
+                           (.off .obj .stl .ply .vtp .vtk, tetrahedralized with TetGen)
+  --source-anchors SA.csv  anchors (id,x,y,z); needed for surfaces and for grids without
+  --target-anchors TA.csv  anchors. Both models must have the same anchor ids.
+  -o MAPPED.vtu            the warped source: point data SourcePosition, cell data Inverted
+                           and L2Stretch, field data of the warp (InvertedTets, AnchorError, ...)
+  --template TPL.vtu       use (and verify) this template instead of building it from the source
+  --no-stretch             skip the stretching of curves and patches on both models
+  --target-tets N          TetGen's size for a source surface: about N tets (default 3000)
+  --target-density F       a target surface gets about F * N tets (default 2: the target's
+                           domain image must resolve the source's tets, see the README)
+  --report REPORT.json     stage times, counts, peak memory, the figures of both warps, and on
+                           failure the stage and the message
+  --png PICTURE.png        the target next to the mapped source coloured by L2 stretch (needs
+                           an X display; use xvfb-run)
+)";
+
+namespace
+{
+constexpr long long DefaultTargetTets = 3000;
+constexpr double DefaultTargetDensity = 2.0;
+
+long long countCells(vtkUnstructuredGrid* grid, int type)
+{
+  long long count = 0;
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+  {
+    count += grid->GetCellType(c) == type ? 1 : 0;
+  }
+  return count;
+}
+
+std::set<long long> anchorIds(vtkUnstructuredGrid* model)
+{
+  std::set<long long> ids;
+  vtkDataArray* array = model->GetPointData()->GetArray("AnchorId");
+  for (vtkIdType p = 0; array && p < model->GetNumberOfPoints(); ++p)
+  {
+    if (array->GetTuple1(p) >= 0)
+    {
+      ids.insert(static_cast<long long>(array->GetTuple1(p)));
+    }
+  }
+  return ids;
+}
+
+std::string idList(const std::set<long long>& ids)
+{
+  std::ostringstream text;
+  for (long long id : ids)
+  {
+    text << (id == *ids.begin() ? "" : ", ") << id;
+  }
+  return text.str();
+}
+
+/// A model from a tet mesh or a surface (meshed with TetGen), with its anchors.
+vtkSmartPointer<vtkUnstructuredGrid> loadModel(
+  const std::string& role, const std::string& path, const std::string& anchorsPath, long long targetTets)
+{
+  const std::string option = "--" + role + "-anchors";
+  if (isGridPath(path))
+  {
+    vtkSmartPointer<vtkUnstructuredGrid> model = readModelFile(path, anchorsPath, option);
+    if (!hasAnchors(model))
+    {
+      throw CliError(path + " has no anchors; give them with " + option, 2);
+    }
+    return model;
+  }
+  if (anchorsPath.empty())
+  {
+    throw CliError(path + " is a surface: its anchors are needed (" + option + ")", 2);
+  }
+  vtkNew<vtkCrossVolTetGenMesher> mesher;
+  mesher->SetInputData(readSurfaceFile(path));
+  mesher->SetAnchorsData(readAnchorFile(anchorsPath));
+  mesher->SetTargetNumberOfTets(static_cast<vtkIdType>(targetTets));
+  updateOrThrow(mesher, "cannot mesh the " + role + " " + path);
+  return mesher->GetOutput();
+}
+
+/// Every anchor id on both sides: the template is built on the source's anchors and the target
+/// must have the same ones, which is worth saying before any stage trips over it.
+void requireCorrespondingAnchors(vtkUnstructuredGrid* source, vtkUnstructuredGrid* target)
+{
+  const std::set<long long> sourceIds = anchorIds(source);
+  const std::set<long long> targetIds = anchorIds(target);
+  if (sourceIds != targetIds)
+  {
+    throw CliError("the anchors do not correspond: the source has " + std::to_string(sourceIds.size()) +
+      " (ids " + idList(sourceIds) + "), the target " + std::to_string(targetIds.size()) + " (ids " +
+      idList(targetIds) + ")");
+  }
+}
+
+/// One model's pipeline against the template: boundary, interior curves, C-polys, stretching.
+struct Decomposition
+{
+  std::string Role;
+  vtkNew<vtkCrossVolPatchDecomposition> Boundary;
+  vtkNew<vtkCrossVolCurveTracer> Curves;
+  vtkNew<vtkCrossVolPeeler> CPolys;
+  vtkNew<vtkCrossVolStretcher> Stretch;
+
+  Decomposition(std::string role, vtkUnstructuredGrid* model, vtkAlgorithm* psi)
+    : Role(std::move(role))
+  {
+    this->Boundary->SetInputData(model);
+    // The Peeler traces only the curves still missing, so after the tracer it builds patches
+    // and C-polys alone: each stage gets its own time and its own failure.
+    this->Curves->SetInputConnection(this->Boundary->GetOutputPort());
+    this->CPolys->SetInputConnection(this->Curves->GetOutputPort());
+    this->Stretch->SetInputConnection(this->CPolys->GetOutputPort());
+    vtkAlgorithm* const stages[] = { this->Boundary, this->Curves, this->CPolys, this->Stretch };
+    for (vtkAlgorithm* stage : stages)
+    {
+      stage->SetInputConnection(1, psi->GetOutputPort());
+    }
+  }
+
+  vtkAlgorithm* last(bool stretched) const
+  {
+    return stretched ? static_cast<vtkAlgorithm*>(this->Stretch) : this->CPolys;
+  }
+};
+
+std::string figures(const char* name, vtkUnstructuredGrid* output, bool withOutside)
+{
+  vtkFieldData* data = output->GetFieldData();
+  auto value = [data](const char* array) {
+    vtkDataArray* values = data->GetArray(array);
+    return values ? values->GetTuple1(0) : -1.0;
+  };
+  std::ostringstream text;
+  text << name << ": " << value("InvertedTets") << " inverted tets, anchor error " << value("AnchorError")
+       << ", boundary fit " << value("BoundaryFit");
+  if (withOutside)
+  {
+    text << ", outside share " << value("OutsideShare");
+  }
+  text << ", L2 stretch mean " << value("L2StretchMean") << ", max " << value("L2StretchMax");
+  return text.str();
+}
+
+void runMap(const Arguments& arguments, long long sourceTets, long long targetTets, MapReport& report)
+{
+  vtkSmartPointer<vtkUnstructuredGrid> sourceModel;
+  vtkSmartPointer<vtkUnstructuredGrid> targetModel;
+  {
+    StageTimer timer(report, "mesh");
+    sourceModel =
+      loadModel("source", arguments.value("--source"), arguments.value("--source-anchors"), sourceTets);
+    targetModel =
+      loadModel("target", arguments.value("--target"), arguments.value("--target-anchors"), targetTets);
+    requireCorrespondingAnchors(sourceModel, targetModel);
+  }
+  report.Counts.add("anchors", static_cast<long long>(anchorIds(sourceModel).size()));
+  report.Counts.add("source_points", sourceModel->GetNumberOfPoints());
+  report.Counts.add("source_tets", countCells(sourceModel, VTK_TETRA));
+  report.Counts.add("target_points", targetModel->GetNumberOfPoints());
+  report.Counts.add("target_tets", countCells(targetModel, VTK_TETRA));
+
+  vtkNew<vtkCrossVolTemplateBuilder> builder;
+  {
+    StageTimer timer(report, "template");
+    builder->SetInputData(sourceModel);
+    if (arguments.has("--template"))
+    {
+      builder->SetTemplateData(readGridFile(arguments.value("--template")));
+    }
+    updateOrThrow(builder, "no template");
+  }
+  report.Counts.add("template_cells", countCells(builder->GetOutput(), VTK_TETRA));
+
+  Decomposition source("source", sourceModel, builder);
+  Decomposition target("target", targetModel, builder);
+  const auto stage = [&](const std::string& name, auto member, const char* what) {
+    StageTimer timer(report, name);
+    for (Decomposition* model : { &source, &target })
+    {
+      updateOrThrow((model->*member).GetPointer(), "cannot decompose the " + model->Role + " (" + what + ")");
+    }
+  };
+  stage("boundary", &Decomposition::Boundary, "boundary curves and patches");
+  stage("curves", &Decomposition::Curves, "interior curves");
+  stage("cpolys", &Decomposition::CPolys, "interior patches and C-polys");
+  if (report.Stretch)
+  {
+    stage("stretch", &Decomposition::Stretch, "stretching");
+  }
+
+  vtkAlgorithm* sourceLast = source.last(report.Stretch);
+  vtkAlgorithm* targetLast = target.last(report.Stretch);
+  vtkNew<vtkCrossVolMVCWarp> warp;
+  warp->SetSourceConnection(sourceLast->GetOutputPort());
+  warp->SetTargetConnection(targetLast->GetOutputPort());
+  warp->SetTemplateConnection(builder->GetOutputPort());
+  {
+    StageTimer timer(report, "map");
+    ErrorCatcher errors(warp);
+    warp->Update();
+    // The figures of a failed warp (e.g. unlocated points) are what the report is for.
+    report.Mvc = fieldDataJson(warp->GetOutput()->GetFieldData());
+    errors.throwIfAny("cannot map");
+  }
+  vtkUnstructuredGrid* mapped = warp->GetOutput();
+  writeGridFile(mapped, arguments.value("-o"));
+  report.Counts.add("mapped_points", mapped->GetNumberOfPoints());
+  report.Counts.add("mapped_tets", countCells(mapped, VTK_TETRA));
+
+  vtkNew<vtkCrossVolThinPlateSplineWarp> spline;
+  spline->SetSourceConnection(sourceLast->GetOutputPort()); // the very mesh the MVC warp moved
+  spline->SetTargetConnection(targetLast->GetOutputPort());
+  {
+    StageTimer timer(report, "tps");
+    updateOrThrow(spline, "cannot run the thin-plate spline");
+    report.Tps = fieldDataJson(spline->GetOutput()->GetFieldData());
+  }
+
+  std::cout << "wrote " << arguments.value("-o") << ": " << mapped->GetNumberOfPoints() << " points, "
+            << countCells(mapped, VTK_TETRA) << " tets (the source decomposed against "
+            << countCells(builder->GetOutput(), VTK_TETRA) << " template cells"
+            << (report.Stretch ? ", stretched" : ", not stretched") << ")\n"
+            << figures("MVC warp", mapped, false) << "\n"
+            << figures("thin-plate spline", spline->GetOutput(), true) << "\n";
+  if (arguments.has("--png"))
+  {
+    const std::string error = scene::writeMapPng(
+      mapped, vtkUnstructuredGrid::SafeDownCast(targetLast->GetOutputDataObject(0)), arguments.value("--png"));
+    if (!error.empty())
+    {
+      throw CliError(error);
+    }
+    std::cout << "wrote " << arguments.value("--png") << "\n";
+  }
+}
+
+void printStageTimes(const MapReport& report)
+{
+  std::cout << "stages (s):";
+  for (const char* stage : { "mesh", "template", "boundary", "curves", "cpolys", "stretch", "map", "tps" })
+  {
+    std::cout << " " << stage << " " << report.stageSeconds(stage);
+  }
+  std::cout << "; peak memory " << crossvol::peakMegabytes() << " MB\n";
+}
+} // namespace
+
+int mapCommand(const std::vector<std::string>& args)
+{
+  const Arguments arguments(args,
+    { "--source", "--source-anchors", "--target", "--target-anchors", "--template", "-o", "--report",
+      "--target-tets", "--target-density", "--png" },
+    { "--no-stretch" });
+  if (!arguments.positional().empty())
+  {
+    throw CliError("unexpected argument '" + arguments.positional()[0] + "' (inputs go with --source, --target)", 2);
+  }
+  if (!arguments.has("--source") || !arguments.has("--target"))
+  {
+    throw CliError("expected --source S and --target T", 2);
+  }
+  if (!arguments.has("-o"))
+  {
+    throw CliError("missing -o MAPPED.vtu", 2);
+  }
+  const long long sourceTets = arguments.integer("--target-tets", DefaultTargetTets);
+  const double density = arguments.number("--target-density", DefaultTargetDensity);
+  if (sourceTets <= 0 || !(density > 0) || !std::isfinite(density))
+  {
+    throw CliError("--target-tets and --target-density must be positive", 2);
+  }
+  const long long targetTets = std::max(1LL, std::llround(density * static_cast<double>(sourceTets)));
+
+  MapReport report;
+  report.Stretch = !arguments.has("--no-stretch");
+  for (const char* option : { "--source", "--source-anchors", "--target", "--target-anchors", "--template" })
+  {
+    report.Inputs.add(std::string(option).substr(2), arguments.value(option));
+  }
+  report.Inputs.add("target_tets", sourceTets);
+  report.Inputs.add("target_density", density);
+  try
+  {
+    runMap(arguments, sourceTets, targetTets, report);
+  }
+  catch (const std::exception& error)
+  {
+    if (report.FailedStage.empty())
+    {
+      report.FailedStage = "output";
+    }
+    report.Message = error.what();
+    if (arguments.has("--report"))
+    {
+      try
+      {
+        report.write(arguments.value("--report"));
+      }
+      catch (const CliError&)
+      {
+        // The stage's error is the one to tell; a report that cannot be written adds nothing.
+      }
+    }
+    throw;
+  }
+  printStageTimes(report);
+  if (arguments.has("--report"))
+  {
+    report.write(arguments.value("--report"));
+    std::cout << "wrote " << arguments.value("--report") << "\n";
+  }
+  return 0;
+}
+} // namespace crossvol::cli

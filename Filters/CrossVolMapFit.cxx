@@ -1,0 +1,136 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "CrossVolMapFit.h"
+
+#include "SurfaceGeometry.h"
+
+#include <vtkCellArray.h>
+#include <vtkCellData.h>
+#include <vtkCellLocator.h>
+#include <vtkDoubleArray.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkSelectEnclosedPoints.h>
+#include <vtkUnstructuredGrid.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+
+namespace crossvol::vtkbridge
+{
+TargetSolid::TargetSolid(const TetMesh& target)
+  : Diagonal(boundingBox(target.points()).diagonal())
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToDouble();
+  points->SetNumberOfPoints(target.numberOfPoints());
+  for (Id v = 0; v < target.numberOfPoints(); ++v)
+  {
+    points->SetPoint(v, target.point(v).data());
+  }
+  vtkNew<vtkCellArray> triangles;
+  for (Id f : target.boundaryFaces())
+  {
+    const Triangle tri = target.orientedBoundaryFace(f);
+    const vtkIdType ids[3] = { tri[0], tri[1], tri[2] };
+    triangles->InsertNextCell(3, ids);
+  }
+  this->Surface->SetPoints(points);
+  this->Surface->SetPolys(triangles);
+  this->Locator->SetDataSet(this->Surface);
+  this->Locator->BuildLocator();
+  // The surface is the boundary of a tet mesh, hence closed: skip the filter's own check.
+  this->Enclosed->CheckSurfaceOff();
+  this->Enclosed->Initialize(this->Surface);
+}
+
+TargetSolid::~TargetSolid()
+{
+  this->Enclosed->Complete();
+}
+
+double TargetSolid::distanceToBoundary(const Vec3& p) const
+{
+  double closest[3];
+  vtkIdType cell = -1;
+  int subId = 0;
+  double distance2 = 0;
+  this->Locator->FindClosestPoint(p.data(), closest, cell, subId, distance2);
+  return std::sqrt(distance2);
+}
+
+bool TargetSolid::isOutside(const Vec3& p, double tolerance) const
+{
+  double x[3] = { p[0], p[1], p[2] };
+  return !this->Enclosed->IsInsideSurface(x) && this->distanceToBoundary(p) > tolerance;
+}
+
+double largestAnchorGap(const ModelComplex& source, const ModelComplex& target, const std::vector<Vec3>& warped)
+{
+  std::map<Id, Vec3> targetAnchor;
+  for (Id v = 0; v < target.mesh.numberOfPoints(); ++v)
+  {
+    if (target.anchorOfPoint[v] != InvalidId)
+    {
+      targetAnchor[target.anchorOfPoint[v]] = target.mesh.point(v);
+    }
+  }
+  double gap = 0;
+  for (std::size_t v = 0; v < warped.size(); ++v)
+  {
+    if (source.anchorOfPoint[v] == InvalidId)
+    {
+      continue;
+    }
+    const auto it = targetAnchor.find(source.anchorOfPoint[v]);
+    gap = std::max(gap, it == targetAnchor.end() ? std::numeric_limits<double>::infinity() : distance(warped[v], it->second));
+  }
+  return gap;
+}
+
+double largestBoundaryGap(const TetMesh& source, const TargetSolid& target, const std::vector<Vec3>& warped)
+{
+  double gap = 0;
+  for (Id v : source.boundaryVertices())
+  {
+    gap = std::max(gap, target.distanceToBoundary(warped[v]));
+  }
+  return gap;
+}
+
+double outsideShare(const TargetSolid& target, const std::vector<Vec3>& warped, double tolerance)
+{
+  if (warped.empty())
+  {
+    return 0.0;
+  }
+  const auto outside = std::count_if(
+    warped.begin(), warped.end(), [&](const Vec3& p) { return target.isOutside(p, tolerance); });
+  return static_cast<double>(outside) / static_cast<double>(warped.size());
+}
+
+void writeWarpedGrid(vtkUnstructuredGrid* sourceGrid, const std::vector<Vec3>& sourcePoints,
+  const std::vector<Vec3>& warped, vtkUnstructuredGrid* output)
+{
+  const vtkIdType n = static_cast<vtkIdType>(warped.size());
+  output->CopyStructure(sourceGrid);
+  output->GetPointData()->PassData(sourceGrid->GetPointData());
+  output->GetCellData()->PassData(sourceGrid->GetCellData());
+  vtkNew<vtkPoints> warpedPoints;
+  warpedPoints->SetDataTypeToDouble();
+  warpedPoints->SetNumberOfPoints(n);
+  vtkNew<vtkDoubleArray> sourcePosition;
+  sourcePosition->SetName("SourcePosition");
+  sourcePosition->SetNumberOfComponents(3);
+  sourcePosition->SetNumberOfTuples(n);
+  for (vtkIdType v = 0; v < n; ++v)
+  {
+    warpedPoints->SetPoint(v, warped[v].data());
+    sourcePosition->SetTypedTuple(v, sourcePoints[v].data());
+  }
+  output->SetPoints(warpedPoints);
+  output->GetPointData()->AddArray(sourcePosition);
+}
+} // namespace crossvol::vtkbridge

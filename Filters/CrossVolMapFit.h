@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Private helper of the map filters: how well a warped source fits its target solid (anchor
+// error, boundary fit, points left outside) and the warped copy of the source grid, so that
+// every warp writes the same contract (vtkCrossVolMVCWarp's output, DESIGN.md section 6).
+#pragma once
+
+#include "CellComplex.h"
+
+#include <vtkNew.h>
+
+#include <vector>
+
+class vtkCellLocator;
+class vtkPolyData;
+class vtkSelectEnclosedPoints;
+class vtkUnstructuredGrid;
+
+namespace crossvol::vtkbridge
+{
+/// The target's solid as its boundary surface, with a closest-point locator and an inside test.
+class TargetSolid
+{
+public:
+  explicit TargetSolid(const TetMesh& target);
+  ~TargetSolid();
+  TargetSolid(const TargetSolid&) = delete;
+  TargetSolid& operator=(const TargetSolid&) = delete;
+
+  /// The bounding-box diagonal of the target's points: the unit of the figures below.
+  double diagonal() const { return Diagonal; }
+  /// Distance from p to the boundary surface.
+  double distanceToBoundary(const Vec3& p) const;
+  /// True when p is not enclosed by the boundary and farther than `tolerance` from it: points on
+  /// the surface (a warp that fits the boundary puts them there) count as inside, whatever the
+  /// ray casting of the inside test says about them.
+  bool isOutside(const Vec3& p, double tolerance) const;
+
+private:
+  double Diagonal = 0;
+  vtkNew<vtkPolyData> Surface;
+  vtkNew<vtkCellLocator> Locator;
+  vtkNew<vtkSelectEnclosedPoints> Enclosed;
+};
+
+/// Largest distance of a warped source anchor to the target anchor with the same id (infinite
+/// when a source anchor has no target anchor).
+double largestAnchorGap(const ModelComplex& source, const ModelComplex& target, const std::vector<Vec3>& warped);
+
+/// Largest distance of a warped source boundary vertex to the target's boundary surface.
+double largestBoundaryGap(const TetMesh& source, const TargetSolid& target, const std::vector<Vec3>& warped);
+
+/// Fraction of the warped points outside the target solid (TargetSolid::isOutside).
+double outsideShare(const TargetSolid& target, const std::vector<Vec3>& warped, double tolerance);
+
+/// The source grid (same points in the same order, same cells, point and cell data) with the
+/// warped positions as points and point data `SourcePosition` holding the source positions.
+void writeWarpedGrid(vtkUnstructuredGrid* sourceGrid, const std::vector<Vec3>& sourcePoints,
+  const std::vector<Vec3>& warped, vtkUnstructuredGrid* output);
+} // namespace crossvol::vtkbridge
