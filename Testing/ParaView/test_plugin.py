@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: AGPL-3.0-or-later
 """Loads the CrossVol plugin headlessly and runs its reader, mesher, template builder, patch
-decomposition and Peeler proxies.
+decomposition, Peeler and thin-plate spline proxies.
 
 usage: pvpython|pvbatch test_plugin.py PLUGIN.so MESH_DIR EXAMPLE_DATA_DIR
 """
@@ -58,4 +58,13 @@ tet_domains = {domain.GetValue(c) for c in range(decomposed.GetNumberOfCells())
 print(f"plugin peeler: {decomposed.GetNumberOfCells()} cells, C-polys of the tets: {sorted(tet_domains)}")
 assert tet_domains == {0}, tet_domains
 assert decomposed.GetFieldData().GetArray("NumberOfPatches") is not None
+# The thin-plate spline baseline of the one-cell model onto itself: the identity, every figure zero.
+spline = CrossVolThinPlateSplineWarp(Source=tet_mesher, Target=tet_mesher)  # noqa: F821
+spline.UpdatePipeline()
+warped = servermanager.Fetch(spline)
+figures = {name: warped.GetFieldData().GetArray(name).GetValue(0)
+           for name in ("InvertedTets", "BoundaryFit", "OutsideShare", "Landmarks")}
+print(f"plugin thin-plate spline: {figures}")
+assert figures["InvertedTets"] == 0 and figures["OutsideShare"] == 0, figures
+assert figures["BoundaryFit"] <= 1e-12 and figures["Landmarks"] == 4, figures
 print("plugin test passed")

@@ -180,3 +180,22 @@ def test_commands_refuse_bad_requests_in_one_line(cli, mesh_dir, tmp_path):
         assert result.returncode == code, (args, result.stderr)
         assert reason in result.stderr.splitlines()[0], result.stderr
         assert not (tmp_path / "x.vtu").exists()
+
+
+def test_thin_plate_spline_warp_reproduces_a_scaled_copy(mesh_dir):
+    """The baseline warp from Python: a uniformly scaled copy is reached exactly."""
+    source = mesh(mesh_dir / "tetrahedron.off", CORNERS, [0, 1, 2, 3])
+    target = vtkUnstructuredGrid()
+    target.DeepCopy(source)
+    for p in range(target.GetNumberOfPoints()):
+        target.GetPoints().SetPoint(p, [2.5 * x + 1 for x in source.GetPoint(p)])
+    warp = crossvol.vtkCrossVolThinPlateSplineWarp()
+    warp.SetSourceData(source)
+    warp.SetTargetData(target)
+    assert run_collecting_errors(warp) == []
+    figures = warp.GetOutput().GetFieldData()
+    assert figures.GetArray("InvertedTets").GetValue(0) == 0
+    assert figures.GetArray("BoundaryFit").GetValue(0) <= 1e-12
+    assert figures.GetArray("OutsideShare").GetValue(0) == 0
+    assert abs(warp.GetL2StretchMax() - 1) <= 1e-9
+    assert warp.GetLandmarks() == 4
