@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <cctype>
 #include <fstream>
+#include <iostream>
 
 namespace crossvol::cli
 {
@@ -125,6 +126,12 @@ void collectError(vtkObject*, unsigned long, void* clientData, void* callData)
     essentialMessage(static_cast<const char*>(callData)));
 }
 
+void collectWarning(vtkObject*, unsigned long, void* clientData, void* callData)
+{
+  static_cast<ErrorCatcher*>(clientData)->Warnings.push_back(
+    essentialMessage(static_cast<const char*>(callData)));
+}
+
 std::string lowerExtension(const std::string& path)
 {
   std::string extension = vtksys::SystemTools::GetFilenameLastExtension(path);
@@ -158,11 +165,20 @@ ErrorCatcher::ErrorCatcher(vtkAlgorithm* algorithm)
   callback->SetCallback(collectError);
   callback->SetClientData(this);
   this->Tag = algorithm->AddObserver(vtkCommand::ErrorEvent, callback);
+  vtkNew<vtkCallbackCommand> warningCallback;
+  warningCallback->SetCallback(collectWarning);
+  warningCallback->SetClientData(this);
+  this->WarningTag = algorithm->AddObserver(vtkCommand::WarningEvent, warningCallback);
 }
 
 ErrorCatcher::~ErrorCatcher()
 {
   this->Algorithm->RemoveObserver(this->Tag);
+  this->Algorithm->RemoveObserver(this->WarningTag);
+  for (const std::string& warning : this->Warnings)
+  {
+    std::cerr << "warning: " << warning << "\n";
+  }
 }
 
 void ErrorCatcher::throwIfAny(const std::string& context) const

@@ -44,7 +44,8 @@ private:
 };
 
 /// Collects the error messages of an algorithm (and suppresses VTK's default printing) so the
-/// app can report one clean line.
+/// app can report one clean line; its warnings are printed as "warning: <message>" lines when
+/// the catcher goes.
 class ErrorCatcher
 {
 public:
@@ -53,10 +54,12 @@ public:
   /// Throws CliError with the first message if any error was raised.
   void throwIfAny(const std::string& context) const;
   std::vector<std::string> Messages;
+  std::vector<std::string> Warnings;
 
 private:
   vtkAlgorithm* Algorithm;
   unsigned long Tag;
+  unsigned long WarningTag;
 };
 
 /// Updates the algorithm; throws CliError("<context>: <first error>") if it raised an error.
