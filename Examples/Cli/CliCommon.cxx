@@ -1,14 +1,17 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "CliCommon.h"
 
+#include "vtkCrossVolAnchorAttacher.h"
 #include "vtkCrossVolAnchorReader.h"
 #include "vtkCrossVolOFFReader.h"
 
 #include <vtkAlgorithm.h>
 #include <vtkCallbackCommand.h>
+#include <vtkDataArray.h>
 #include <vtkNew.h>
 #include <vtkOBJReader.h>
 #include <vtkPLYReader.h>
+#include <vtkPointData.h>
 #include <vtkPolyData.h>
 #include <vtkPolyDataReader.h>
 #include <vtkSTLReader.h>
@@ -22,6 +25,7 @@
 #include <algorithm>
 #include <cctype>
 #include <fstream>
+#include <iostream>
 
 namespace crossvol::cli
 {
@@ -122,6 +126,12 @@ void collectError(vtkObject*, unsigned long, void* clientData, void* callData)
     essentialMessage(static_cast<const char*>(callData)));
 }
 
+void collectWarning(vtkObject*, unsigned long, void* clientData, void* callData)
+{
+  static_cast<ErrorCatcher*>(clientData)->Warnings.push_back(
+    essentialMessage(static_cast<const char*>(callData)));
+}
+
 std::string lowerExtension(const std::string& path)
 {
   std::string extension = vtksys::SystemTools::GetFilenameLastExtension(path);
@@ -155,11 +165,20 @@ ErrorCatcher::ErrorCatcher(vtkAlgorithm* algorithm)
   callback->SetCallback(collectError);
   callback->SetClientData(this);
   this->Tag = algorithm->AddObserver(vtkCommand::ErrorEvent, callback);
+  vtkNew<vtkCallbackCommand> warningCallback;
+  warningCallback->SetCallback(collectWarning);
+  warningCallback->SetClientData(this);
+  this->WarningTag = algorithm->AddObserver(vtkCommand::WarningEvent, warningCallback);
 }
 
 ErrorCatcher::~ErrorCatcher()
 {
   this->Algorithm->RemoveObserver(this->Tag);
+  this->Algorithm->RemoveObserver(this->WarningTag);
+  for (const std::string& warning : this->Warnings)
+  {
+    std::cerr << "warning: " << warning << "\n";
+  }
 }
 
 void ErrorCatcher::throwIfAny(const std::string& context) const
@@ -240,5 +259,35 @@ vtkSmartPointer<vtkPolyData> readAnchorFile(const std::string& path)
 {
   requireReadable(path);
   return runReader<vtkCrossVolAnchorReader>(path);
+}
+
+bool isGridPath(const std::string& path)
+{
+  return lowerExtension(path) == ".vtu";
+}
+
+bool hasAnchors(vtkUnstructuredGrid* model)
+{
+  vtkDataArray* ids = model->GetPointData()->GetArray("AnchorId");
+  return ids && ids->GetNumberOfTuples() > 0 && ids->GetRange(0)[1] >= 0;
+}
+
+vtkSmartPointer<vtkUnstructuredGrid> readModelFile(
+  const std::string& path, const std::string& anchorsPath, const std::string& anchorsOption)
+{
+  vtkSmartPointer<vtkUnstructuredGrid> model = readGridFile(path);
+  if (anchorsPath.empty())
+  {
+    return model;
+  }
+  if (hasAnchors(model))
+  {
+    throw CliError(path + " already has anchors; " + anchorsOption + " is only for a model without them", 2);
+  }
+  vtkNew<vtkCrossVolAnchorAttacher> attacher;
+  attacher->SetInputData(model);
+  attacher->SetAnchorsData(readAnchorFile(anchorsPath));
+  updateOrThrow(attacher, "cannot attach the anchors of " + anchorsPath);
+  return attacher->GetOutput();
 }
 } // namespace crossvol::cli

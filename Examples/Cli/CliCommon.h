@@ -44,7 +44,8 @@ private:
 };
 
 /// Collects the error messages of an algorithm (and suppresses VTK's default printing) so the
-/// app can report one clean line.
+/// app can report one clean line; its warnings are printed as "warning: <message>" lines when
+/// the catcher goes.
 class ErrorCatcher
 {
 public:
@@ -53,10 +54,12 @@ public:
   /// Throws CliError with the first message if any error was raised.
   void throwIfAny(const std::string& context) const;
   std::vector<std::string> Messages;
+  std::vector<std::string> Warnings;
 
 private:
   vtkAlgorithm* Algorithm;
   unsigned long Tag;
+  unsigned long WarningTag;
 };
 
 /// Updates the algorithm; throws CliError("<context>: <first error>") if it raised an error.
@@ -69,4 +72,13 @@ vtkSmartPointer<vtkUnstructuredGrid> readGridFile(const std::string& path);
 void writeGridFile(vtkUnstructuredGrid* grid, const std::string& path);
 /// Anchors: an id,x,y,z CSV (vtkCrossVolAnchorReader).
 vtkSmartPointer<vtkPolyData> readAnchorFile(const std::string& path);
+
+/// True for the extensions readGridFile takes as a tet grid rather than a surface (.vtu).
+bool isGridPath(const std::string& path);
+/// Whether any point of the grid carries an AnchorId >= 0.
+bool hasAnchors(vtkUnstructuredGrid* model);
+/// A model grid with the anchors of `anchorsPath` attached (vtkCrossVolAnchorAttacher) when it
+/// is not empty; a grid that has anchors already is then a usage error naming `anchorsOption`.
+vtkSmartPointer<vtkUnstructuredGrid> readModelFile(
+  const std::string& path, const std::string& anchorsPath, const std::string& anchorsOption);
 } // namespace crossvol::cli

@@ -11,6 +11,7 @@ add_executable(TestCrossVolFilters
   TestWarpQuality.cxx
   TestMVCWarp.cxx
   TestStructureTransfer.cxx
+  TestThinPlateSplineWarp.cxx
   FilterTestSupport.cxx)
 target_link_libraries(TestCrossVolFilters PRIVATE CrossVol::Filters CrossVol::Core VTK::CommonCore VTK::CommonDataModel
   VTK::IOXML VTK::TestingCore GTest::GTest GTest::Main)

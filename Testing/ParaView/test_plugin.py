@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: AGPL-3.0-or-later
 """Loads the CrossVol plugin headlessly and runs its reader, mesher, template builder, patch
-decomposition, Peeler, MVC warp and structure transfer proxies.
+decomposition, Peeler, MVC warp, structure transfer and thin-plate spline proxies.
 
 usage: pvpython|pvbatch test_plugin.py PLUGIN.so MESH_DIR EXAMPLE_DATA_DIR
 """
@@ -81,4 +81,13 @@ assert carried.IsA("vtkPolyData"), carried.GetClassName()
 assert carried.GetNumberOfPoints() == 4 and carried.GetNumberOfPolys() == 4
 assert unlocated == 0, unlocated
 assert gap < 1e-12, gap
+# The thin-plate spline baseline of the one-cell model onto itself: the identity, every figure zero.
+spline = CrossVolThinPlateSplineWarp(Source=tet_mesher, Target=tet_mesher)  # noqa: F821
+spline.UpdatePipeline()
+warped = servermanager.Fetch(spline)
+figures = {name: warped.GetFieldData().GetArray(name).GetValue(0)
+           for name in ("InvertedTets", "BoundaryFit", "OutsideShare", "Landmarks")}
+print(f"plugin thin-plate spline: {figures}")
+assert figures["InvertedTets"] == 0 and figures["OutsideShare"] == 0, figures
+assert figures["BoundaryFit"] <= 1e-12 and figures["Landmarks"] == 4, figures
 print("plugin test passed")
