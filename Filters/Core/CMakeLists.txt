@@ -34,6 +34,8 @@ set(crossvol_core_sources
   SkeletonRefinement.cxx
   Stretching.cxx
   VolumeDecomposition.cxx
+  MinimumCut.cxx
+  PatchCut.cxx
 )
 add_library(CrossVolCore ${crossvol_core_sources})
 add_library(CrossVol::Core ALIAS CrossVolCore)

@@ -1,0 +1,68 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// A minimum s-t cut on an undirected graph with non-negative capacities (Dinic's max-flow).
+//
+// Used by the cell cut (CellCut.h): the tets are the nodes, the faces between them the edges with
+// their areas as capacities, so a minimum cut is a least-area surface separating the seeds
+// (Sullivan's discrete minimal surfaces).
+//
+// Decisions:
+// - Dinic (BFS levels, blocking flows by DFS with per-node edge cursors) and not Boykov-Kolmogorov:
+//   the graphs are a few 100k nodes of degree <= 4 plus terminal edges, on which Dinic needs a few
+//   hundred phases at most (measured in the benchmark), and it is short enough to read.
+// - Capacities are doubles; a residual capacity below Epsilon times the largest finite capacity
+//   counts as saturated, so round-off cannot create endless tiny augmentations.
+// - Terminal seeds are edges of capacity Infinity; a finite cut value >= Infinity / 2 means a
+//   source seed and a sink seed are joined by a path of infinite edges (the seeds conflict).
+// - Bounded: each phase saturates at least one edge of the level graph and the levels grow; an
+//   explicit phase bound (the node count) guards against round-off anyway.
+#pragma once
+
+#include "Types.h"
+
+#include <vector>
+
+namespace crossvol
+{
+class MinimumCut
+{
+public:
+  static constexpr double Infinity = 1e300;
+
+  /// A graph of `nodes` ordinary nodes (0 .. nodes - 1) plus the source and the sink.
+  explicit MinimumCut(Id nodes);
+
+  /// An undirected edge a - b of the given capacity (>= 0).
+  void addEdge(Id a, Id b, double capacity);
+  /// Ties node a to the source / the sink with infinite capacity.
+  void addSourceSeed(Id a);
+  void addSinkSeed(Id a);
+
+  /// Computes a maximum flow; returns its value, the capacity of the minimum cut.
+  double solve();
+  /// After solve(): node a lies on the source side of the minimum cut (reachable from the source
+  /// in the residual graph). The source side is the smallest minimum cut's side.
+  bool onSourceSide(Id a) const { return SourceSide[a] != 0; }
+  int phases() const { return Phases; }
+
+private:
+  struct Arc
+  {
+    Id to;
+    double residual;
+  };
+  void addArcPair(Id a, Id b, double forward, double backward);
+  void buildAdjacency();
+  bool buildLevels();
+  double push(Id v, double limit);
+
+  Id Nodes, Source, Sink;
+  std::vector<Id> Tails;      // tail of each arc, before buildAdjacency
+  std::vector<Arc> Arcs;      // arcs 2k and 2k + 1 are reverses of each other
+  std::vector<Id> FirstArc;   // CSR over arcs by tail
+  std::vector<Id> ArcOrder;   // arc ids sorted by tail
+  std::vector<Id> Cursor, Level;
+  std::vector<char> SourceSide;
+  double Epsilon = 0;
+  int Phases = 0;
+};
+} // namespace crossvol

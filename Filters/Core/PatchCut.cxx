@@ -1,0 +1,139 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "PatchCut.h"
+
+#include "DisjointSets.h"
+#include "FaceSetTopology.h"
+#include "MinimumCut.h"
+#include "PatchRegion.h"
+#include "Stopwatch.h"
+
+#include <algorithm>
+#include <map>
+
+namespace crossvol
+{
+namespace
+{
+std::vector<Id> loopEdgeIds(const TetMesh& mesh, const std::vector<Id>& loop, std::string& error)
+{
+  std::vector<Id> edges;
+  for (std::size_t i = 0; i < loop.size(); ++i)
+  {
+    const Id e = mesh.findEdge(loop[i], loop[(i + 1) % loop.size()]);
+    if (e == InvalidId)
+    {
+      error = "loop vertices " + std::to_string(loop[i]) + " and " + std::to_string(loop[(i + 1) % loop.size()]) +
+              " are not joined by a mesh edge";
+      return {};
+    }
+    edges.push_back(e);
+  }
+  std::sort(edges.begin(), edges.end());
+  return edges;
+}
+
+/// The cut faces connected to the loop through edges that are not loop edges.
+std::vector<Id> pieceAtLoop(const TetMesh& mesh, const std::vector<Id>& cutFaces, const std::vector<Id>& loopEdges)
+{
+  const auto onLoop = [&](Id e) { return std::binary_search(loopEdges.begin(), loopEdges.end(), e); };
+  std::map<Id, std::vector<std::size_t>> facesOfEdge;
+  for (std::size_t k = 0; k < cutFaces.size(); ++k)
+  {
+    for (Id e : faceEdges(mesh, cutFaces[k]))
+    {
+      facesOfEdge[e].push_back(k);
+    }
+  }
+  DisjointSets pieces(cutFaces.size() + 1); // the last element stands for the loop
+  const std::size_t loop = cutFaces.size();
+  for (const auto& [e, faces] : facesOfEdge)
+  {
+    for (std::size_t k = 0; k < faces.size(); ++k)
+    {
+      pieces.unite(faces[k], onLoop(e) ? loop : faces[0]);
+    }
+  }
+  std::vector<Id> piece;
+  for (std::size_t k = 0; k < cutFaces.size(); ++k)
+  {
+    if (pieces.find(k) == pieces.find(loop))
+    {
+      piece.push_back(cutFaces[k]);
+    }
+  }
+  std::sort(piece.begin(), piece.end());
+  return piece;
+}
+} // namespace
+
+PatchResult cutPatch(const TetMesh& mesh, const std::vector<Id>& loop, const PatchCutInput& input)
+{
+  PatchResult result;
+  result.stats.growthStrategy = "minimum cut";
+  Stopwatch stopwatch;
+  const std::vector<Id> loopEdges = loopEdgeIds(mesh, loop, result.error);
+  if (!result.error.empty())
+  {
+    return result;
+  }
+  MinimumCut cut(mesh.numberOfTets());
+  bool anySource = false, anySink = false;
+  for (Id f = 0; f < mesh.numberOfFaces(); ++f)
+  {
+    const std::array<Id, 2>& tets = mesh.faceTets(f);
+    if (tets[1] == InvalidId || input.faces[f] == CutFace::Seam)
+    {
+      continue;
+    }
+    cut.addEdge(tets[0], tets[1], input.faces[f] == CutFace::Never ? MinimumCut::Infinity : faceArea(mesh, f));
+  }
+  for (Id t = 0; t < mesh.numberOfTets(); ++t)
+  {
+    if (input.tets[t] == CutSide::Source)
+    {
+      cut.addSourceSeed(t);
+      anySource = true;
+    }
+    else if (input.tets[t] == CutSide::Sink)
+    {
+      cut.addSinkSeed(t);
+      anySink = true;
+    }
+  }
+  if (!anySource || !anySink)
+  {
+    result.error = "the minimum cut has no seed on one side of the loop";
+    return result;
+  }
+  const double value = cut.solve();
+  result.stats.growSeconds = stopwatch.seconds();
+  if (value >= MinimumCut::Infinity / 2)
+  {
+    result.error = "the two sides of the loop are joined without crossing a face the patch may use";
+    return result;
+  }
+  std::vector<Id> cutFaces;
+  for (Id f = 0; f < mesh.numberOfFaces(); ++f)
+  {
+    const std::array<Id, 2>& tets = mesh.faceTets(f);
+    if (tets[1] != InvalidId && input.faces[f] == CutFace::Cuttable && cut.onSourceSide(tets[0]) != cut.onSourceSide(tets[1]))
+    {
+      cutFaces.push_back(f);
+    }
+  }
+  std::vector<Id> patch = pieceAtLoop(mesh, cutFaces, loopEdges);
+  const FaceSetTopology topology = analyzeFaceSet(mesh, patch);
+  result.stats.regionTets = mesh.numberOfTets();
+  result.stats.extractSeconds = stopwatch.seconds() - result.stats.growSeconds;
+  if (!topology.isDisk() || topology.boundaryEdges != loopEdges)
+  {
+    result.error = "the least-area cut at the loop is no disk bounded by the loop (" + std::to_string(patch.size()) +
+                   " faces, " + std::to_string(topology.boundaryEdges.size()) + " boundary edges for " +
+                   std::to_string(loopEdges.size()) + " loop edges, Euler " + std::to_string(topology.eulerCharacteristic()) +
+                   (topology.isManifold() ? "" : ", non-manifold") + ")";
+    return result;
+  }
+  result.faces = std::move(patch);
+  return result;
+}
+} // namespace crossvol

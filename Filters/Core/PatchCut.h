@@ -1,0 +1,58 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// A patch as a least-area cut (Sullivan's discrete minimal surfaces): the faces of least total area
+// that separate the tets on one side of a loop from those on the other, found by a minimum cut on
+// the tets (MinimumCut.h). It is tried before the paper's growing and peeling (PatchConstruction.h)
+// wherever both sides of every loop edge are known, and needs no growing order.
+//
+// Why: on the hand and the genus-2 model the first interior patch that fails closes a loop of three
+// boundary curves (measured: every failing face's curves lie on the surface). There the two sides
+// are known - the boundary patches on either side of each curve - so the patch is the least-area
+// surface separating them, which a minimum cut finds exactly. Growing a ball from the centroid
+// instead reached both ends of some loop edges from different sides of their rings, and nothing
+// closed them (Filters/Core/README.md).
+//
+// The caller classifies every interior mesh face:
+// - Cuttable: may be a patch face; costs its area.
+// - Never: may not be cut (it touches the skeleton off the loop, or lies in a wrong sector around a
+//   loop edge); its two tets are on the same side.
+// - Seam: a face of a patch next to the loop; cut for free and never part of the new patch. Going
+//   around a loop edge the long way, through its wrong sectors, the side must change once more
+//   without crossing the new patch, and it does so across these patches.
+// and seeds tets on the two sides. The cut's cuttable faces that are connected to the loop (through
+// edges off the loop) must form a disk bounded by exactly the loop's edges; anything else is an
+// error (the caller then grows the patch instead). Cuts elsewhere (around a handle of a genus-2
+// model the two sides also meet the long way round) are dropped.
+#pragma once
+
+#include "PatchConstruction.h"
+#include "TetMesh.h"
+
+#include <vector>
+
+namespace crossvol
+{
+enum class CutFace : char
+{
+  Cuttable = 0,
+  Never = 1,
+  Seam = 2
+};
+
+enum class CutSide : char
+{
+  Free = 0,
+  Source = 1,
+  Sink = 2
+};
+
+struct PatchCutInput
+{
+  std::vector<CutFace> faces; ///< per mesh face (boundary faces are ignored)
+  std::vector<CutSide> tets;  ///< per tet
+};
+
+/// Cuts the patch of the closed loop `loopVertices` (consecutive ones, and the last and first,
+/// joined by mesh edges). On success `faces` is a disk bounded exactly by the loop's edges, made of
+/// Cuttable faces; stats.growthStrategy is "minimum cut".
+PatchResult cutPatch(const TetMesh& mesh, const std::vector<Id>& loopVertices, const PatchCutInput& input);
+} // namespace crossvol
