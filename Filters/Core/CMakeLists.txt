@@ -36,6 +36,8 @@ set(crossvol_core_sources
   VolumeDecomposition.cxx
   MinimumCut.cxx
   PatchCut.cxx
+  PatchCutSetup.cxx
+  LoopSectors.cxx
 )
 add_library(CrossVolCore ${crossvol_core_sources})
 add_library(CrossVol::Core ALIAS CrossVolCore)

@@ -69,7 +69,7 @@ std::vector<Id> pieceAtLoop(const TetMesh& mesh, const std::vector<Id>& cutFaces
 PatchResult cutPatch(const TetMesh& mesh, const std::vector<Id>& loop, const PatchCutInput& input)
 {
   PatchResult result;
-  result.stats.growthStrategy = "minimum cut";
+  result.stats.growthStrategy = CutStrategy;
   Stopwatch stopwatch;
   const std::vector<Id> loopEdges = loopEdgeIds(mesh, loop, result.error);
   if (!result.error.empty())

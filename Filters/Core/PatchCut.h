@@ -51,8 +51,11 @@ struct PatchCutInput
   std::vector<CutSide> tets;  ///< per tet
 };
 
+/// PatchStats::growthStrategy of a patch found by cutPatch.
+inline constexpr const char* CutStrategy = "minimum cut";
+
 /// Cuts the patch of the closed loop `loopVertices` (consecutive ones, and the last and first,
 /// joined by mesh edges). On success `faces` is a disk bounded exactly by the loop's edges, made of
-/// Cuttable faces; stats.growthStrategy is "minimum cut".
+/// Cuttable faces; stats.growthStrategy is CutStrategy.
 PatchResult cutPatch(const TetMesh& mesh, const std::vector<Id>& loopVertices, const PatchCutInput& input);
 } // namespace crossvol

@@ -4,6 +4,9 @@
 
 #include "CPolyLabelling.h"
 #include "CurvePaths.h"
+#include "DecompositionSkeleton.h"
+#include "LoopSectors.h"
+#include "PatchCutSetup.h"
 #include "InteriorCurveTracer.h"
 #include "ExactPredicates.h"
 #include "FaceSetTopology.h"
@@ -24,16 +27,15 @@ namespace crossvol
 {
 namespace
 {
-/// The model's skeleton on mesh ids. Built once the curves are traced (the mesh no longer changes
-/// after that: patch construction only reads it) and kept up to date as patches are added.
-struct Skeleton
+Vec3 tetCentroid(const TetMesh& mesh, Id t)
 {
-  std::vector<Id> patchOfFace;             ///< per mesh face: template face or InvalidId
-  std::vector<char> vertexOnSkeleton;      ///< per mesh vertex: on a curve edge or patch face
-  std::vector<Id> curveOfEdge;             ///< per mesh edge: template edge or InvalidId
-  std::vector<std::vector<Id>> curvePaths; ///< per template edge: anchor edges[e][0] -> edges[e][1]
-  std::vector<char> faceBuilt;             ///< per template face
-};
+  Vec3 centroid{ 0, 0, 0 };
+  for (Id v : mesh.tet(t))
+  {
+    centroid = centroid + 0.25 * mesh.point(v);
+  }
+  return centroid;
+}
 
 /// Curve paths of every template edge into the skeleton (CurvePaths.h).
 std::string collectCurvePaths(const ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton)
@@ -95,172 +97,9 @@ std::string checkBoundaryDecomposed(const TemplateComplex& psi, const Skeleton& 
   return {};
 }
 
-/// The three template edges of face f, oriented along the loop a -> b -> c -> a (f's anchors
-/// sorted), each with whether its curve runs backwards along the loop.
-std::array<std::pair<Id, bool>, 3> loopEdges(const TemplateComplex& psi, Id f)
-{
-  const Triangle& a = psi.faces[f];
-  return { { { psi.edgeId(a[0], a[1]), false }, { psi.edgeId(a[1], a[2]), false },
-    { psi.edgeId(a[0], a[2]), true } } };
-}
-
-/// The closed vertex loop of face f: its three curves joined at the anchors.
-std::vector<Id> faceLoop(const TemplateComplex& psi, const Skeleton& skeleton, Id f)
-{
-  std::vector<Id> loop;
-  for (const auto& [e, backwards] : loopEdges(psi, f))
-  {
-    std::vector<Id> path = skeleton.curvePaths[e];
-    if (backwards)
-    {
-      std::reverse(path.begin(), path.end());
-    }
-    loop.insert(loop.end(), path.begin(), path.end() - 1); // the last vertex starts the next curve
-  }
-  return loop;
-}
-
-/// The built faces around template edge e just before and just after f in e's cyclic order
-/// (open fans of boundary edges end at boundary faces, which are always built). Both InvalidId
-/// when no face around e is built yet.
-std::pair<Id, Id> builtNeighboursAround(const TemplateComplex& psi, const Skeleton& skeleton, Id e, Id f)
-{
-  const std::vector<Id> order = psi.facesAroundEdge(e);
-  const std::size_t n = order.size();
-  const std::size_t at = std::find(order.begin(), order.end(), f) - order.begin();
-  std::pair<Id, Id> neighbours{ InvalidId, InvalidId };
-  for (std::size_t k = 1; k < n && neighbours.second == InvalidId; ++k)
-  {
-    const Id g = order[(at + k) % n];
-    neighbours.second = skeleton.faceBuilt[g] ? g : InvalidId;
-  }
-  for (std::size_t k = 1; k < n && neighbours.first == InvalidId; ++k)
-  {
-    const Id g = order[(at + n - k) % n];
-    neighbours.first = skeleton.faceBuilt[g] ? g : InvalidId;
-  }
-  return neighbours;
-}
-
-/// The tets around one curve edge of the loop, split by the built patches on that edge.
-struct Sector
-{
-  std::vector<Id> inside;  ///< between the two built patches that neighbour f in the template
-  std::vector<Id> outside; ///< the wrong sectors
-  /// Some face between two inside tets has its third vertex on no curve or patch: the patch can
-  /// leave the edge there without touching the skeleton.
-  bool hasFreeFace = false;
-};
-
-Vec3 tetCentroid(const TetMesh& mesh, Id t)
-{
-  Vec3 centroid{ 0, 0, 0 };
-  for (Id v : mesh.tet(t))
-  {
-    centroid = centroid + 0.25 * mesh.point(v);
-  }
-  return centroid;
-}
-
-/// The sector of f around mesh edge u -> v (a curve edge of the template edge whose order gave
-/// `around`, in that edge's direction): counter-clockwise from the patch of around.first to the
-/// patch of around.second.
-std::string sectorAround(const TetMesh& mesh, const Skeleton& skeleton, Id u, Id v, std::pair<Id, Id> around,
-  Sector& sector)
-{
-  const TetRing ring = tetRingAroundEdge(mesh, u, v);
-  const std::string where = "around mesh edge " + std::to_string(u) + "-" + std::to_string(v);
-  if (!ring.valid)
-  {
-    return where + " the tets form no single ring or fan";
-  }
-  const auto position = [&](Id patch) {
-    return static_cast<std::size_t>(std::find_if(ring.faces.begin(), ring.faces.end(),
-      [&](Id face) { return skeleton.patchOfFace[face] == patch; }) - ring.faces.begin());
-  };
-  // No built patch around the edge: the whole ring is f's.
-  const bool whole = around.first == InvalidId;
-  const std::size_t from = whole ? 0 : position(around.first);
-  const std::size_t to = whole ? 0 : position(around.second);
-  if (from == ring.faces.size() || to == ring.faces.size())
-  {
-    return where + " patch " + std::to_string(from == ring.faces.size() ? around.first : around.second) +
-           " has no face on the curve";
-  }
-  // tets[k] lies between faces[k] and faces[k + 1] (cyclically in a closed ring); one built patch
-  // (from == to) leaves the whole closed ring to f.
-  const std::size_t n = ring.tets.size();
-  const std::size_t allowed = from < to ? to - from : (ring.closed ? n - from + to : 0);
-  if (allowed == 0)
-  {
-    return where + " patches " + std::to_string(around.first) + " and " + std::to_string(around.second) +
-           " are in the wrong order";
-  }
-  std::vector<char> in(n, 0);
-  for (std::size_t k = 0; k < n; ++k)
-  {
-    in[k] = (k + n - from) % n < allowed ? 1 : 0;
-  }
-  // Along a boundary curve (an open fan from one boundary patch to the other) the patch must leave
-  // the surface: were both end tets of the fan in the grown region, both sides of the loop on its
-  // boundary would start with a mesh-boundary face and neither could be the patch. So the far end
-  // is kept out (a one-tet fan is split first, see thinSectorTets).
-  if (!ring.closed && n >= 2)
-  {
-    in[n - 1] = 0;
-  }
-  for (std::size_t k = 0; k < n; ++k)
-  {
-    (in[k] ? sector.inside : sector.outside).push_back(ring.tets[k]);
-  }
-  // Face k lies between tets k - 1 and k.
-  for (std::size_t k = ring.closed ? 0 : 1; k < n; ++k)
-  {
-    const Triangle& face = mesh.faceVertices(ring.faces[k]);
-    sector.hasFreeFace = sector.hasFreeFace || (in[(k + n - 1) % n] && in[k] &&
-      std::any_of(face.begin(), face.end(), [&](Id w) { return w != u && w != v && !skeleton.vertexOnSkeleton[w]; }));
-  }
-  return {};
-}
-
-/// Calls visit(sector) for every curve edge of f's loop; an error names the template edge whose ring cannot be split.
-template <typename Visit>
-std::string visitLoopSectors(const TetMesh& mesh, const TemplateComplex& psi, const Skeleton& skeleton, Id f,
-  Visit visit)
-{
-
-  for (const auto& [e, backwards] : loopEdges(psi, f))
-  {
-    (void)backwards;
-    const std::pair<Id, Id> around = builtNeighboursAround(psi, skeleton, e, f);
-    const std::vector<Id>& path = skeleton.curvePaths[e];
-    for (std::size_t i = 0; i + 1 < path.size(); ++i)
-    {
-      Sector sector;
-      const std::string error = sectorAround(mesh, skeleton, path[i], path[i + 1], around, sector);
-      if (!error.empty())
-      {
-        return describeTemplateEdge(psi, e) + ": " + error;
-      }
-      visit(sector);
-    }
-  }
-  return {};
-}
-
 /// Sector flags of a tet around the loop's curve edges (a tet may be around several).
 constexpr char InSector = 1;    ///< in f's sector around some loop edge
 constexpr char WrongSector = 2; ///< in another sector around some loop edge
-
-std::vector<char> loopFlags(const TetMesh& mesh, const std::vector<Id>& loop)
-{
-  std::vector<char> onLoop(mesh.numberOfPoints(), 0);
-  for (Id v : loop)
-  {
-    onLoop[v] = 1;
-  }
-  return onLoop;
-}
 
 /// Which tets count as next to another curve or patch.
 enum class ObstacleRule
@@ -276,7 +115,7 @@ std::string forbiddenTets(const ModelComplex& model, const TemplateComplex& psi,
 {
   const TetMesh& mesh = model.mesh;
   std::vector<char> sector(mesh.numberOfTets(), 0);
-  const std::string error = visitLoopSectors(mesh, psi, skeleton, f, [&](const Sector& around) {
+  const std::string error = visitLoopSectors(mesh, psi, skeleton, f, [&](const CurveSector& around) {
     for (Id t : around.inside)
     {
       sector[t] |= InSector;
@@ -321,210 +160,6 @@ std::string forbiddenTets(const ModelComplex& model, const TemplateComplex& psi,
                  (i < 4 && interiorPatch(skeleton.patchOfFace[mesh.tetFace(t, i)]));
     }
     forbidden[t] = (sector[t] & WrongSector) ? 1 : (sector[t] == 0 && obstacle) ? 2 : 0;
-  }
-  return {};
-}
-
-/// One side of a built patch next to a loop edge: a face of it and the tet on that side.
-struct PatchSide
-{
-  Id patch, face, tet;
-  CutSide side;
-};
-
-/// Marks `side` on the tets on the same side of every face of the patch as reference.tet is of
-/// reference.face (consistent orientation across the patch's interior edges). An error when a tet
-/// is already marked with the other side.
-std::string markPatchSide(const TetMesh& mesh, const std::vector<Id>& patchFaces, const PatchSide& reference,
-  std::vector<CutSide>& tets)
-{
-  std::map<Id, std::vector<Id>> facesOfEdge;
-  for (Id f : patchFaces)
-  {
-    for (Id e : faceEdges(mesh, f))
-    {
-      facesOfEdge[e].push_back(f);
-    }
-  }
-  std::map<Id, Id> sideTet{ { reference.face, reference.tet } };
-  std::vector<Id> queue{ reference.face };
-  const auto opposite = [&](Id t, const Triangle& face) {
-    for (Id v : mesh.tet(t))
-    {
-      if (std::find(face.begin(), face.end(), v) == face.end())
-      {
-        return v;
-      }
-    }
-    return InvalidId;
-  };
-  for (std::size_t k = 0; k < queue.size(); ++k)
-  {
-    const Id f = queue[k];
-    const Id t = sideTet[f];
-    if (tets[t] != CutSide::Free && tets[t] != reference.side)
-    {
-      return "both sides of the loop meet at patch " + std::to_string(reference.patch);
-    }
-    tets[t] = reference.side;
-    // f oriented (a, b, c) with its side tet on the positive side.
-    Triangle abc = mesh.faceVertices(f);
-    const Id w = opposite(t, abc);
-    if (orientation(mesh.point(abc[0]), mesh.point(abc[1]), mesh.point(abc[2]), mesh.point(w)) < 0)
-    {
-      std::swap(abc[1], abc[2]);
-    }
-    for (int i = 0; i < 3; ++i)
-    {
-      const Id a = abc[i], b = abc[(i + 1) % 3];
-      const std::vector<Id>& across = facesOfEdge[mesh.findEdge(a, b)];
-      for (Id g : across)
-      {
-        if (g == f || sideTet.count(g))
-        {
-          continue;
-        }
-        // g is oriented (b, a, d) consistently with f; its side tet is on that orientation's positive side.
-        const Triangle& gv = mesh.faceVertices(g);
-        const Id d = gv[0] != a && gv[0] != b ? gv[0] : gv[1] != a && gv[1] != b ? gv[1] : gv[2];
-        for (Id candidate : mesh.faceTets(g))
-        {
-          if (candidate != InvalidId &&
-              orientation(mesh.point(b), mesh.point(a), mesh.point(d), mesh.point(opposite(candidate, gv))) > 0)
-          {
-            sideTet[g] = candidate;
-            queue.push_back(g);
-          }
-        }
-      }
-    }
-  }
-  return {};
-}
-
-/// The minimum-cut setup of face f (PatchCut.h): faces that may be cut, the patches next to the
-/// loop as seams, and their sides towards f as seeds. An error when some loop curve has no built
-/// patch around it (no sides to seed) or the sides conflict.
-std::string patchCutInput(const ModelComplex& model, const TemplateComplex& psi, const Skeleton& skeleton, Id f,
-  const std::vector<Id>& loop, PatchCutInput& input)
-{
-  const TetMesh& mesh = model.mesh;
-  input.faces.assign(mesh.numberOfFaces(), CutFace::Cuttable);
-  input.tets.assign(mesh.numberOfTets(), CutSide::Free);
-  std::vector<char> seam(psi.faces.size(), 0);
-  std::vector<char> sectorFace(mesh.numberOfFaces(), 0);
-  std::vector<PatchSide> references;
-  for (const auto& [e, backwards] : loopEdges(psi, f))
-  {
-    const std::pair<Id, Id> around = builtNeighboursAround(psi, skeleton, e, f);
-    if (around.first == InvalidId)
-    {
-      return describeTemplateEdge(psi, e) + " has no patch yet";
-    }
-    // The order around a curve follows the curve's direction; a curve the loop runs along
-    // backwards sees f's two sides the other way round.
-    const CutSide firstSide = backwards ? CutSide::Sink : CutSide::Source;
-    const CutSide secondSide = backwards ? CutSide::Source : CutSide::Sink;
-    seam[around.first] = seam[around.second] = 1;
-    const std::vector<Id>& path = skeleton.curvePaths[e];
-    for (std::size_t i = 0; i + 1 < path.size(); ++i)
-    {
-      Sector sector;
-      const std::string error = sectorAround(mesh, skeleton, path[i], path[i + 1], around, sector);
-      if (!error.empty())
-      {
-        return describeTemplateEdge(psi, e) + ": " + error;
-      }
-      const TetRing ring = tetRingAroundEdge(mesh, path[i], path[i + 1]);
-      const std::size_t n = ring.tets.size();
-      const auto inside = [&](Id t) { return std::find(sector.inside.begin(), sector.inside.end(), t) != sector.inside.end(); };
-      for (std::size_t k = 0; k < ring.faces.size(); ++k)
-      {
-        // Face k lies between tets k - 1 and k (an open fan's first and last faces have one tet).
-        const bool hasBefore = ring.closed || k > 0, hasAfter = ring.closed || k < n;
-        const Id before = hasBefore ? ring.tets[(k + n - 1) % n] : InvalidId;
-        const Id after = hasAfter ? ring.tets[k % n] : InvalidId;
-        const Id g = skeleton.patchOfFace[ring.faces[k]];
-        sectorFace[ring.faces[k]] = before != InvalidId && after != InvalidId && inside(before) && inside(after);
-        if (g == around.first && after != InvalidId)
-        {
-          references.push_back({ g, ring.faces[k], after, firstSide });
-        }
-        if (g == around.second && before != InvalidId)
-        {
-          references.push_back({ g, ring.faces[k], before, secondSide });
-        }
-      }
-    }
-  }
-  const std::vector<char> onLoop = loopFlags(mesh, loop);
-  std::map<Id, std::vector<Id>> facesOfPatch;
-  for (Id face = 0; face < mesh.numberOfFaces(); ++face)
-  {
-    const Id g = skeleton.patchOfFace[face];
-    const Triangle& v = mesh.faceVertices(face);
-    const int loopVertices = onLoop[v[0]] + onLoop[v[1]] + onLoop[v[2]];
-    const bool offLoopSkeleton = std::any_of(v.begin(), v.end(), [&](Id w) { return skeleton.vertexOnSkeleton[w] && !onLoop[w]; });
-    if (g != InvalidId)
-    {
-      // Every built patch separates regions the new patch does not cross: its faces are never
-      // cut, and the side may change across them (two tets on either side are not glued).
-      input.faces[face] = CutFace::Seam;
-      if (seam[g])
-      {
-        facesOfPatch[g].push_back(face);
-      }
-    }
-    else if (offLoopSkeleton || (loopVertices >= 2 && !sectorFace[face]))
-    {
-      input.faces[face] = CutFace::Never;
-    }
-  }
-  for (const PatchSide& reference : references)
-  {
-    if (input.tets[reference.tet] == reference.side)
-    {
-      continue; // this side of the patch is marked already
-    }
-    const std::string error = markPatchSide(mesh, facesOfPatch[reference.patch], reference, input.tets);
-    if (!error.empty())
-    {
-      return error;
-    }
-  }
-  if (std::getenv("CROSSVOL_DEBUG_CUT"))
-  {
-    // BFS through Never faces from sources; report a path to a sink.
-    std::vector<Id> parent(mesh.numberOfTets(), InvalidId), via(mesh.numberOfTets(), InvalidId);
-    std::vector<Id> queue;
-    for (Id t = 0; t < mesh.numberOfTets(); ++t)
-      if (input.tets[t] == CutSide::Source) { parent[t] = t; queue.push_back(t); }
-    for (std::size_t k = 0; k < queue.size(); ++k)
-    {
-      const Id t = queue[k];
-      if (input.tets[t] == CutSide::Sink)
-      {
-        std::fprintf(stderr, "  infinite path to sink tet %d:\n", int(t));
-        for (Id x = t; parent[x] != x; x = parent[x])
-        {
-          const Triangle& v = mesh.faceVertices(via[x]);
-          std::fprintf(stderr, "    tet %d via face %d (%d%s%s %d%s%s %d%s%s) patch %d\n", int(x), int(via[x]),
-            int(v[0]), skeleton.vertexOnSkeleton[v[0]] ? "S" : "", onLoop[v[0]] ? "L" : "",
-            int(v[1]), skeleton.vertexOnSkeleton[v[1]] ? "S" : "", onLoop[v[1]] ? "L" : "",
-            int(v[2]), skeleton.vertexOnSkeleton[v[2]] ? "S" : "", onLoop[v[2]] ? "L" : "", int(skeleton.patchOfFace[via[x]]));
-        }
-        break;
-      }
-      for (int i = 0; i < 4; ++i)
-      {
-        const Id n = mesh.neighbor(t, i);
-        const Id face = mesh.tetFace(t, i);
-        if (n != InvalidId && parent[n] == InvalidId && input.faces[face] == CutFace::Never)
-        {
-          parent[n] = t; via[n] = face; queue.push_back(n);
-        }
-      }
-    }
   }
   return {};
 }
@@ -603,7 +238,7 @@ constexpr std::size_t MinSectorTets = 3;
 std::string thinSectorTets(const ModelComplex& model, const TemplateComplex& psi, const Skeleton& skeleton, Id f,
   std::vector<Id>& tets)
 {
-  return visitLoopSectors(model.mesh, psi, skeleton, f, [&](const Sector& sector) {
+  return visitLoopSectors(model.mesh, psi, skeleton, f, [&](const CurveSector& sector) {
     // Fewer than three tets in the sector leave the patch one way through it, and the grown
     // region must then reach that tet from both loop vertices at once (the closing problem of
     // PatchGrowth.h); each split adds one tet to the sector.
@@ -846,12 +481,16 @@ constexpr int MaxClosingRefinements = 2;
 /// some loop edges, the tets of their end vertices' stars are split at their centroids, which
 /// subdivides those vertices' links (the room a closing needs there), and f is tried again.
 std::string buildPatch(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton,
-  std::unique_ptr<PatchRegion>& region, Id f)
+  std::unique_ptr<PatchRegion>& region, Id f, Id& patchesCut)
 {
   for (int round = 0;; ++round)
   {
     PatchResult patch;
     const std::string error = attemptPatch(model, psi, skeleton, region, f, patch);
+    if (error.empty() && patch.stats.growthStrategy == CutStrategy)
+    {
+      ++patchesCut;
+    }
     if (error.empty() || patch.uncoveredLoopEdges.empty() || round == MaxClosingRefinements)
     {
       return error;
@@ -922,10 +561,6 @@ std::string attemptPatch(ModelComplex& model, const TemplateComplex& psi, Skelet
         const std::string unusable = patchCutInput(model, psi, skeleton, f, loop, input);
         patch = unusable.empty() ? cutPatch(model.mesh, loop, input) : PatchResult{};
         patch.error = unusable.empty() ? patch.error : unusable;
-        if (std::getenv("CROSSVOL_DEBUG_CUT"))
-        {
-          std::fprintf(stderr, "face %d cut: %s\n", int(f), patch.ok() ? "ok" : patch.error.c_str());
-        }
         if (patch.ok() && foreignContacts(model.mesh, skeleton, loop, patch.faces).empty())
         {
           break;
@@ -1011,7 +646,7 @@ std::string describeCell(const TemplateComplex& psi, Id c)
 /// Builds every missing interior patch, cell by cell from the front. Bounded: each round finishes
 /// one cell or fails.
 std::string buildInteriorPatches(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton,
-  const ProgressCallback& progress, Id& patchesBuilt)
+  const ProgressCallback& progress, Id& patchesBuilt, Id& patchesCut)
 {
   std::unique_ptr<PatchRegion> region;
   const Id missing = static_cast<Id>(std::count(skeleton.faceBuilt.begin(), skeleton.faceBuilt.end(), 0));
@@ -1029,7 +664,7 @@ std::string buildInteriorPatches(ModelComplex& model, const TemplateComplex& psi
       {
         continue;
       }
-      const std::string error = buildPatch(model, psi, skeleton, region, g);
+      const std::string error = buildPatch(model, psi, skeleton, region, g, patchesCut);
       if (!error.empty())
       {
         return describeCell(psi, c) + ", " + error;
@@ -1106,7 +741,7 @@ VolumeDecompositionResult decomposeVolume(ModelComplex& model, const TemplateCom
   result.error = result.error.empty() ? collectCurvePaths(model, psi, skeleton) : result.error;
   if (result.error.empty())
   {
-    result.error = buildInteriorPatches(model, psi, skeleton, progress, result.patchesBuilt);
+    result.error = buildInteriorPatches(model, psi, skeleton, progress, result.patchesBuilt, result.patchesCut);
   }
   result.patchSeconds = stopwatch.seconds();
   if (!result.error.empty())

@@ -4,9 +4,11 @@
 //
 //   1. trace every missing interior curve (traceMissingInteriorCurves);
 //   2. repeatedly take the template cell adjacent to the front (a cell with a built face) that has
-//      the most faces built, and build its missing patches with constructPatch, forbidding the
-//      tets next to other curves or patches and the tets in wrong sectors around the loop's
-//      curves;
+//      the most faces built, and build its missing patches: where every curve of the loop has
+//      built patches around it, as the least-area cut between the sides of those patches towards
+//      the face (PatchCut.h, PatchCutSetup.h); otherwise, or when that cut is no disk bounded by
+//      the loop, with constructPatch (growing and peeling), forbidding the tets next to other
+//      curves or patches and the tets in wrong sectors around the loop's curves;
 //   3. label the pieces between the patches with their cells (labelCPolys);
 //   4. check non-blocking: no anchor strictly inside a C-poly it is not a corner of.
 //
@@ -55,6 +57,7 @@ struct VolumeDecompositionResult
   std::string error; ///< empty on success; else the template face / cell that failed and why
   Id curvesTraced = 0;
   Id patchesBuilt = 0;
+  Id patchesCut = 0; ///< of those, found as a least-area cut (PatchCut.h) rather than grown
   Id newPoints = 0; ///< points created by the curve tracer's refinements
   double curveSeconds = 0, patchSeconds = 0, labelSeconds = 0;
 };

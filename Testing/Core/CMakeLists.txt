@@ -23,6 +23,8 @@ set(crossvol_core_tests
   TestStretching
   TestMapQuality
   TestVolumeDecomposition
+  TestMinimumCut
+  TestPatchCut
 )
 foreach (test_name IN LISTS crossvol_core_tests)
   add_executable(${test_name} ${test_name}.cxx)

@@ -27,7 +27,8 @@ MeshingOptions aroundTets(Id targetTets)
 }
 
 /// Boundary, then volume; the full oracle must accept the result. Prints the stage times.
-void expectFullyDecomposed(ModelComplex model, const TemplateComplex& psi, const char* name)
+void expectFullyDecomposed(ModelComplex model, const TemplateComplex& psi, const char* name,
+  VolumeDecompositionResult* out = nullptr)
 {
   const Stopwatch stopwatch;
   const BoundaryDecompositionResult boundary = decomposeBoundary(model, psi);
@@ -36,10 +37,14 @@ void expectFullyDecomposed(ModelComplex model, const TemplateComplex& psi, const
   int progressCalls = 0;
   const VolumeDecompositionResult result = decomposeVolume(model, psi, [&](double) { return ++progressCalls > 0; });
   ASSERT_EQ(result.error, "");
+  if (out)
+  {
+    *out = result;
+  }
   std::printf("[%s] %d tets, %zu cells: boundary %.3f s, curves %.3f s (%d traced, %d new points), "
-              "patches %.3f s (%d built), labels %.3f s\n",
+              "patches %.3f s (%d built, %d of them cut), labels %.3f s\n",
     name, model.mesh.numberOfTets(), psi.cellFaces.size(), boundarySeconds, result.curveSeconds,
-    result.curvesTraced, result.newPoints, result.patchSeconds, result.patchesBuilt, result.labelSeconds);
+    result.curvesTraced, result.newPoints, result.patchSeconds, result.patchesBuilt, result.patchesCut, result.labelSeconds);
   EXPECT_GT(progressCalls, 0);
   const auto violations = validateDecomposition(model, psi, ValidationScope::Full);
   EXPECT_TRUE(violations.empty()) << formatViolations(violations);
@@ -125,7 +130,12 @@ TEST(VolumeDecomposition, FourAnchorsAndTheCentreOnASphere)
   const TemplateBuildResult built = buildTemplate(model);
   ASSERT_EQ(built.error, "");
   ASSERT_EQ(built.psi.cellFaces.size(), 4u);
-  expectFullyDecomposed(model, built.psi, "sphere, 4+1 anchors");
+  VolumeDecompositionResult result;
+  expectFullyDecomposed(model, built.psi, "sphere, 4+1 anchors", &result);
+  EXPECT_EQ(result.patchesBuilt, 6);
+  // The three interior patches whose curves all have patches around them by then (the last
+  // cells' faces) are least-area cuts; the first ones at the curves through the centre are grown.
+  EXPECT_EQ(result.patchesCut, 3);
 }
 
 TEST(VolumeDecomposition, AnUndecomposedBoundaryIsReported)
