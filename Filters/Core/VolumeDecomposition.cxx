@@ -4,8 +4,14 @@
 
 #include "CPolyLabelling.h"
 #include "CurvePaths.h"
+#include "DecompositionSkeleton.h"
+#include "LoopSectors.h"
+#include "PatchCutSetup.h"
 #include "InteriorCurveTracer.h"
+#include "ExactPredicates.h"
+#include "FaceSetTopology.h"
 #include "PatchConstruction.h"
+#include "PatchCut.h"
 #include "PatchRegion.h"
 #include "SkeletonRefinement.h"
 #include "TetRing.h"
@@ -21,16 +27,15 @@ namespace crossvol
 {
 namespace
 {
-/// The model's skeleton on mesh ids. Built once the curves are traced (the mesh no longer changes
-/// after that: patch construction only reads it) and kept up to date as patches are added.
-struct Skeleton
+Vec3 tetCentroid(const TetMesh& mesh, Id t)
 {
-  std::vector<Id> patchOfFace;             ///< per mesh face: template face or InvalidId
-  std::vector<char> vertexOnSkeleton;      ///< per mesh vertex: on a curve edge or patch face
-  std::vector<Id> curveOfEdge;             ///< per mesh edge: template edge or InvalidId
-  std::vector<std::vector<Id>> curvePaths; ///< per template edge: anchor edges[e][0] -> edges[e][1]
-  std::vector<char> faceBuilt;             ///< per template face
-};
+  Vec3 centroid{ 0, 0, 0 };
+  for (Id v : mesh.tet(t))
+  {
+    centroid = centroid + 0.25 * mesh.point(v);
+  }
+  return centroid;
+}
 
 /// Curve paths of every template edge into the skeleton (CurvePaths.h).
 std::string collectCurvePaths(const ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton)
@@ -92,172 +97,9 @@ std::string checkBoundaryDecomposed(const TemplateComplex& psi, const Skeleton& 
   return {};
 }
 
-/// The three template edges of face f, oriented along the loop a -> b -> c -> a (f's anchors
-/// sorted), each with whether its curve runs backwards along the loop.
-std::array<std::pair<Id, bool>, 3> loopEdges(const TemplateComplex& psi, Id f)
-{
-  const Triangle& a = psi.faces[f];
-  return { { { psi.edgeId(a[0], a[1]), false }, { psi.edgeId(a[1], a[2]), false },
-    { psi.edgeId(a[0], a[2]), true } } };
-}
-
-/// The closed vertex loop of face f: its three curves joined at the anchors.
-std::vector<Id> faceLoop(const TemplateComplex& psi, const Skeleton& skeleton, Id f)
-{
-  std::vector<Id> loop;
-  for (const auto& [e, backwards] : loopEdges(psi, f))
-  {
-    std::vector<Id> path = skeleton.curvePaths[e];
-    if (backwards)
-    {
-      std::reverse(path.begin(), path.end());
-    }
-    loop.insert(loop.end(), path.begin(), path.end() - 1); // the last vertex starts the next curve
-  }
-  return loop;
-}
-
-/// The built faces around template edge e just before and just after f in e's cyclic order
-/// (open fans of boundary edges end at boundary faces, which are always built). Both InvalidId
-/// when no face around e is built yet.
-std::pair<Id, Id> builtNeighboursAround(const TemplateComplex& psi, const Skeleton& skeleton, Id e, Id f)
-{
-  const std::vector<Id> order = psi.facesAroundEdge(e);
-  const std::size_t n = order.size();
-  const std::size_t at = std::find(order.begin(), order.end(), f) - order.begin();
-  std::pair<Id, Id> neighbours{ InvalidId, InvalidId };
-  for (std::size_t k = 1; k < n && neighbours.second == InvalidId; ++k)
-  {
-    const Id g = order[(at + k) % n];
-    neighbours.second = skeleton.faceBuilt[g] ? g : InvalidId;
-  }
-  for (std::size_t k = 1; k < n && neighbours.first == InvalidId; ++k)
-  {
-    const Id g = order[(at + n - k) % n];
-    neighbours.first = skeleton.faceBuilt[g] ? g : InvalidId;
-  }
-  return neighbours;
-}
-
-/// The tets around one curve edge of the loop, split by the built patches on that edge.
-struct Sector
-{
-  std::vector<Id> inside;  ///< between the two built patches that neighbour f in the template
-  std::vector<Id> outside; ///< the wrong sectors
-  /// Some face between two inside tets has its third vertex on no curve or patch: the patch can
-  /// leave the edge there without touching the skeleton.
-  bool hasFreeFace = false;
-};
-
-Vec3 tetCentroid(const TetMesh& mesh, Id t)
-{
-  Vec3 centroid{ 0, 0, 0 };
-  for (Id v : mesh.tet(t))
-  {
-    centroid = centroid + 0.25 * mesh.point(v);
-  }
-  return centroid;
-}
-
-/// The sector of f around mesh edge u -> v (a curve edge of the template edge whose order gave
-/// `around`, in that edge's direction): counter-clockwise from the patch of around.first to the
-/// patch of around.second.
-std::string sectorAround(const TetMesh& mesh, const Skeleton& skeleton, Id u, Id v, std::pair<Id, Id> around,
-  Sector& sector)
-{
-  const TetRing ring = tetRingAroundEdge(mesh, u, v);
-  const std::string where = "around mesh edge " + std::to_string(u) + "-" + std::to_string(v);
-  if (!ring.valid)
-  {
-    return where + " the tets form no single ring or fan";
-  }
-  const auto position = [&](Id patch) {
-    return static_cast<std::size_t>(std::find_if(ring.faces.begin(), ring.faces.end(),
-      [&](Id face) { return skeleton.patchOfFace[face] == patch; }) - ring.faces.begin());
-  };
-  // No built patch around the edge: the whole ring is f's.
-  const bool whole = around.first == InvalidId;
-  const std::size_t from = whole ? 0 : position(around.first);
-  const std::size_t to = whole ? 0 : position(around.second);
-  if (from == ring.faces.size() || to == ring.faces.size())
-  {
-    return where + " patch " + std::to_string(from == ring.faces.size() ? around.first : around.second) +
-           " has no face on the curve";
-  }
-  // tets[k] lies between faces[k] and faces[k + 1] (cyclically in a closed ring); one built patch
-  // (from == to) leaves the whole closed ring to f.
-  const std::size_t n = ring.tets.size();
-  const std::size_t allowed = from < to ? to - from : (ring.closed ? n - from + to : 0);
-  if (allowed == 0)
-  {
-    return where + " patches " + std::to_string(around.first) + " and " + std::to_string(around.second) +
-           " are in the wrong order";
-  }
-  std::vector<char> in(n, 0);
-  for (std::size_t k = 0; k < n; ++k)
-  {
-    in[k] = (k + n - from) % n < allowed ? 1 : 0;
-  }
-  // Along a boundary curve (an open fan from one boundary patch to the other) the patch must leave
-  // the surface: were both end tets of the fan in the grown region, both sides of the loop on its
-  // boundary would start with a mesh-boundary face and neither could be the patch. So the far end
-  // is kept out (a one-tet fan is split first, see thinSectorTets).
-  if (!ring.closed && n >= 2)
-  {
-    in[n - 1] = 0;
-  }
-  for (std::size_t k = 0; k < n; ++k)
-  {
-    (in[k] ? sector.inside : sector.outside).push_back(ring.tets[k]);
-  }
-  // Face k lies between tets k - 1 and k.
-  for (std::size_t k = ring.closed ? 0 : 1; k < n; ++k)
-  {
-    const Triangle& face = mesh.faceVertices(ring.faces[k]);
-    sector.hasFreeFace = sector.hasFreeFace || (in[(k + n - 1) % n] && in[k] &&
-      std::any_of(face.begin(), face.end(), [&](Id w) { return w != u && w != v && !skeleton.vertexOnSkeleton[w]; }));
-  }
-  return {};
-}
-
-/// Calls visit(sector) for every curve edge of f's loop; an error names the template edge whose ring cannot be split.
-template <typename Visit>
-std::string visitLoopSectors(const TetMesh& mesh, const TemplateComplex& psi, const Skeleton& skeleton, Id f,
-  Visit visit)
-{
-
-  for (const auto& [e, backwards] : loopEdges(psi, f))
-  {
-    (void)backwards;
-    const std::pair<Id, Id> around = builtNeighboursAround(psi, skeleton, e, f);
-    const std::vector<Id>& path = skeleton.curvePaths[e];
-    for (std::size_t i = 0; i + 1 < path.size(); ++i)
-    {
-      Sector sector;
-      const std::string error = sectorAround(mesh, skeleton, path[i], path[i + 1], around, sector);
-      if (!error.empty())
-      {
-        return describeTemplateEdge(psi, e) + ": " + error;
-      }
-      visit(sector);
-    }
-  }
-  return {};
-}
-
 /// Sector flags of a tet around the loop's curve edges (a tet may be around several).
 constexpr char InSector = 1;    ///< in f's sector around some loop edge
 constexpr char WrongSector = 2; ///< in another sector around some loop edge
-
-std::vector<char> loopFlags(const TetMesh& mesh, const std::vector<Id>& loop)
-{
-  std::vector<char> onLoop(mesh.numberOfPoints(), 0);
-  for (Id v : loop)
-  {
-    onLoop[v] = 1;
-  }
-  return onLoop;
-}
 
 /// Which tets count as next to another curve or patch.
 enum class ObstacleRule
@@ -273,7 +115,7 @@ std::string forbiddenTets(const ModelComplex& model, const TemplateComplex& psi,
 {
   const TetMesh& mesh = model.mesh;
   std::vector<char> sector(mesh.numberOfTets(), 0);
-  const std::string error = visitLoopSectors(mesh, psi, skeleton, f, [&](const Sector& around) {
+  const std::string error = visitLoopSectors(mesh, psi, skeleton, f, [&](const CurveSector& around) {
     for (Id t : around.inside)
     {
       sector[t] |= InSector;
@@ -396,7 +238,7 @@ constexpr std::size_t MinSectorTets = 3;
 std::string thinSectorTets(const ModelComplex& model, const TemplateComplex& psi, const Skeleton& skeleton, Id f,
   std::vector<Id>& tets)
 {
-  return visitLoopSectors(model.mesh, psi, skeleton, f, [&](const Sector& sector) {
+  return visitLoopSectors(model.mesh, psi, skeleton, f, [&](const CurveSector& sector) {
     // Fewer than three tets in the sector leave the patch one way through it, and the grown
     // region must then reach that tet from both loop vertices at once (the closing problem of
     // PatchGrowth.h); each split adds one tet to the sector.
@@ -639,12 +481,16 @@ constexpr int MaxClosingRefinements = 2;
 /// some loop edges, the tets of their end vertices' stars are split at their centroids, which
 /// subdivides those vertices' links (the room a closing needs there), and f is tried again.
 std::string buildPatch(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton,
-  std::unique_ptr<PatchRegion>& region, Id f)
+  std::unique_ptr<PatchRegion>& region, Id f, Id& patchesCut)
 {
   for (int round = 0;; ++round)
   {
     PatchResult patch;
     const std::string error = attemptPatch(model, psi, skeleton, region, f, patch);
+    if (error.empty() && patch.stats.growthStrategy == CutStrategy)
+    {
+      ++patchesCut;
+    }
     if (error.empty() || patch.uncoveredLoopEdges.empty() || round == MaxClosingRefinements)
     {
       return error;
@@ -707,6 +553,19 @@ std::string attemptPatch(ModelComplex& model, const TemplateComplex& psi, Skelet
       region = region ? std::move(region) : std::make_unique<PatchRegion>(model.mesh);
       PatchOptions options;
       options.leastSurfaceWhenBothSides = true; // its surface vertices are contacts, banned next round
+      patch = PatchResult{};
+      if (rule == ObstacleRule::TouchesSkeleton && round == 0)
+      {
+        // Where both sides of every loop edge are known, the least-area cut first (PatchCut.h).
+        PatchCutInput input;
+        const std::string unusable = patchCutInput(model, psi, skeleton, f, loop, input);
+        patch = unusable.empty() ? cutPatch(model.mesh, loop, input) : PatchResult{};
+        patch.error = unusable.empty() ? patch.error : unusable;
+        if (patch.ok() && foreignContacts(model.mesh, skeleton, loop, patch.faces).empty())
+        {
+          break;
+        }
+      }
       patch = constructPatch(model, loop, forbidden, options, *region);
       for (Id e : patch.uncoveredLoopEdges)
       {
@@ -787,7 +646,7 @@ std::string describeCell(const TemplateComplex& psi, Id c)
 /// Builds every missing interior patch, cell by cell from the front. Bounded: each round finishes
 /// one cell or fails.
 std::string buildInteriorPatches(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton,
-  const ProgressCallback& progress, Id& patchesBuilt)
+  const ProgressCallback& progress, Id& patchesBuilt, Id& patchesCut)
 {
   std::unique_ptr<PatchRegion> region;
   const Id missing = static_cast<Id>(std::count(skeleton.faceBuilt.begin(), skeleton.faceBuilt.end(), 0));
@@ -805,7 +664,7 @@ std::string buildInteriorPatches(ModelComplex& model, const TemplateComplex& psi
       {
         continue;
       }
-      const std::string error = buildPatch(model, psi, skeleton, region, g);
+      const std::string error = buildPatch(model, psi, skeleton, region, g, patchesCut);
       if (!error.empty())
       {
         return describeCell(psi, c) + ", " + error;
@@ -882,7 +741,7 @@ VolumeDecompositionResult decomposeVolume(ModelComplex& model, const TemplateCom
   result.error = result.error.empty() ? collectCurvePaths(model, psi, skeleton) : result.error;
   if (result.error.empty())
   {
-    result.error = buildInteriorPatches(model, psi, skeleton, progress, result.patchesBuilt);
+    result.error = buildInteriorPatches(model, psi, skeleton, progress, result.patchesBuilt, result.patchesCut);
   }
   result.patchSeconds = stopwatch.seconds();
   if (!result.error.empty())
