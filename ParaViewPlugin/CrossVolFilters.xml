@@ -247,6 +247,7 @@
         <DoubleRangeDomain name="range" min="0" max="0.1"/>
         <Documentation>How far outside a source tet (barycentric) a point may lie and still be located in it.</Documentation>
       </DoubleVectorProperty>
+    </SourceProxy>
     <SourceProxy name="CrossVolThinPlateSplineWarp" class="vtkCrossVolThinPlateSplineWarp" label="CrossVol Thin Plate Spline Warp">
       <Documentation short_help="Warps a source model into a target by the thin-plate spline through their anchors (the baseline).">
         vtkThinPlateSplineTransform with the R basis on the anchor pairs matched by AnchorId. It interpolates the
