@@ -8,12 +8,17 @@
 #include "Stopwatch.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <map>
 
 namespace crossvol
 {
 namespace
 {
+/// The regions tried, as margins around the loop's bounding box (see regionAroundLoop).
+constexpr double RegionMargins[] = { 0.25, 1.0, std::numeric_limits<double>::infinity() };
+
 std::vector<Id> loopEdgeIds(const TetMesh& mesh, const std::vector<Id>& loop, std::string& error)
 {
   std::vector<Id> edges;
@@ -64,24 +69,54 @@ std::vector<Id> pieceAtLoop(const TetMesh& mesh, const std::vector<Id>& cutFaces
   std::sort(piece.begin(), piece.end());
   return piece;
 }
-} // namespace
 
-PatchResult cutPatch(const TetMesh& mesh, const std::vector<Id>& loop, const PatchCutInput& input)
+/// Tets whose centroid lies in the loop's bounding box grown by `margin` times its diagonal (all
+/// tets for an infinite margin).
+std::vector<char> regionAroundLoop(const TetMesh& mesh, const std::vector<Id>& loop, double margin)
+{
+  std::vector<char> inside(mesh.numberOfTets(), 1);
+  if (!std::isfinite(margin))
+  {
+    return inside;
+  }
+  Vec3 low = mesh.point(loop[0]), high = low;
+  for (Id v : loop)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      low[k] = std::min(low[k], mesh.point(v)[k]);
+      high[k] = std::max(high[k], mesh.point(v)[k]);
+    }
+  }
+  const double grow = margin * distance(low, high);
+  for (Id t = 0; t < mesh.numberOfTets(); ++t)
+  {
+    Vec3 c{ 0, 0, 0 };
+    for (Id v : mesh.tet(t))
+    {
+      c = c + 0.25 * mesh.point(v);
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      inside[t] = inside[t] && c[k] >= low[k] - grow && c[k] <= high[k] + grow;
+    }
+  }
+  return inside;
+}
+
+/// The cut within `region` (tets outside it are left out of the graph).
+PatchResult cutInRegion(const TetMesh& mesh, const std::vector<Id>& loopEdges, const PatchCutInput& input,
+  const std::vector<char>& region)
 {
   PatchResult result;
   result.stats.growthStrategy = CutStrategy;
   Stopwatch stopwatch;
-  const std::vector<Id> loopEdges = loopEdgeIds(mesh, loop, result.error);
-  if (!result.error.empty())
-  {
-    return result;
-  }
   MinimumCut cut(mesh.numberOfTets());
   bool anySource = false, anySink = false;
   for (Id f = 0; f < mesh.numberOfFaces(); ++f)
   {
     const std::array<Id, 2>& tets = mesh.faceTets(f);
-    if (tets[1] == InvalidId || input.faces[f] == CutFace::Seam)
+    if (tets[1] == InvalidId || input.faces[f] == CutFace::Seam || !region[tets[0]] || !region[tets[1]])
     {
       continue;
     }
@@ -89,12 +124,12 @@ PatchResult cutPatch(const TetMesh& mesh, const std::vector<Id>& loop, const Pat
   }
   for (Id t = 0; t < mesh.numberOfTets(); ++t)
   {
-    if (input.tets[t] == CutSide::Source)
+    if (region[t] && input.tets[t] == CutSide::Source)
     {
       cut.addSourceSeed(t);
       anySource = true;
     }
-    else if (input.tets[t] == CutSide::Sink)
+    else if (region[t] && input.tets[t] == CutSide::Sink)
     {
       cut.addSinkSeed(t);
       anySink = true;
@@ -107,6 +142,7 @@ PatchResult cutPatch(const TetMesh& mesh, const std::vector<Id>& loop, const Pat
   }
   const double value = cut.solve();
   result.stats.growSeconds = stopwatch.seconds();
+  result.stats.regionTets = static_cast<Id>(std::count(region.begin(), region.end(), 1));
   if (value >= MinimumCut::Infinity / 2)
   {
     result.error = "the two sides of the loop are joined without crossing a face the patch may use";
@@ -116,14 +152,14 @@ PatchResult cutPatch(const TetMesh& mesh, const std::vector<Id>& loop, const Pat
   for (Id f = 0; f < mesh.numberOfFaces(); ++f)
   {
     const std::array<Id, 2>& tets = mesh.faceTets(f);
-    if (tets[1] != InvalidId && input.faces[f] == CutFace::Cuttable && cut.onSourceSide(tets[0]) != cut.onSourceSide(tets[1]))
+    if (tets[1] != InvalidId && input.faces[f] == CutFace::Cuttable && region[tets[0]] && region[tets[1]] &&
+        cut.onSourceSide(tets[0]) != cut.onSourceSide(tets[1]))
     {
       cutFaces.push_back(f);
     }
   }
   std::vector<Id> patch = pieceAtLoop(mesh, cutFaces, loopEdges);
   const FaceSetTopology topology = analyzeFaceSet(mesh, patch);
-  result.stats.regionTets = mesh.numberOfTets();
   result.stats.extractSeconds = stopwatch.seconds() - result.stats.growSeconds;
   if (!topology.isDisk() || topology.boundaryEdges != loopEdges)
   {
@@ -134,6 +170,29 @@ PatchResult cutPatch(const TetMesh& mesh, const std::vector<Id>& loop, const Pat
     return result;
   }
   result.faces = std::move(patch);
+  return result;
+}
+} // namespace
+
+PatchResult cutPatch(const TetMesh& mesh, const std::vector<Id>& loop, const PatchCutInput& input)
+{
+  PatchResult result;
+  const std::vector<Id> loopEdges = loopEdgeIds(mesh, loop, result.error);
+  if (!result.error.empty())
+  {
+    result.stats.growthStrategy = CutStrategy;
+    return result;
+  }
+  // The region grows until the cut is a disk bounded by the loop: a cut that reaches the
+  // region's border is no such disk, so a small region never gives a wrong patch, only a retry.
+  for (double margin : RegionMargins)
+  {
+    result = cutInRegion(mesh, loopEdges, input, regionAroundLoop(mesh, loop, margin));
+    if (result.ok())
+    {
+      break;
+    }
+  }
   return result;
 }
 } // namespace crossvol

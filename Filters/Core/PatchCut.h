@@ -22,6 +22,11 @@
 // edges off the loop) must form a disk bounded by exactly the loop's edges; anything else is an
 // error (the caller then grows the patch instead). Cuts elsewhere (around a handle of a genus-2
 // model the two sides also meet the long way round) are dropped.
+//
+// Speed: the cut is first solved among the tets near the loop (its bounding box grown by a quarter,
+// then by all, of its diagonal) and only then on the whole mesh. A cut that reaches the border of
+// such a region is no disk bounded by the loop, so a region never gives a wrong patch, only a
+// retry. (Measured on the 125k-tet hand: the whole mesh took 12 s for one patch.)
 #pragma once
 
 #include "PatchConstruction.h"
