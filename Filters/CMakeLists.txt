@@ -15,8 +15,10 @@ set(classes
   vtkCrossVolTetGenMesher
 )
 # Not wrapped: these expose core types.
-set(sources CrossVolGridConversion.cxx CrossVolMapScores.cxx)
-set(private_headers CrossVolFieldData.h CrossVolGridConversion.h CrossVolMapScores.h CrossVolProgress.h)
+set(sources CrossVolGridConversion.cxx CrossVolMapScores.cxx CrossVolDomainImage.cxx CrossVolDomainLocation.cxx
+  CrossVolWarpFit.cxx)
+set(private_headers CrossVolFieldData.h CrossVolGridConversion.h CrossVolMapScores.h CrossVolProgress.h
+  CrossVolDomainImage.h CrossVolDomainLocation.h CrossVolWarpFit.h)
 
 vtk_module_add_module(CrossVol::Filters
   CLASSES         ${classes}

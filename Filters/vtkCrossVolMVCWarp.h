@@ -8,15 +8,19 @@
  * Input port 1: the target model, fully decomposed against the same template.
  * Input port 2: the template (output of vtkCrossVolTemplateBuilder).
  *
- * Each model is mapped onto the template's geometry: its skeleton (anchors, curves, patches) by
- * crossvol::parameterizeSkeleton, every other point of C-poly c by the 3D mean value coordinates
- * (vtkMeanValueCoordinatesInterpolator) of c's boundary mesh - the patch faces of c's template
- * faces, in the model's own coordinates, oriented outward from c - applied to those boundary
- * points' template positions. The target's tets with these template positions are its "domain
- * image". Each source point's template position is located in the domain image among the tets
- * of the same C-poly (a vtkStaticCellLocator; the candidate with the largest smallest barycentric
- * coordinate wins, accepted down to -LocationTolerance), and mapped back with the located tet's
- * barycentric coordinates applied to the target's own positions.
+ * Each model is mapped onto the template's geometry (CrossVolDomainImage.h): its skeleton
+ * (anchors, curves, patches) by crossvol::parameterizeSkeleton, every other point of C-poly c by
+ * the 3D mean value coordinates (vtkMeanValueCoordinatesInterpolator) of c's boundary mesh - the
+ * patch faces of c's template faces, in the model's own coordinates, oriented outward from c -
+ * applied to those boundary points' template positions. The model's tets with these template
+ * positions are its "domain image". MVC is not injective on curved C-polys, so with Untangle on
+ * (the default) a domain image with inverted or degenerate tets is untangled (crossvol::untangle,
+ * Garanzha et al. 2021; Filters/Core/Untangling.h) with every skeleton point fixed - every
+ * C-poly's boundary stays on the template - and the model's own tets as reference shapes.
+ * Each source point's template position is located in the target's domain image among the tets
+ * of the same C-poly (CrossVolDomainLocation.h: a vtkStaticCellLocator; the candidate with the
+ * largest smallest barycentric coordinate wins, accepted down to -LocationTolerance), and mapped
+ * back with the located tet's barycentric coordinates applied to the target's own positions.
  *
  * Output: the source grid (same points in the same order, same cells, point and cell data) with
  * the warped positions as points; point data `SourcePosition` (the input positions); cell data
@@ -25,13 +29,16 @@
  * anchor with the same AnchorId, over the target's bounding-box diagonal), `UnlocatedPoints`
  * (source points found in no tet of their C-poly; they keep their source position),
  * `BoundaryFit` (largest distance of a warped source boundary point to the target's boundary
- * surface, over the diagonal), `SourceDomainInverted` and `TargetDomainInverted` (tets of each
- * domain image whose exact orientation is not positive: a non-zero target count makes locations
- * ambiguous; no untangling is done yet), `L2StretchMean`, `L2StretchMax` (cell data `L2Stretch`:
- * crossvol::measureMap, both solids at equal volume) and `MapSeconds`.
+ * surface, over the diagonal), `SourceDomainInvertedBefore` and `TargetDomainInvertedBefore`
+ * (tets of each MVC domain image whose exact orientation is not positive),
+ * `SourceDomainInverted` and `TargetDomainInverted` (the same counts after untangling, equal to
+ * the Before counts with Untangle off: a non-zero target count makes locations ambiguous),
+ * `UntangleSeconds`, `L2StretchMean`, `L2StretchMax` (cell data `L2Stretch`:
+ * crossvol::measureMap, both solids at equal volume) and `MapSeconds` (all of it).
  *
  * Unlocated points raise one vtkErrorMacro (the output is still written, so that the failure
- * can be inspected); an inverted target domain image raises a warning. Bad input (a missing or
+ * can be inspected); a target domain image still inverted after untangling raises a warning with
+ * both counts (never silently). Bad input (a missing or
  * empty port, a model that is not decomposed, a template that does not belong to a model) raises
  * one vtkErrorMacro naming the problem and leaves the output empty.
  */
@@ -63,11 +70,22 @@ public:
   ///@}
 
   ///@{
+  /// Untangle each domain image with inverted tets before locating (default on); off keeps the
+  /// plain MVC images (for comparison).
+  vtkSetMacro(Untangle, bool);
+  vtkGetMacro(Untangle, bool);
+  vtkBooleanMacro(Untangle, bool);
+  ///@}
+
+  ///@{
   /// Figures of the last update (also in the output's field data).
   vtkGetMacro(InvertedTets, vtkIdType);
   vtkGetMacro(UnlocatedPoints, vtkIdType);
   vtkGetMacro(SourceDomainInverted, vtkIdType);
   vtkGetMacro(TargetDomainInverted, vtkIdType);
+  vtkGetMacro(SourceDomainInvertedBefore, vtkIdType);
+  vtkGetMacro(TargetDomainInvertedBefore, vtkIdType);
+  vtkGetMacro(UntangleSeconds, double);
   vtkGetMacro(AnchorError, double);
   vtkGetMacro(BoundaryFit, double);
   vtkGetMacro(MapSeconds, double);
@@ -84,10 +102,14 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   double LocationTolerance = 1e-9;
+  bool Untangle = true;
   vtkIdType InvertedTets = 0;
   vtkIdType UnlocatedPoints = 0;
   vtkIdType SourceDomainInverted = 0;
   vtkIdType TargetDomainInverted = 0;
+  vtkIdType SourceDomainInvertedBefore = 0;
+  vtkIdType TargetDomainInvertedBefore = 0;
+  double UntangleSeconds = 0;
   double AnchorError = 0;
   double BoundaryFit = 0;
   double MapSeconds = 0;

@@ -193,10 +193,12 @@
     <SourceProxy name="CrossVolMVCWarp" class="vtkCrossVolMVCWarp" label="CrossVol MVC Warp">
       <Documentation short_help="Warps a decomposed source model into a decomposed target through their template.">
         Maps each model onto the template (skeleton by arc length and mean-value patch maps, C-poly interiors by
-        3D mean value coordinates), locates every source point in the target's domain image within its C-poly and
-        maps it back with barycentric coordinates. Output: the source grid with warped points, point data
-        SourcePosition, cell data Inverted; field data InvertedTets, AnchorError, BoundaryFit, UnlocatedPoints,
-        SourceDomainInverted, TargetDomainInverted, MapSeconds.
+        3D mean value coordinates), untangles each domain image with the skeleton fixed (optional), locates every
+        source point in the target's domain image within its C-poly and maps it back with barycentric coordinates.
+        Output: the source grid with warped points, point data SourcePosition, cell data Inverted and L2Stretch;
+        field data InvertedTets, AnchorError, BoundaryFit, UnlocatedPoints, SourceDomainInvertedBefore,
+        TargetDomainInvertedBefore, SourceDomainInverted and TargetDomainInverted (after untangling),
+        UntangleSeconds, L2StretchMean, L2StretchMax, MapSeconds.
       </Documentation>
       <InputProperty name="Source" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
@@ -217,6 +219,10 @@
         <DoubleRangeDomain name="range" min="0" max="0.1"/>
         <Documentation>How far outside a domain-image tet (barycentric) a point may lie and still be located in it.</Documentation>
       </DoubleVectorProperty>
+      <IntVectorProperty name="Untangle" command="SetUntangle" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Untangle each domain image with inverted tets (Garanzha et al. 2021) with the skeleton fixed, before locating.</Documentation>
+      </IntVectorProperty>
     </SourceProxy>
   </ProxyGroup>
 </ServerManagerConfiguration>

@@ -12,6 +12,7 @@ set(crossvol_core_sources
   TetGenMeshing.cxx
   AnchorAttachment.cxx
   SurfaceGeometry.cxx
+  Lbfgs.cxx
   MapQuality.cxx
   MeshQuality.cxx
   TemplateTopology.cxx
@@ -33,6 +34,7 @@ set(crossvol_core_sources
   SkeletonParameterization.cxx
   SkeletonRefinement.cxx
   Stretching.cxx
+  Untangling.cxx
   VolumeDecomposition.cxx
 )
 add_library(CrossVolCore ${crossvol_core_sources})

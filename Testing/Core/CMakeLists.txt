@@ -21,6 +21,7 @@ set(crossvol_core_tests
   TestSkeletonRefinement
   TestSkeletonParameterization
   TestStretching
+  TestUntangling
   TestMapQuality
   TestVolumeDecomposition
 )

@@ -109,11 +109,16 @@ void collect(vtkObject*, unsigned long, void* clientData, void* callData)
 
 std::vector<std::string> updateCollectingErrors(vtkAlgorithm* algorithm)
 {
+  return updateCollecting(algorithm, vtkCommand::ErrorEvent);
+}
+
+std::vector<std::string> updateCollecting(vtkAlgorithm* algorithm, unsigned long event)
+{
   std::vector<std::string> messages;
   vtkNew<vtkCallbackCommand> callback;
   callback->SetCallback(collect);
   callback->SetClientData(&messages);
-  const unsigned long tag = algorithm->AddObserver(vtkCommand::ErrorEvent, callback);
+  const unsigned long tag = algorithm->AddObserver(event, callback);
   algorithm->Update();
   algorithm->RemoveObserver(tag);
   return messages;

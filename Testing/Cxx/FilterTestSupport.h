@@ -36,6 +36,8 @@ vtkSmartPointer<vtkUnstructuredGrid> meshModel(vtkPolyData* surface,
 
 /// Updates the algorithm, returning the error messages it raised (empty when none).
 std::vector<std::string> updateCollectingErrors(vtkAlgorithm* algorithm);
+/// The same for the messages of another event (vtkCommand::WarningEvent, ...).
+std::vector<std::string> updateCollecting(vtkAlgorithm* algorithm, unsigned long event);
 /// Appends every progress value the algorithm reports (its ProgressEvents) to `values`, which
 /// must outlive the algorithm's updates.
 void recordProgress(vtkAlgorithm* algorithm, std::vector<double>& values);

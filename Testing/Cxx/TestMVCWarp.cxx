@@ -3,11 +3,15 @@
 // anchors (a one-cell template) warped into its bent, independently meshed copy (the anchors
 // moved by the same bend, as in Examples/Benchmark/DecompositionBenchmark.cxx). Every source
 // point must be located, anchors must land on the target anchors and boundary points on the
-// target surface; and a missing template must be refused.
+// target surface; the MVC domain image of the target has inverted tets that untangling (on by
+// default) repairs, and with untangling off they are reported by a warning. A missing template
+// must be refused. The centred sphere (4 anchors and its centre, four C-polys) into a coarser
+// mesh of itself measures the multi-C-poly case.
 #include "FilterTestSupport.h"
 
 #include "AnchorSampling.h"
 
+#include "vtkCrossVolAnchorReader.h"
 #include "vtkCrossVolMVCWarp.h"
 #include "vtkCrossVolPatchDecomposition.h"
 #include "vtkCrossVolPeeler.h"
@@ -15,6 +19,7 @@
 
 #include <vtkCellData.h>
 #include <vtkCellType.h>
+#include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkNew.h>
@@ -142,9 +147,15 @@ TEST(MVCWarp, SphereIntoItsBentCopy)
   EXPECT_EQ(warp->GetUnlocatedPoints(), 0);
   EXPECT_LE(fieldValue(output, "AnchorError"), 1e-12);
   EXPECT_LE(fieldValue(output, "BoundaryFit"), 1e-9);
-  // The target's domain image is not free of inverted tets (3 of its ~5000 when this test was
-  // written: MVC maps of a bent solid onto a tet are not bijective, and there is no untangling
-  // yet); the figure is printed below, not asserted.
+  // The target's MVC domain image has inverted tets (3 of its ~5000 when this test was written:
+  // MVC maps of a bent solid onto a tet are not bijective); untangling with the skeleton fixed
+  // repairs all of them.
+  EXPECT_GT(fieldValue(output, "TargetDomainInvertedBefore"), 0);
+  EXPECT_EQ(fieldValue(output, "TargetDomainInverted"), 0);
+  EXPECT_EQ(warp->GetTargetDomainInverted(), 0);
+  EXPECT_EQ(warp->GetTargetDomainInvertedBefore(), fieldValue(output, "TargetDomainInvertedBefore"));
+  EXPECT_LE(fieldValue(output, "SourceDomainInverted"), fieldValue(output, "SourceDomainInvertedBefore"));
+  EXPECT_GE(fieldValue(output, "UntangleSeconds"), 0.0);
   // The warp must really move the points: the anchors follow the bend.
   for (long long id = 0; id < 4; ++id)
   {
@@ -166,8 +177,11 @@ TEST(MVCWarp, SphereIntoItsBentCopy)
   const double invertedTets = fieldValue(output, "InvertedTets");
   std::cout << "MVCWarp sphere -> bent sphere: " << countTets(output) << " source tets into "
             << countTets(pair.targetPeeler->GetOutput()) << " target tets, " << invertedTets
-            << " inverted (source domain image " << fieldValue(output, "SourceDomainInverted")
-            << ", target " << fieldValue(output, "TargetDomainInverted") << "), anchor error "
+            << " inverted (domain images: source " << fieldValue(output, "SourceDomainInvertedBefore")
+            << " -> " << fieldValue(output, "SourceDomainInverted") << ", target "
+            << fieldValue(output, "TargetDomainInvertedBefore") << " -> "
+            << fieldValue(output, "TargetDomainInverted") << " by untangling in "
+            << fieldValue(output, "UntangleSeconds") << " s), anchor error "
             << fieldValue(output, "AnchorError") << ", boundary fit "
             << fieldValue(output, "BoundaryFit") << ", " << fieldValue(output, "MapSeconds")
             << " s\n";
@@ -193,6 +207,26 @@ TEST(MVCWarp, SphereIntoItsBentCopy)
   EXPECT_TRUE(std::isfinite(largest));
   EXPECT_DOUBLE_EQ(fieldValue(output, "L2StretchMax"), largest);
   EXPECT_DOUBLE_EQ(warp->GetL2StretchMax(), largest);
+}
+
+TEST(MVCWarp, WithoutUntanglingTheFoldedTargetImageIsAWarning)
+{
+  BentSpherePair pair;
+  vtkNew<vtkCrossVolMVCWarp> warp;
+  warp->SetSourceConnection(pair.sourcePeeler->GetOutputPort());
+  warp->SetTargetConnection(pair.targetPeeler->GetOutputPort());
+  warp->SetTemplateConnection(pair.builder->GetOutputPort());
+  EXPECT_TRUE(warp->GetUntangle());
+  warp->UntangleOff();
+  const std::vector<std::string> warnings = updateCollecting(warp, vtkCommand::WarningEvent);
+  vtkUnstructuredGrid* output = warp->GetOutput();
+  ASSERT_GT(warp->GetTargetDomainInvertedBefore(), 0);
+  EXPECT_EQ(warp->GetTargetDomainInverted(), warp->GetTargetDomainInvertedBefore());
+  EXPECT_EQ(fieldValue(output, "TargetDomainInverted"), fieldValue(output, "TargetDomainInvertedBefore"));
+  EXPECT_EQ(fieldValue(output, "UntangleSeconds"), 0.0);
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings.front().find("untangling off"), std::string::npos) << warnings.front();
+  EXPECT_NE(warnings.front().find("ambiguous"), std::string::npos) << warnings.front();
 }
 
 TEST(MVCWarp, MissingTemplateIsAnError)
@@ -223,4 +257,78 @@ TEST(MVCWarp, UndecomposedModelIsAnError)
     errors.front().find("Cannot warp: the source model: tet 0 has DomainId -1"), std::string::npos)
     << errors.front();
   EXPECT_EQ(warp->GetOutput()->GetNumberOfPoints(), 0);
+}
+
+namespace
+{
+/// The figures of one warp, for the report line.
+void printWarp(const char* label, vtkCrossVolMVCWarp* warp)
+{
+  std::cout << label << ": domain images source " << warp->GetSourceDomainInvertedBefore() << " -> "
+            << warp->GetSourceDomainInverted() << ", target " << warp->GetTargetDomainInvertedBefore()
+            << " -> " << warp->GetTargetDomainInverted() << " inverted (untangling "
+            << warp->GetUntangleSeconds() << " s); " << warp->GetUnlocatedPoints()
+            << " unlocated points, " << warp->GetInvertedTets() << " inverted warped tets, L2 stretch mean "
+            << warp->GetL2StretchMean() << " max " << warp->GetL2StretchMax() << ", anchor error "
+            << warp->GetAnchorError() << ", boundary fit " << warp->GetBoundaryFit() << ", "
+            << warp->GetMapSeconds() << " s\n";
+}
+} // namespace
+
+TEST(MVCWarp, CentredSphereIntoACoarserCopy)
+{
+  // Examples/Data/sphere-4+centre.anchors.csv: four surface anchors and an interior one, four
+  // C-polys around the centre; the source at 20000 target tets, the target at 7000.
+  vtkNew<vtkCrossVolAnchorReader> reader;
+  reader->SetFileName(examplePath("sphere-4+centre.anchors.csv").c_str());
+  reader->Update();
+  vtkPolyData* anchorData = reader->GetOutput();
+  std::vector<std::array<double, 3>> anchors;
+  std::vector<long long> ids;
+  vtkDataArray* anchorIds = anchorData->GetPointData()->GetArray("AnchorId");
+  ASSERT_NE(anchorIds, nullptr);
+  for (vtkIdType p = 0; p < anchorData->GetNumberOfPoints(); ++p)
+  {
+    std::array<double, 3> x;
+    anchorData->GetPoint(p, x.data());
+    anchors.push_back(x);
+    ids.push_back(static_cast<long long>(anchorIds->GetTuple1(p)));
+  }
+  vtkSmartPointer<vtkPolyData> sphere = readOff(meshPath("sphere.off"));
+  vtkSmartPointer<vtkUnstructuredGrid> source = meshModel(sphere, anchors, ids, 20000);
+  vtkSmartPointer<vtkUnstructuredGrid> target = meshModel(sphere, anchors, ids, 7000);
+  vtkNew<vtkCrossVolTemplateBuilder> builder;
+  builder->SetInputData(source);
+  vtkNew<vtkCrossVolPatchDecomposition> sourcePatches;
+  sourcePatches->SetInputData(source);
+  sourcePatches->SetTemplateConnection(builder->GetOutputPort());
+  vtkNew<vtkCrossVolPeeler> sourcePeeler;
+  sourcePeeler->SetInputConnection(sourcePatches->GetOutputPort());
+  sourcePeeler->SetTemplateConnection(builder->GetOutputPort());
+  vtkNew<vtkCrossVolPatchDecomposition> targetPatches;
+  targetPatches->SetInputData(target);
+  targetPatches->SetTemplateConnection(builder->GetOutputPort());
+  vtkNew<vtkCrossVolPeeler> targetPeeler;
+  targetPeeler->SetInputConnection(targetPatches->GetOutputPort());
+  targetPeeler->SetTemplateConnection(builder->GetOutputPort());
+  ASSERT_TRUE(updateCollectingErrors(sourcePeeler).empty());
+  ASSERT_TRUE(updateCollectingErrors(targetPeeler).empty());
+  std::cout << "centred sphere: " << countTets(sourcePeeler->GetOutput()) << " source tets into "
+            << countTets(targetPeeler->GetOutput()) << " target tets, "
+            << domainsOf(sourcePeeler->GetOutput(), VTK_TETRA).size() << " C-polys\n";
+
+  vtkNew<vtkCrossVolMVCWarp> plain;
+  plain->UntangleOff();
+  vtkNew<vtkCrossVolMVCWarp> untangled;
+  for (vtkCrossVolMVCWarp* warp : { plain.Get(), untangled.Get() })
+  {
+    warp->SetSourceConnection(sourcePeeler->GetOutputPort());
+    warp->SetTargetConnection(targetPeeler->GetOutputPort());
+    warp->SetTemplateConnection(builder->GetOutputPort());
+    updateCollectingErrors(warp);
+  }
+  printWarp("without untangling", plain);
+  printWarp("with untangling", untangled);
+  EXPECT_GT(plain->GetTargetDomainInvertedBefore(), 0);
+  EXPECT_EQ(untangled->GetTargetDomainInvertedBefore(), plain->GetTargetDomainInvertedBefore());
 }

@@ -1,0 +1,98 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Untangling a tet map with fixed vertices (issue 5): moves the free vertices of a map until no
+// tet is inverted, following Garanzha, Kaporin, Kudryavtseva, Protais, Ray and Sokolov,
+// "Foldover-free maps in 50 lines of code" (SIGGRAPH 2021).
+//
+// Per tet, with J the Jacobian of the affine map from the tet's reference shape to its current
+// position and D = det J,
+//   f_eps(J) = tr(J^T J) / chi(D, eps)^(2/3) + lambda (D^2 + 1) / chi(D, eps),
+//   chi(D, eps) = (D + sqrt(eps^2 + D^2)) / 2,
+// and the energy is the reference-volume-weighted mean of f_eps over the tets that have a free
+// vertex. chi > 0 for every D once eps > 0, so the energy is finite and smooth on tangled maps
+// too; as eps -> 0 it becomes the barrier tr/D^(2/3) + lambda (D^2 + 1) / D of untangled maps.
+//
+// Decisions:
+// - Reference shape: each tet's own shape in `reference` (for a domain image: the model's own
+//   geometry), scaled uniformly so that the reference solid has the volume of the current one
+//   (|total signed volume| of `positions`): then D = 1 is reachable on average, and the volume
+//   term asks for the model's volume distribution rather than a uniform one.
+// - Weights: each tet's reference volume (the energy is an integral over the reference solid).
+//   Measured against equal weights on the centred sphere's domain images (148 and 76 inverted
+//   MVC tets): volume weights untangle both, equal weights leave 22 and 39 at the bounds.
+// - lambda = 1 (default): the shape term (scale-invariant in 3D) and the volume term weigh the
+//   same at J = I; the volume term is what pulls D up from 0.
+// - eps schedule (the paper's): eps_0 = sqrt(1e-12 + 0.04 min(D_min, 0)^2); after each L-BFGS
+//   run, with E the energy after it and E_prev the one before it (same eps),
+//   sigma = max(1 - E / E_prev, 0.1), mu = (1 - sigma) chi(D_min, eps), and
+//   eps = 2 sqrt(mu (mu - D_min)) while D_min < mu, else 1e-10 (the floor). D_min is over the
+//   tets with a free vertex (only those can change).
+// - Region: most of a domain image is valid, and a global optimization would move (and cost)
+//   all of it. The free vertices within `rings` vertex rings of the inverted tets move, the
+//   others are held; if inverted tets remain, the region grows to twice the rings around the
+//   remaining ones, and so on until it holds every free vertex (the last, global, stage).
+// - Stopping: D_min > 0 and |E_prev - E| / E < `energyTolerance` (the paper's 1e-5), or
+//   `maxOuterIterations` eps updates per region; each L-BFGS run (Lbfgs.h) is bounded by
+//   `maxInnerIterations` (short runs: the eps schedule, not the inner convergence, is what
+//   untangles; measured on the centred sphere, 50 x 200 takes a third of the time of 300 x 60).
+//   Unless `polish` is set, a region also stops as soon as D_min > 0 with eps at its floor
+//   (the map is foldover-free and the energy a true barrier): the paper's remaining iterations
+//   only improve the shape, at 40% more time for min det 0.032 -> 0.036 on the centred sphere.
+//   A map with no inverted tet is returned unchanged (this is an untangler, not a smoother: a
+//   valid input map is kept bit for bit).
+// - Counting: a tet is inverted when its exact orientation (ExactPredicates.h) is <= 0, so
+//   degenerate tets count too; the optimizer's floating-point determinants only steer.
+// - Never worse: a region's result is kept only when it has fewer inverted tets than before it
+//   (in an impossible case, e.g. an inverted fixed boundary, the input stays). Fixed vertices are
+//   never written.
+#pragma once
+
+#include "TetMesh.h"
+
+#include <string>
+#include <vector>
+
+namespace crossvol
+{
+struct UntanglingOptions
+{
+  double lambda = 1.0;
+  int maxOuterIterations = 200; ///< eps updates
+  int maxInnerIterations = 50;  ///< L-BFGS iterations per eps
+  double energyTolerance = 1e-5;
+  bool polish = false; ///< go on to the paper's energy criterion once untangled
+  int rings = 2; ///< first region: free vertices within this many rings of inverted tets; <= 0: all
+};
+
+struct UntanglingReport
+{
+  std::string error;          ///< non-empty: bad input (nothing moved)
+  Id invertedBefore = 0;      ///< tets with exact orientation <= 0 in the input positions
+  Id invertedAfter = 0;       ///< the same in the output positions
+  Id invertedFixed = 0;       ///< inverted input tets with four fixed vertices (beyond repair)
+  int regions = 0;            ///< regions optimized (see above)
+  int iterations = 0;         ///< outer (eps) iterations, all regions together
+  int innerIterations = 0;    ///< L-BFGS iterations, all outer iterations together
+  double finalEps = 0;
+  double minDeterminant = 0;  ///< smallest det J after (over the last region's tets)
+  Id movedVertices = 0;       ///< free vertices of the last region
+  int rings = 0;              ///< rings of the last region (0: all free vertices connected to the inverted tets)
+  double seconds = 0;
+};
+
+/// Moves the free vertices (fixed[v] == 0) of the map `positions` on `tets` so that no tet is
+/// inverted, each tet's reference shape taken from `reference` (positive tets). All three point
+/// arrays are indexed alike.
+UntanglingReport untangle(const std::vector<Tet>& tets,
+  const std::vector<Vec3>& reference,
+  std::vector<Vec3>& positions,
+  const std::vector<char>& fixed,
+  const UntanglingOptions& options = {},
+  const ProgressCallback& progress = {});
+
+/// The same with the mesh's own points as reference shapes.
+UntanglingReport untangle(const TetMesh& reference,
+  std::vector<Vec3>& positions,
+  const std::vector<char>& fixed,
+  const UntanglingOptions& options = {},
+  const ProgressCallback& progress = {});
+} // namespace crossvol

@@ -1,0 +1,260 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "CrossVolDomainImage.h"
+
+#include "CrossVolProgress.h"
+#include "ExactPredicates.h"
+#include "SkeletonParameterization.h"
+
+#include <vtkAlgorithm.h>
+#include <vtkIdList.h>
+#include <vtkMeanValueCoordinatesInterpolator.h>
+#include <vtkNew.h>
+#include <vtkPoints.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+
+namespace crossvol::vtkbridge
+{
+namespace
+{
+std::string idText(vtkIdType id)
+{
+  return std::to_string(static_cast<long long>(id));
+}
+
+/// The boundary mesh of C-poly c (its patch faces, outward from c, in model coordinates) as MVC
+/// input: points, triangles on local point ids, and the boundary points' template positions.
+std::string cpolyBoundary(const ModelComplex& model,
+  const TemplateComplex& psi,
+  Id c,
+  const DomainImage& image,
+  vtkPoints* boundaryPoints,
+  vtkIdList* triangles,
+  std::vector<Vec3>& boundaryDomain)
+{
+  const TetMesh& mesh = model.mesh;
+  const std::set<Id> faces(psi.cellFaces[c].begin(), psi.cellFaces[c].end());
+  std::map<Id, vtkIdType> local;
+  for (const LabeledFace& face : model.patchFaces)
+  {
+    if (!faces.count(face.domain))
+    {
+      continue;
+    }
+    const Id f = mesh.findFace(face.vertices[0], face.vertices[1], face.vertices[2]);
+    if (f == InvalidId)
+    {
+      return "a patch face of template face " + idText(face.domain) + " is not a face of the tet mesh";
+    }
+    Id inside = InvalidId;
+    for (Id t : mesh.faceTets(f))
+    {
+      if (t != InvalidId && model.tetDomain[t] == c)
+      {
+        inside = t;
+      }
+    }
+    if (inside == InvalidId)
+    {
+      return "a patch face of template face " + idText(face.domain) + " is on no tet of C-poly " + idText(c);
+    }
+    // The face as seen from inside its tet of c is outward from c.
+    const Tet& tet = mesh.tet(inside);
+    int opposite = 0;
+    while (opposite < 4 &&
+           std::find(face.vertices.begin(), face.vertices.end(), tet[opposite]) != face.vertices.end())
+    {
+      ++opposite;
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      const Id v = tet[TetFaceVertices[opposite][k]];
+      if (!image.mapped[v])
+      {
+        return "patch point " + idText(v) + " has no template position";
+      }
+      auto it = local.find(v);
+      if (it == local.end())
+      {
+        it = local.emplace(v, boundaryPoints->InsertNextPoint(mesh.point(v).data())).first;
+        boundaryDomain.push_back(image.domain[v]);
+      }
+      triangles->InsertNextId(it->second);
+    }
+  }
+  if (triangles->GetNumberOfIds() == 0)
+  {
+    return "C-poly " + idText(c) + " has interior points but no patch faces";
+  }
+  return {};
+}
+
+/// The C-poly of every point off the skeleton (all its tets must agree), InvalidId on it.
+std::string cpolyOfPoints(const ModelComplex& model, const DomainImage& image, std::vector<Id>& cellOfPoint)
+{
+  const TetMesh& mesh = model.mesh;
+  cellOfPoint.assign(static_cast<size_t>(mesh.numberOfPoints()), InvalidId);
+  for (Id t = 0; t < mesh.numberOfTets(); ++t)
+  {
+    for (Id v : mesh.tet(t))
+    {
+      if (image.mapped[v])
+      {
+        continue;
+      }
+      Id& c = cellOfPoint[v];
+      if (c != InvalidId && c != model.tetDomain[t])
+      {
+        return "point " + idText(v) + " is off the skeleton but in C-polys " + idText(c) + " and " +
+               idText(model.tetDomain[t]);
+      }
+      c = model.tetDomain[t];
+    }
+  }
+  return {};
+}
+
+/// Every point off the skeleton by the mean value coordinates of its C-poly's boundary.
+std::string mapInteriors(const ModelComplex& model,
+  const TemplateComplex& psi,
+  DomainImage& image,
+  const ProgressCallback& progress)
+{
+  const TetMesh& mesh = model.mesh;
+  std::vector<Id> cellOfPoint;
+  std::string error = cpolyOfPoints(model, image, cellOfPoint);
+  if (!error.empty())
+  {
+    return error;
+  }
+  const Id toMap = static_cast<Id>(
+    std::count_if(cellOfPoint.begin(), cellOfPoint.end(), [](Id c) { return c != InvalidId; }));
+  Id done = 0;
+  for (Id c = 0; c < static_cast<Id>(psi.cellFaces.size()); ++c)
+  {
+    std::vector<Id> interior;
+    for (Id v = 0; v < mesh.numberOfPoints(); ++v)
+    {
+      if (cellOfPoint[v] == c)
+      {
+        interior.push_back(v);
+      }
+    }
+    if (interior.empty())
+    {
+      continue;
+    }
+    vtkNew<vtkPoints> boundaryPoints;
+    boundaryPoints->SetDataTypeToDouble();
+    vtkNew<vtkIdList> triangles;
+    std::vector<Vec3> boundaryDomain;
+    error = cpolyBoundary(model, psi, c, image, boundaryPoints, triangles, boundaryDomain);
+    if (!error.empty())
+    {
+      return error;
+    }
+    std::vector<double> weights(boundaryDomain.size());
+    for (Id v : interior)
+    {
+      vtkMeanValueCoordinatesInterpolator::ComputeInterpolationWeights(
+        mesh.point(v).data(), boundaryPoints, triangles, weights.data());
+      Vec3 p{ 0, 0, 0 };
+      double sum = 0;
+      for (size_t i = 0; i < weights.size(); ++i)
+      {
+        p = p + weights[i] * boundaryDomain[i];
+        sum += weights[i];
+      }
+      if (!(std::abs(sum - 1.0) < 1e-6) || !std::isfinite(p[0] + p[1] + p[2]))
+      {
+        return "the mean value coordinates of point " + idText(v) + " in C-poly " + idText(c) +
+               " are degenerate (their sum is " + std::to_string(sum) + ")";
+      }
+      image.domain[v] = p;
+      image.mapped[v] = 1;
+      if (++done % 1024 == 0 && !progress(static_cast<double>(done) / static_cast<double>(std::max<Id>(toMap, 1))))
+      {
+        return "aborted";
+      }
+    }
+  }
+  return {};
+}
+
+vtkIdType countInverted(const TetMesh& mesh, const std::vector<Vec3>& domain)
+{
+  vtkIdType inverted = 0;
+  for (const Tet& tet : mesh.tets())
+  {
+    inverted += orientation(domain[tet[0]], domain[tet[1]], domain[tet[2]], domain[tet[3]]) <= 0 ? 1 : 0;
+  }
+  return inverted;
+}
+} // namespace
+
+std::string checkDecomposed(const ModelComplex& model, const TemplateComplex& psi)
+{
+  const Id cells = static_cast<Id>(psi.cellFaces.size());
+  for (Id t = 0; t < model.mesh.numberOfTets(); ++t)
+  {
+    const Id c = t < static_cast<Id>(model.tetDomain.size()) ? model.tetDomain[t] : InvalidId;
+    if (c < 0 || c >= cells)
+    {
+      return "tet " + idText(t) + " has DomainId " + idText(c) + ", not a template cell (0.." +
+             idText(cells - 1) + "); the model must be decomposed into C-polys (vtkCrossVolPeeler)";
+    }
+  }
+  return {};
+}
+
+std::string mapOntoTemplate(const ModelComplex& model,
+  const TemplateComplex& psi,
+  bool untangle,
+  DomainImage& image,
+  vtkAlgorithm* algorithm,
+  double begin,
+  double end)
+{
+  const TetMesh& mesh = model.mesh;
+  SkeletonParameterization skeleton = parameterizeSkeleton(model, psi);
+  if (!skeleton.error.empty())
+  {
+    return "cannot map the skeleton onto the template: " + skeleton.error;
+  }
+  image.domain = std::move(skeleton.domain);
+  image.mapped = std::move(skeleton.mapped);
+  image.domain.resize(static_cast<size_t>(mesh.numberOfPoints()));
+  image.mapped.resize(static_cast<size_t>(mesh.numberOfPoints()), 0);
+  image.skeleton = image.mapped;
+
+  // Untangling gets the larger share of the progress range when it runs: it costs more.
+  const double middle = untangle ? begin + 0.3 * (end - begin) : end;
+  const std::string error = mapInteriors(model, psi, image, progressOf(algorithm, begin, middle));
+  if (!error.empty())
+  {
+    return error;
+  }
+  image.invertedBefore = countInverted(mesh, image.domain);
+  image.inverted = image.invertedBefore;
+  if (untangle && image.invertedBefore > 0)
+  {
+    // Points of no tet have no template position; fixing them keeps them out of the optimization.
+    std::vector<char> fixed(image.skeleton);
+    for (size_t v = 0; v < fixed.size(); ++v)
+    {
+      fixed[v] = fixed[v] || !image.mapped[v];
+    }
+    image.untangling = crossvol::untangle(mesh, image.domain, fixed, {}, progressOf(algorithm, middle, end));
+    if (!image.untangling.error.empty())
+    {
+      return image.untangling.error == "aborted" ? "aborted" : "cannot untangle: " + image.untangling.error;
+    }
+    image.inverted = image.untangling.invertedAfter;
+  }
+  algorithm->UpdateProgress(end);
+  return {};
+}
+} // namespace crossvol::vtkbridge

@@ -1,0 +1,48 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Private helper of vtkCrossVolMVCWarp: one model mapped onto the template's geometry, its
+// "domain image" (same tets, template positions). The skeleton (anchors, curves, patches) by
+// crossvol::parameterizeSkeleton, every other point of C-poly c by the 3D mean value coordinates
+// (vtkMeanValueCoordinatesInterpolator) of c's boundary mesh - the patch faces of c's template
+// faces, in the model's own coordinates, outward from c - applied to those boundary points'
+// template positions. MVC maps are not injective on curved C-polys, so the image may then be
+// untangled (crossvol::untangle, Filters/Core/Untangling.h) with every skeleton point fixed: each
+// C-poly's boundary stays where the skeleton maps put it, the reference shapes are the model's
+// own tets.
+#pragma once
+
+#include "CellComplex.h"
+#include "Untangling.h"
+
+#include <vtkType.h>
+
+#include <string>
+#include <vector>
+
+class vtkAlgorithm;
+
+namespace crossvol::vtkbridge
+{
+struct DomainImage
+{
+  std::vector<Vec3> domain;   ///< per point: its template position
+  std::vector<char> mapped;   ///< per point: `domain` is set (false only for points of no tet)
+  std::vector<char> skeleton; ///< per point: on the skeleton (fixed while untangling)
+  vtkIdType invertedBefore = 0; ///< tets whose MVC image is not positive (exact orientation)
+  vtkIdType inverted = 0;       ///< the same after untangling (= invertedBefore without it)
+  UntanglingReport untangling;  ///< empty when not untangled
+};
+
+/// Every tet must carry a C-poly (template cell) id; the message names the first that does not.
+std::string checkDecomposed(const ModelComplex& model, const TemplateComplex& psi);
+
+/// Maps `model` onto the template into `image`, then untangles it when `untangle` is set (and it
+/// has inverted tets); progress over [begin, end] of the algorithm's. Returns an error message,
+/// empty on success ("aborted" when the user aborted).
+std::string mapOntoTemplate(const ModelComplex& model,
+  const TemplateComplex& psi,
+  bool untangle,
+  DomainImage& image,
+  vtkAlgorithm* algorithm,
+  double begin,
+  double end);
+} // namespace crossvol::vtkbridge

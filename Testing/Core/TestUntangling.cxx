@@ -1,0 +1,240 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// untangle (Garanzha et al. 2021) on a TetGen ball of sphere.off with its boundary fixed: interior
+// vertices pushed through their stars are pulled back until no tet is inverted (exact
+// orientation) and the boundary stays bit-identical; a valid map is returned unchanged; a
+// mirrored fixed boundary cannot be untangled and says so within the bounds; bad input is
+// refused. The L-BFGS minimizer alone on Rosenbrock's function.
+#include "Untangling.h"
+
+#include "ExactPredicates.h"
+#include "Lbfgs.h"
+#include "TestMeshes.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <set>
+
+using namespace crossvol;
+
+namespace
+{
+Id countNonPositive(const std::vector<Tet>& tets, const std::vector<Vec3>& points)
+{
+  Id count = 0;
+  for (const Tet& t : tets)
+  {
+    count += orientation(points[t[0]], points[t[1]], points[t[2]], points[t[3]]) <= 0 ? 1 : 0;
+  }
+  return count;
+}
+
+std::vector<char> boundaryFlags(const TetMesh& mesh)
+{
+  std::vector<char> fixed(static_cast<std::size_t>(mesh.numberOfPoints()), 0);
+  for (Id v : mesh.boundaryVertices())
+  {
+    fixed[v] = 1;
+  }
+  return fixed;
+}
+
+/// The ball of sphere.off at about 4000 tets.
+TetMesh ball()
+{
+  return test::meshedModel(test::loadSurface("sphere.off"), {}, 4000).mesh;
+}
+
+/// A smooth injective deformation of the ball's points.
+std::vector<Vec3> deformed(const TetMesh& mesh)
+{
+  std::vector<Vec3> points = mesh.points();
+  for (Vec3& p : points)
+  {
+    p = { 1.3 * p[0] + 0.2 * p[1] * p[1], p[1], 0.8 * p[2] };
+  }
+  return points;
+}
+
+/// The deformed ball with up to `count` interior vertices, none next to another, pushed through
+/// their stars: each goes half an edge beyond its farthest neighbour.
+std::vector<Vec3> tangled(const TetMesh& mesh, int count, std::vector<Id>& pushed)
+{
+  std::vector<Vec3> points = deformed(mesh);
+  std::set<Id> blocked; // pushed vertices and their neighbours
+  for (Id v = 0; v < mesh.numberOfPoints() && static_cast<int>(pushed.size()) < count; v += 3)
+  {
+    if (blocked.count(v) || mesh.isBoundaryVertex(v) || mesh.vertexTets(v).empty())
+    {
+      continue;
+    }
+    Id farthest = InvalidId;
+    for (Id e : mesh.vertexEdges(v))
+    {
+      const Id u = mesh.otherVertex(e, v);
+      if (farthest == InvalidId || distance(points[u], points[v]) > distance(points[farthest], points[v]))
+      {
+        farthest = u;
+      }
+    }
+    points[v] = points[farthest] + 0.5 * (points[farthest] - points[v]);
+    pushed.push_back(v);
+    blocked.insert(v);
+    for (Id e : mesh.vertexEdges(v))
+    {
+      blocked.insert(mesh.otherVertex(e, v));
+    }
+  }
+  return points;
+}
+} // namespace
+
+TEST(Untangling, PullsPushedInteriorVerticesBackWithTheBoundaryFixed)
+{
+  const TetMesh mesh = ball();
+  ASSERT_GT(mesh.numberOfTets(), 1000);
+  std::vector<Id> pushed;
+  std::vector<Vec3> points = tangled(mesh, 40, pushed);
+  const std::vector<Vec3> before = points;
+  const std::vector<char> fixed = boundaryFlags(mesh);
+  const Id invertedBefore = countNonPositive(mesh.tets(), points);
+  ASSERT_GE(invertedBefore, 40) << "the test needs tens of inverted tets (" << pushed.size() << " pushed vertices)";
+
+  const UntanglingOptions options;
+  const UntanglingReport report = untangle(mesh, points, fixed, options);
+  std::printf("untangling a ball: %d tets, %zu pushed vertices, inverted %d -> %d, %d regions (last %d vertices, "
+              "%d rings), %d outer / %d L-BFGS iterations, eps %.2e, min det %.3f, %.3f s\n",
+    mesh.numberOfTets(), pushed.size(), report.invertedBefore, report.invertedAfter, report.regions,
+    report.movedVertices, report.rings, report.iterations, report.innerIterations, report.finalEps,
+    report.minDeterminant, report.seconds);
+  EXPECT_EQ(report.error, "");
+  EXPECT_EQ(report.invertedBefore, invertedBefore);
+  EXPECT_EQ(report.invertedFixed, 0);
+  EXPECT_EQ(report.invertedAfter, 0);
+  EXPECT_EQ(countNonPositive(mesh.tets(), points), 0);
+  EXPECT_GT(report.minDeterminant, 0.0);
+  EXPECT_GE(report.regions, 1);
+  EXPECT_LE(report.iterations, report.regions * options.maxOuterIterations);
+  EXPECT_GT(report.movedVertices, 0);
+  EXPECT_GE(report.seconds, 0.0);
+  for (Id v = 0; v < mesh.numberOfPoints(); ++v)
+  {
+    if (fixed[v])
+    {
+      ASSERT_EQ(points[v], before[v]) << "fixed vertex " << v << " moved";
+    }
+  }
+  // The pushed vertices came back into their stars: nearer their deformed places, not merely
+  // somewhere that happens to be valid.
+  const std::vector<Vec3> smooth = deformed(mesh);
+  for (Id v : pushed)
+  {
+    EXPECT_LT(distance(points[v], smooth[v]), 0.5 * distance(before[v], smooth[v])) << "vertex " << v;
+  }
+}
+
+TEST(Untangling, AValidMapIsReturnedUnchanged)
+{
+  const TetMesh mesh = ball();
+  std::vector<Vec3> points = deformed(mesh);
+  ASSERT_EQ(countNonPositive(mesh.tets(), points), 0);
+  const std::vector<Vec3> before = points;
+  const UntanglingReport report = untangle(mesh, points, boundaryFlags(mesh));
+  EXPECT_EQ(report.error, "");
+  EXPECT_EQ(report.invertedBefore, 0);
+  EXPECT_EQ(report.invertedAfter, 0);
+  EXPECT_EQ(report.iterations, 0);
+  EXPECT_EQ(points, before);
+}
+
+TEST(Untangling, AMirroredFixedBoundaryCannotBeUntangled)
+{
+  const TetMesh mesh = ball();
+  std::vector<Vec3> points = mesh.points();
+  const std::vector<char> fixed = boundaryFlags(mesh);
+  // The boundary mirrored in x, the interior left: the fixed boundary now encloses negative
+  // volume, so some tet stays inverted wherever the interior goes.
+  for (Id v = 0; v < mesh.numberOfPoints(); ++v)
+  {
+    if (fixed[v])
+    {
+      points[v][0] = -points[v][0];
+    }
+  }
+  const std::vector<Vec3> before = points;
+  UntanglingOptions options;
+  options.maxOuterIterations = 8;
+  options.maxInnerIterations = 50;
+  const UntanglingReport report = untangle(mesh, points, fixed, options);
+  std::printf("mirrored boundary: inverted %d -> %d (%d with four fixed vertices), %d regions, %d outer / %d L-BFGS "
+              "iterations, min det %.3g, %.3f s\n",
+    report.invertedBefore, report.invertedAfter, report.invertedFixed, report.regions, report.iterations,
+    report.innerIterations, report.minDeterminant, report.seconds);
+  EXPECT_EQ(report.error, "");
+  EXPECT_GT(report.invertedBefore, 0);
+  EXPECT_GT(report.invertedAfter, 0);
+  EXPECT_LE(report.invertedAfter, report.invertedBefore);
+  EXPECT_EQ(report.invertedAfter, countNonPositive(mesh.tets(), points));
+  // Regions of 2, 4, 8, ... rings up to the whole ball: a few, each bounded.
+  EXPECT_LE(report.regions, 12);
+  EXPECT_LE(report.iterations, report.regions * options.maxOuterIterations);
+  EXPECT_LE(report.innerIterations, report.iterations * options.maxInnerIterations);
+  for (Id v = 0; v < mesh.numberOfPoints(); ++v)
+  {
+    if (fixed[v])
+    {
+      ASSERT_EQ(points[v], before[v]) << "fixed vertex " << v << " moved";
+    }
+  }
+}
+
+TEST(Untangling, BadInputIsRefusedAndNothingMoves)
+{
+  const TetMesh tet = test::singleTetMesh();
+  std::vector<Vec3> points = tet.points();
+  points[3][2] = -1; // inverted
+  const std::vector<Vec3> before = points;
+  const UntanglingReport shortFlags = untangle(tet, points, std::vector<char>(2, 0));
+  EXPECT_TRUE(test::contains(shortFlags.error, "differ in size"));
+  EXPECT_EQ(points, before);
+
+  std::vector<Vec3> reference = tet.points();
+  std::swap(reference[1], reference[2]); // a negative reference tet has no shape
+  const UntanglingReport badReference = untangle(tet.tets(), reference, points, std::vector<char>(4, 0));
+  EXPECT_TRUE(test::contains(badReference.error, "reference tet 0 is not positive"));
+  EXPECT_EQ(points, before);
+}
+
+TEST(Untangling, OneFreeVertexOfAnInvertedTetGoesBackToItsSide)
+{
+  // The unit tet with its apex pushed below the base: the only free vertex must cross back.
+  const TetMesh tet = test::singleTetMesh();
+  std::vector<Vec3> points = tet.points();
+  points[3] = { 0.2, 0.2, -0.5 };
+  const UntanglingReport report = untangle(tet, points, { 1, 1, 1, 0 });
+  EXPECT_EQ(report.invertedBefore, 1);
+  EXPECT_EQ(report.invertedAfter, 0);
+  EXPECT_GT(points[3][2], 0.0);
+  EXPECT_EQ(points[0], tet.point(0));
+}
+
+TEST(Lbfgs, MinimizesRosenbrock)
+{
+  const EnergyAndGradient rosenbrock = [](const Eigen::VectorXd& x, Eigen::VectorXd& g) {
+    const double a = 1 - x[0], b = x[1] - x[0] * x[0];
+    g[0] = -2 * a - 400 * x[0] * b;
+    g[1] = 200 * b;
+    return a * a + 100 * b * b;
+  };
+  Eigen::VectorXd x(2);
+  x << -1.2, 1.0;
+  LbfgsOptions options;
+  options.energyTolerance = 0; // stop on the gradient only
+  options.gradientTolerance = 1e-12;
+  const LbfgsResult result = minimizeLbfgs(rosenbrock, x, options);
+  EXPECT_TRUE(result.converged);
+  EXPECT_LE(result.iterations, options.maxIterations);
+  EXPECT_NEAR(x[0], 1.0, 1e-6);
+  EXPECT_NEAR(x[1], 1.0, 1e-6);
+  EXPECT_LT(result.energy, 1e-12);
+}
