@@ -453,6 +453,27 @@ UntanglingReport untangle(const std::vector<Tet>& tets,
   return report;
 }
 
+double untanglingEnergy(const std::vector<Tet>& tets,
+  const std::vector<Vec3>& reference,
+  const std::vector<Vec3>& positions,
+  const std::vector<char>& fixed,
+  double eps,
+  double lambda,
+  std::vector<Vec3>* gradient)
+{
+  UntanglingEnergy energy(tets, reference, positions, fixed, lambda);
+  energy.Eps = eps;
+  const Eigen::VectorXd x = energy.coordinates();
+  Eigen::VectorXd g(x.size());
+  const double value = energy(x, g);
+  if (gradient)
+  {
+    gradient->assign(positions.size(), { 0, 0, 0 });
+    energy.scatter(g, *gradient);
+  }
+  return value;
+}
+
 UntanglingReport untangle(const TetMesh& reference,
   std::vector<Vec3>& positions,
   const std::vector<char>& fixed,

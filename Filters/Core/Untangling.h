@@ -89,6 +89,17 @@ UntanglingReport untangle(const std::vector<Tet>& tets,
   const UntanglingOptions& options = {},
   const ProgressCallback& progress = {});
 
+/// The energy above at (eps, lambda) for the map `positions` (the reference scaled as above), and
+/// into `gradient` (when given) its gradient per point, zero at fixed points: what untangle
+/// minimizes, for checks and diagnostics.
+double untanglingEnergy(const std::vector<Tet>& tets,
+  const std::vector<Vec3>& reference,
+  const std::vector<Vec3>& positions,
+  const std::vector<char>& fixed,
+  double eps,
+  double lambda,
+  std::vector<Vec3>* gradient = nullptr);
+
 /// The same with the mesh's own points as reference shapes.
 UntanglingReport untangle(const TetMesh& reference,
   std::vector<Vec3>& positions,

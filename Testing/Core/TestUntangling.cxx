@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <set>
 
@@ -216,6 +217,45 @@ TEST(Untangling, OneFreeVertexOfAnInvertedTetGoesBackToItsSide)
   EXPECT_EQ(report.invertedAfter, 0);
   EXPECT_GT(points[3][2], 0.0);
   EXPECT_EQ(points[0], tet.point(0));
+}
+
+TEST(Untangling, TheGradientIsTheEnergysDerivative)
+{
+  // Central differences on a tangled ball, at a large and a small eps (smaller ones make the
+  // energy too stiff for a finite-difference check).
+  const TetMesh mesh = ball();
+  std::vector<Id> pushed;
+  std::vector<Vec3> points = tangled(mesh, 10, pushed);
+  const std::vector<char> fixed = boundaryFlags(mesh);
+  for (double eps : { 0.5, 0.02 })
+  {
+    std::vector<Vec3> gradient;
+    untanglingEnergy(mesh.tets(), mesh.points(), points, fixed, eps, 1.0, &gradient);
+    int checked = 0;
+    for (Id v = 0; v < mesh.numberOfPoints(); v += 17)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        const double h = 1e-6;
+        std::vector<Vec3> plus = points, minus = points;
+        plus[v][k] += h;
+        minus[v][k] -= h;
+        const double difference = (untanglingEnergy(mesh.tets(), mesh.points(), plus, fixed, eps, 1.0) -
+                                    untanglingEnergy(mesh.tets(), mesh.points(), minus, fixed, eps, 1.0)) /
+                                  (2 * h);
+        if (fixed[v])
+        {
+          ASSERT_EQ(gradient[v][k], 0.0) << "fixed vertex " << v;
+          continue;
+        }
+        // Relative, with an absolute floor for the rounding of energies of up to ~1e4 (folded
+        // tets at small eps) over 2h.
+        ASSERT_NEAR(gradient[v][k], difference, 1e-5 * std::abs(difference) + 1e-3) << "vertex " << v << ", eps " << eps;
+        ++checked;
+      }
+    }
+    EXPECT_GT(checked, 30);
+  }
 }
 
 TEST(Lbfgs, MinimizesRosenbrock)

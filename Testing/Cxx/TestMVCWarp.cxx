@@ -275,7 +275,9 @@ void printWarp(const char* label, vtkCrossVolMVCWarp* warp)
 }
 } // namespace
 
-TEST(MVCWarp, CentredSphereIntoACoarserCopy)
+// A measurement, not part of the suite (about 40 s, two thirds of it untangling): run it with
+// TestCrossVolFilters --gtest_also_run_disabled_tests --gtest_filter='*CentredSphere*'.
+TEST(MVCWarp, DISABLED_CentredSphereIntoACoarserCopy)
 {
   // Examples/Data/sphere-4+centre.anchors.csv: four surface anchors and an interior one, four
   // C-polys around the centre; the source at 20000 target tets, the target at 7000.
@@ -329,6 +331,48 @@ TEST(MVCWarp, CentredSphereIntoACoarserCopy)
   }
   printWarp("without untangling", plain);
   printWarp("with untangling", untangled);
+  // Where the inverted warped tets are: by their number of skeleton points (points of patch
+  // faces, curve edges and anchors).
+  vtkUnstructuredGrid* warped = untangled->GetOutput();
+  std::vector<char> onSkeleton(static_cast<size_t>(warped->GetNumberOfPoints()), 0);
+  vtkNew<vtkIdList> cellPoints;
+  for (vtkIdType c = 0; c < warped->GetNumberOfCells(); ++c)
+  {
+    if (warped->GetCellType(c) != VTK_TETRA)
+    {
+      warped->GetCellPoints(c, cellPoints);
+      for (vtkIdType k = 0; k < cellPoints->GetNumberOfIds(); ++k)
+      {
+        onSkeleton[cellPoints->GetId(k)] = 1;
+      }
+    }
+  }
+  std::array<int, 5> bySkeletonPoints{};
+  vtkDataArray* inverted = warped->GetCellData()->GetArray("Inverted");
+  ASSERT_NE(inverted, nullptr);
+  for (vtkIdType c = 0; c < warped->GetNumberOfCells(); ++c)
+  {
+    if (warped->GetCellType(c) == VTK_TETRA && inverted->GetTuple1(c) > 0)
+    {
+      warped->GetCellPoints(c, cellPoints);
+      int count = 0;
+      for (vtkIdType k = 0; k < 4; ++k)
+      {
+        count += onSkeleton[cellPoints->GetId(k)];
+      }
+      ++bySkeletonPoints[count];
+    }
+  }
+  std::cout << "inverted warped tets by skeleton points 0..4: " << bySkeletonPoints[0] << " "
+            << bySkeletonPoints[1] << " " << bySkeletonPoints[2] << " " << bySkeletonPoints[3]
+            << " " << bySkeletonPoints[4] << "\n";
+  // Measured: domain images 148 -> 0 (source) and 76 -> 0 (target), 13 -> 0 unlocated points,
+  // 562 -> 555 inverted warped tets (most of them touch the skeleton: untangled domain images
+  // are not enough for a foldover-free warp).
   EXPECT_GT(plain->GetTargetDomainInvertedBefore(), 0);
   EXPECT_EQ(untangled->GetTargetDomainInvertedBefore(), plain->GetTargetDomainInvertedBefore());
+  EXPECT_EQ(untangled->GetSourceDomainInverted(), 0);
+  EXPECT_EQ(untangled->GetTargetDomainInverted(), 0);
+  EXPECT_EQ(untangled->GetUnlocatedPoints(), 0);
+  EXPECT_LT(untangled->GetInvertedTets(), plain->GetInvertedTets());
 }
