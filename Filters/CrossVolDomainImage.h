@@ -7,7 +7,9 @@
 // template positions. MVC maps are not injective on curved C-polys, so the image may then be
 // untangled (crossvol::untangle, Filters/Core/Untangling.h) with every skeleton point fixed: each
 // C-poly's boundary stays where the skeleton maps put it, the reference shapes are the model's
-// own tets.
+// own tets. Measured on the sphere with 4 anchors into its bent copy: the target image's 3
+// inverted tets go to 0 (173 points moved, 0.2 s), and the warp's L2 stretch mean goes from
+// 1.008 to 1.024 - the untangled region no longer matches the source's MVC image exactly.
 #pragma once
 
 #include "CellComplex.h"

@@ -417,8 +417,9 @@ UntanglingReport untangle(const std::vector<Tet>& tets,
     {
       break;
     }
+    // Stage s reports over [1 - 2^-s, 1 - 2^-(s+1)]: monotone whatever the number of stages.
     const ProgressCallback stageProgress = [&](double fraction) {
-      return !progress || progress(std::min(1.0, (stage + fraction) / (stage + 2.0)));
+      return !progress || progress(1.0 - std::ldexp(1.0, -stage) + std::ldexp(fraction, -(stage + 1)));
     };
     Eigen::VectorXd x = energy.coordinates();
     const Schedule run = runSchedule(energy, x, options, stageProgress);

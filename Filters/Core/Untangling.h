@@ -36,7 +36,8 @@
 //   untangles; measured on the centred sphere, 50 x 200 takes a third of the time of 300 x 60).
 //   Unless `polish` is set, a region also stops as soon as D_min > 0 with eps at its floor
 //   (the map is foldover-free and the energy a true barrier): the paper's remaining iterations
-//   only improve the shape, at 40% more time for min det 0.032 -> 0.036 on the centred sphere.
+//   only improve the shape: on the centred sphere they took 74 s instead of 26 s for min det
+//   0.032 -> 0.036 and no better warp (L2 stretch mean 1.113 against 1.108).
 //   A map with no inverted tet is returned unchanged (this is an untangler, not a smoother: a
 //   valid input map is kept bit for bit).
 // - Counting: a tet is inverted when its exact orientation (ExactPredicates.h) is <= 0, so

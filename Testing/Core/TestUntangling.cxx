@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <set>
@@ -132,6 +133,30 @@ TEST(Untangling, PullsPushedInteriorVerticesBackWithTheBoundaryFixed)
   {
     EXPECT_LT(distance(points[v], smooth[v]), 0.5 * distance(before[v], smooth[v])) << "vertex " << v;
   }
+}
+
+TEST(Untangling, ReportsMonotoneProgressAndStopsWhenAsked)
+{
+  const TetMesh mesh = ball();
+  std::vector<Id> pushed;
+  std::vector<Vec3> points = tangled(mesh, 40, pushed);
+  const std::vector<Vec3> before = points;
+  std::vector<double> fractions;
+  const UntanglingReport done = untangle(mesh, points, boundaryFlags(mesh), {}, [&](double f) {
+    fractions.push_back(f);
+    return true;
+  });
+  EXPECT_EQ(done.invertedAfter, 0);
+  ASSERT_FALSE(fractions.empty());
+  EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
+  EXPECT_GE(fractions.front(), 0.0);
+  EXPECT_LE(fractions.back(), 1.0);
+
+  points = before;
+  const UntanglingReport aborted = untangle(mesh, points, boundaryFlags(mesh), {}, [](double) { return false; });
+  EXPECT_EQ(aborted.error, "aborted");
+  EXPECT_EQ(aborted.iterations, 1);
+  EXPECT_EQ(points, before);
 }
 
 TEST(Untangling, AValidMapIsReturnedUnchanged)

@@ -2,6 +2,8 @@
 #include "FilterTestSupport.h"
 
 #include "vtkCrossVolOFFReader.h"
+#include "vtkCrossVolPatchDecomposition.h"
+#include "vtkCrossVolPeeler.h"
 #include "vtkCrossVolTetGenMesher.h"
 
 #include <ExactPredicates.h>
@@ -106,6 +108,22 @@ void collect(vtkObject*, unsigned long, void* clientData, void* callData)
   static_cast<std::vector<std::string>*>(clientData)->push_back(static_cast<const char*>(callData));
 }
 } // namespace
+
+DecompositionPipeline::DecompositionPipeline()
+  : patches(vtkSmartPointer<vtkCrossVolPatchDecomposition>::New())
+  , peeler(vtkSmartPointer<vtkCrossVolPeeler>::New())
+{
+}
+
+DecompositionPipeline::~DecompositionPipeline() = default;
+
+void DecompositionPipeline::connect(vtkUnstructuredGrid* model, vtkAlgorithmOutput* psi)
+{
+  this->patches->SetInputData(model);
+  this->patches->SetTemplateConnection(psi);
+  this->peeler->SetInputConnection(this->patches->GetOutputPort());
+  this->peeler->SetTemplateConnection(psi);
+}
 
 std::vector<std::string> updateCollectingErrors(vtkAlgorithm* algorithm)
 {

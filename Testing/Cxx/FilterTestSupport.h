@@ -12,6 +12,9 @@
 #include <vector>
 
 class vtkAlgorithm;
+class vtkAlgorithmOutput;
+class vtkCrossVolPatchDecomposition;
+class vtkCrossVolPeeler;
 class vtkPolyData;
 class vtkUnstructuredGrid;
 
@@ -33,6 +36,17 @@ vtkSmartPointer<vtkPolyData> unitCube();
 /// the test).
 vtkSmartPointer<vtkUnstructuredGrid> meshModel(vtkPolyData* surface,
   const std::vector<std::array<double, 3>>& anchors, const std::vector<long long>& ids, vtkIdType tets = 3000);
+
+/// A model decomposed against a template: its boundary (vtkCrossVolPatchDecomposition), then its
+/// volume (vtkCrossVolPeeler), both reading the template from the same port.
+struct DecompositionPipeline
+{
+  DecompositionPipeline();
+  ~DecompositionPipeline();
+  void connect(vtkUnstructuredGrid* model, vtkAlgorithmOutput* psi);
+  vtkSmartPointer<vtkCrossVolPatchDecomposition> patches;
+  vtkSmartPointer<vtkCrossVolPeeler> peeler;
+};
 
 /// Updates the algorithm, returning the error messages it raised (empty when none).
 std::vector<std::string> updateCollectingErrors(vtkAlgorithm* algorithm);

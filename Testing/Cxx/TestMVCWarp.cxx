@@ -45,10 +45,11 @@ struct BentSpherePair
   vtkSmartPointer<vtkUnstructuredGrid> source;
   vtkSmartPointer<vtkUnstructuredGrid> target;
   vtkNew<vtkCrossVolTemplateBuilder> builder;
-  vtkNew<vtkCrossVolPatchDecomposition> sourcePatches;
-  vtkNew<vtkCrossVolPeeler> sourcePeeler;
-  vtkNew<vtkCrossVolPatchDecomposition> targetPatches;
-  vtkNew<vtkCrossVolPeeler> targetPeeler;
+  DecompositionPipeline sourceDecomposition;
+  DecompositionPipeline targetDecomposition;
+  vtkCrossVolPatchDecomposition* sourcePatches = sourceDecomposition.patches;
+  vtkCrossVolPeeler* sourcePeeler = sourceDecomposition.peeler;
+  vtkCrossVolPeeler* targetPeeler = targetDecomposition.peeler;
 
   BentSpherePair()
   {
@@ -78,14 +79,16 @@ struct BentSpherePair
     source = meshModel(sphere, anchors, { 0, 1, 2, 3 });
     target = meshModel(bent, bentAnchors, { 0, 1, 2, 3 }, 6000); // independently, more densely
     builder->SetInputData(source);
-    sourcePatches->SetInputData(source);
-    sourcePatches->SetTemplateConnection(builder->GetOutputPort());
-    sourcePeeler->SetInputConnection(sourcePatches->GetOutputPort());
-    sourcePeeler->SetTemplateConnection(builder->GetOutputPort());
-    targetPatches->SetInputData(target);
-    targetPatches->SetTemplateConnection(builder->GetOutputPort());
-    targetPeeler->SetInputConnection(targetPatches->GetOutputPort());
-    targetPeeler->SetTemplateConnection(builder->GetOutputPort());
+    sourceDecomposition.connect(source, builder->GetOutputPort());
+    targetDecomposition.connect(target, builder->GetOutputPort());
+  }
+
+  /// The warp from the decomposed source into the decomposed target.
+  void connect(vtkCrossVolMVCWarp* warp)
+  {
+    warp->SetSourceConnection(sourcePeeler->GetOutputPort());
+    warp->SetTargetConnection(targetPeeler->GetOutputPort());
+    warp->SetTemplateConnection(builder->GetOutputPort());
   }
 };
 
@@ -101,9 +104,7 @@ TEST(MVCWarp, SphereIntoItsBentCopy)
 {
   BentSpherePair pair;
   vtkNew<vtkCrossVolMVCWarp> warp;
-  warp->SetSourceConnection(pair.sourcePeeler->GetOutputPort());
-  warp->SetTargetConnection(pair.targetPeeler->GetOutputPort());
-  warp->SetTemplateConnection(pair.builder->GetOutputPort());
+  pair.connect(warp);
   std::vector<double> progress;
   recordProgress(warp, progress);
   const std::vector<std::string> errors = updateCollectingErrors(warp);
@@ -213,9 +214,7 @@ TEST(MVCWarp, WithoutUntanglingTheFoldedTargetImageIsAWarning)
 {
   BentSpherePair pair;
   vtkNew<vtkCrossVolMVCWarp> warp;
-  warp->SetSourceConnection(pair.sourcePeeler->GetOutputPort());
-  warp->SetTargetConnection(pair.targetPeeler->GetOutputPort());
-  warp->SetTemplateConnection(pair.builder->GetOutputPort());
+  pair.connect(warp);
   EXPECT_TRUE(warp->GetUntangle());
   warp->UntangleOff();
   const std::vector<std::string> warnings = updateCollecting(warp, vtkCommand::WarningEvent);
@@ -224,6 +223,10 @@ TEST(MVCWarp, WithoutUntanglingTheFoldedTargetImageIsAWarning)
   EXPECT_EQ(warp->GetTargetDomainInverted(), warp->GetTargetDomainInvertedBefore());
   EXPECT_EQ(fieldValue(output, "TargetDomainInverted"), fieldValue(output, "TargetDomainInvertedBefore"));
   EXPECT_EQ(fieldValue(output, "UntangleSeconds"), 0.0);
+  std::cout << "without untangling: target domain image " << warp->GetTargetDomainInverted()
+            << " inverted, " << warp->GetInvertedTets() << " inverted warped tets, "
+            << warp->GetUnlocatedPoints() << " unlocated, L2 stretch mean " << warp->GetL2StretchMean()
+            << " max " << warp->GetL2StretchMax() << "\n";
   ASSERT_EQ(warnings.size(), 1u);
   EXPECT_NE(warnings.front().find("untangling off"), std::string::npos) << warnings.front();
   EXPECT_NE(warnings.front().find("ambiguous"), std::string::npos) << warnings.front();
@@ -301,18 +304,12 @@ TEST(MVCWarp, DISABLED_CentredSphereIntoACoarserCopy)
   vtkSmartPointer<vtkUnstructuredGrid> target = meshModel(sphere, anchors, ids, 7000);
   vtkNew<vtkCrossVolTemplateBuilder> builder;
   builder->SetInputData(source);
-  vtkNew<vtkCrossVolPatchDecomposition> sourcePatches;
-  sourcePatches->SetInputData(source);
-  sourcePatches->SetTemplateConnection(builder->GetOutputPort());
-  vtkNew<vtkCrossVolPeeler> sourcePeeler;
-  sourcePeeler->SetInputConnection(sourcePatches->GetOutputPort());
-  sourcePeeler->SetTemplateConnection(builder->GetOutputPort());
-  vtkNew<vtkCrossVolPatchDecomposition> targetPatches;
-  targetPatches->SetInputData(target);
-  targetPatches->SetTemplateConnection(builder->GetOutputPort());
-  vtkNew<vtkCrossVolPeeler> targetPeeler;
-  targetPeeler->SetInputConnection(targetPatches->GetOutputPort());
-  targetPeeler->SetTemplateConnection(builder->GetOutputPort());
+  DecompositionPipeline sourceDecomposition;
+  sourceDecomposition.connect(source, builder->GetOutputPort());
+  DecompositionPipeline targetDecomposition;
+  targetDecomposition.connect(target, builder->GetOutputPort());
+  vtkCrossVolPeeler* sourcePeeler = sourceDecomposition.peeler;
+  vtkCrossVolPeeler* targetPeeler = targetDecomposition.peeler;
   ASSERT_TRUE(updateCollectingErrors(sourcePeeler).empty());
   ASSERT_TRUE(updateCollectingErrors(targetPeeler).empty());
   std::cout << "centred sphere: " << countTets(sourcePeeler->GetOutput()) << " source tets into "

@@ -39,12 +39,9 @@ TEST(Stretcher, MovesOnlyInteriorPointsOfTheCentredSphere)
   vtkSmartPointer<vtkUnstructuredGrid> model = meshModel(sphere, anchors, { 0, 1, 2, 3, 4 }, 20000);
   vtkNew<vtkCrossVolTemplateBuilder> builder;
   builder->SetInputData(model);
-  vtkNew<vtkCrossVolPatchDecomposition> patches;
-  patches->SetInputData(model);
-  patches->SetTemplateConnection(builder->GetOutputPort());
-  vtkNew<vtkCrossVolPeeler> peeler;
-  peeler->SetInputConnection(patches->GetOutputPort());
-  peeler->SetTemplateConnection(builder->GetOutputPort());
+  DecompositionPipeline decomposition;
+  decomposition.connect(model, builder->GetOutputPort());
+  vtkCrossVolPeeler* peeler = decomposition.peeler;
   vtkNew<vtkCrossVolStretcher> stretcher;
   stretcher->SetInputConnection(peeler->GetOutputPort());
   stretcher->SetTemplateConnection(builder->GetOutputPort());

@@ -1,6 +1,6 @@
 # SPDX-License-Identifier: AGPL-3.0-or-later
 """Loads the CrossVol plugin headlessly and runs its reader, mesher, template builder, patch
-decomposition and Peeler proxies.
+decomposition, Peeler and MVC warp proxies.
 
 usage: pvpython|pvbatch test_plugin.py PLUGIN.so MESH_DIR EXAMPLE_DATA_DIR
 """
@@ -58,4 +58,16 @@ tet_domains = {domain.GetValue(c) for c in range(decomposed.GetNumberOfCells())
 print(f"plugin peeler: {decomposed.GetNumberOfCells()} cells, C-polys of the tets: {sorted(tet_domains)}")
 assert tet_domains == {0}, tet_domains
 assert decomposed.GetFieldData().GetArray("NumberOfPatches") is not None
+
+# The MVC warp of that model into itself: untangling on by default, its counts in the field data.
+warp = CrossVolMVCWarp(Source=peeler, Target=peeler, Template=builder)  # noqa: F821
+assert warp.Untangle == 1, warp.Untangle
+warp.UpdatePipeline()
+warped = servermanager.Fetch(warp)
+fields = warped.GetFieldData()
+figures = {name: fields.GetArray(name).GetValue(0) for name in (
+    "InvertedTets", "UnlocatedPoints", "TargetDomainInvertedBefore", "TargetDomainInverted")}
+print(f"plugin MVC warp: {figures}")
+assert figures == {"InvertedTets": 0, "UnlocatedPoints": 0, "TargetDomainInvertedBefore": 0,
+                   "TargetDomainInverted": 0}, figures
 print("plugin test passed")
