@@ -10,6 +10,7 @@
 #include "FilterTestSupport.h"
 
 #include "AnchorSampling.h"
+#include "Untangling.h"
 
 #include "vtkCrossVolAnchorReader.h"
 #include "vtkCrossVolMVCWarp.h"
@@ -278,7 +279,7 @@ void printWarp(const char* label, vtkCrossVolMVCWarp* warp)
 }
 } // namespace
 
-// A measurement, not part of the suite (about 40 s, two thirds of it untangling): run it with
+// A measurement, not part of the suite (about 75 s, most of it untangling): run it with
 // TestCrossVolFilters --gtest_also_run_disabled_tests --gtest_filter='*CentredSphere*'.
 TEST(MVCWarp, DISABLED_CentredSphereIntoACoarserCopy)
 {
@@ -360,12 +361,48 @@ TEST(MVCWarp, DISABLED_CentredSphereIntoACoarserCopy)
       ++bySkeletonPoints[count];
     }
   }
+  // What untangling the warp itself would do (a figure for the next step, not the filter's job
+  // yet): source positions as reference, the warped boundary (on the target surface) and the
+  // anchors fixed.
+  std::vector<crossvol::Tet> tets;
+  std::vector<crossvol::Vec3> reference(static_cast<size_t>(warped->GetNumberOfPoints()));
+  std::vector<crossvol::Vec3> positions(reference.size());
+  vtkDataArray* sourcePosition = warped->GetPointData()->GetArray("SourcePosition");
+  for (vtkIdType p = 0; p < warped->GetNumberOfPoints(); ++p)
+  {
+    sourcePosition->GetTuple(p, reference[p].data());
+    warped->GetPoint(p, positions[p].data());
+  }
+  for (vtkIdType c = 0; c < warped->GetNumberOfCells(); ++c)
+  {
+    if (warped->GetCellType(c) == VTK_TETRA)
+    {
+      warped->GetCellPoints(c, cellPoints);
+      tets.push_back({ static_cast<crossvol::Id>(cellPoints->GetId(0)), static_cast<crossvol::Id>(cellPoints->GetId(1)),
+        static_cast<crossvol::Id>(cellPoints->GetId(2)), static_cast<crossvol::Id>(cellPoints->GetId(3)) });
+    }
+  }
+  crossvol::TetMesh sourceMesh;
+  ASSERT_EQ(sourceMesh.build(reference, tets), "");
+  std::vector<char> boundary(reference.size(), 0);
+  for (crossvol::Id v : sourceMesh.boundaryVertices())
+  {
+    boundary[v] = 1;
+  }
+  vtkDataArray* warpedAnchors = warped->GetPointData()->GetArray("AnchorId");
+  for (vtkIdType p = 0; p < warped->GetNumberOfPoints(); ++p)
+  {
+    boundary[p] = boundary[p] || warpedAnchors->GetTuple1(p) >= 0; // the centre stays too
+  }
+  const crossvol::UntanglingReport warpUntangling = crossvol::untangle(sourceMesh, positions, boundary);
+  std::cout << "untangling the warp with its boundary and anchors fixed: " << warpUntangling.invertedBefore << " -> "
+            << warpUntangling.invertedAfter << " inverted, " << warpUntangling.seconds << " s\n";
   std::cout << "inverted warped tets by skeleton points 0..4: " << bySkeletonPoints[0] << " "
             << bySkeletonPoints[1] << " " << bySkeletonPoints[2] << " " << bySkeletonPoints[3]
             << " " << bySkeletonPoints[4] << "\n";
   // Measured: domain images 148 -> 0 (source) and 76 -> 0 (target), 13 -> 0 unlocated points,
   // 562 -> 555 inverted warped tets (most of them touch the skeleton: untangled domain images
-  // are not enough for a foldover-free warp).
+  // are not enough for a foldover-free warp; untangling the warp itself, below, takes them to 0).
   EXPECT_GT(plain->GetTargetDomainInvertedBefore(), 0);
   EXPECT_EQ(untangled->GetTargetDomainInvertedBefore(), plain->GetTargetDomainInvertedBefore());
   EXPECT_EQ(untangled->GetSourceDomainInverted(), 0);
