@@ -152,6 +152,22 @@ void recordProgress(vtkAlgorithm* algorithm, std::vector<double>& values)
   algorithm->AddObserver(vtkCommand::ProgressEvent, callback);
 }
 
+std::vector<Tet> tetsOf(vtkUnstructuredGrid* grid)
+{
+  std::vector<Tet> tets;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+  {
+    if (grid->GetCellType(c) == VTK_TETRA)
+    {
+      grid->GetCellPoints(c, ids);
+      tets.push_back({ static_cast<Id>(ids->GetId(0)), static_cast<Id>(ids->GetId(1)),
+        static_cast<Id>(ids->GetId(2)), static_cast<Id>(ids->GetId(3)) });
+    }
+  }
+  return tets;
+}
+
 long long countTets(vtkUnstructuredGrid* grid)
 {
   long long count = 0;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include "ModelTestSupport.h" // makeAnchors, farthestPoints, domainsOf
+#include "Types.h"
 
 #include <vtkSmartPointer.h>
 
@@ -56,6 +57,8 @@ std::vector<std::string> updateCollecting(vtkAlgorithm* algorithm, unsigned long
 /// must outlive the algorithm's updates.
 void recordProgress(vtkAlgorithm* algorithm, std::vector<double>& values);
 
+/// The grid's VTK_TETRA cells as core tets (point ids), in cell order.
+std::vector<Tet> tetsOf(vtkUnstructuredGrid* grid);
 /// Number of tets / of points with AnchorId >= 0 / of tets with non-positive exact orientation.
 long long countTets(vtkUnstructuredGrid* grid);
 long long countAnchors(vtkUnstructuredGrid* grid);

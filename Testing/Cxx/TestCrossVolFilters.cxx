@@ -55,19 +55,8 @@ std::set<vtkIdType> boundaryVertices(vtkUnstructuredGrid* grid)
   {
     grid->GetPoint(p, points[static_cast<size_t>(p)].data());
   }
-  std::vector<crossvol::Tet> tets;
-  vtkNew<vtkIdList> ids;
-  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
-  {
-    if (grid->GetCellType(c) == VTK_TETRA)
-    {
-      grid->GetCellPoints(c, ids);
-      tets.push_back({ static_cast<crossvol::Id>(ids->GetId(0)), static_cast<crossvol::Id>(ids->GetId(1)),
-        static_cast<crossvol::Id>(ids->GetId(2)), static_cast<crossvol::Id>(ids->GetId(3)) });
-    }
-  }
   crossvol::TetMesh mesh;
-  EXPECT_EQ(mesh.build(points, tets), "");
+  EXPECT_EQ(mesh.build(points, tetsOf(grid)), "");
   const std::vector<crossvol::Id> boundary = mesh.boundaryVertices();
   return { boundary.begin(), boundary.end() };
 }

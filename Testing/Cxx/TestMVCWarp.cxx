@@ -364,7 +364,6 @@ TEST(MVCWarp, DISABLED_CentredSphereIntoACoarserCopy)
   // What untangling the warp itself would do (a figure for the next step, not the filter's job
   // yet): source positions as reference, the warped boundary (on the target surface) and the
   // anchors fixed.
-  std::vector<crossvol::Tet> tets;
   std::vector<crossvol::Vec3> reference(static_cast<size_t>(warped->GetNumberOfPoints()));
   std::vector<crossvol::Vec3> positions(reference.size());
   vtkDataArray* sourcePosition = warped->GetPointData()->GetArray("SourcePosition");
@@ -373,17 +372,8 @@ TEST(MVCWarp, DISABLED_CentredSphereIntoACoarserCopy)
     sourcePosition->GetTuple(p, reference[p].data());
     warped->GetPoint(p, positions[p].data());
   }
-  for (vtkIdType c = 0; c < warped->GetNumberOfCells(); ++c)
-  {
-    if (warped->GetCellType(c) == VTK_TETRA)
-    {
-      warped->GetCellPoints(c, cellPoints);
-      tets.push_back({ static_cast<crossvol::Id>(cellPoints->GetId(0)), static_cast<crossvol::Id>(cellPoints->GetId(1)),
-        static_cast<crossvol::Id>(cellPoints->GetId(2)), static_cast<crossvol::Id>(cellPoints->GetId(3)) });
-    }
-  }
   crossvol::TetMesh sourceMesh;
-  ASSERT_EQ(sourceMesh.build(reference, tets), "");
+  ASSERT_EQ(sourceMesh.build(reference, tetsOf(warped)), "");
   std::vector<char> boundary(reference.size(), 0);
   for (crossvol::Id v : sourceMesh.boundaryVertices())
   {
