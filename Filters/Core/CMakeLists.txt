@@ -35,6 +35,7 @@ set(crossvol_core_sources
   SkeletonRefinement.cxx
   Stretching.cxx
   Untangling.cxx
+  UntanglingEnergy.cxx
   VolumeDecomposition.cxx
 )
 add_library(CrossVolCore ${crossvol_core_sources})

@@ -11,6 +11,8 @@
 // vertex. chi > 0 for every D once eps > 0, so the energy is finite and smooth on tangled maps
 // too; as eps -> 0 it becomes the barrier tr/D^(2/3) + lambda (D^2 + 1) / D of untangled maps.
 //
+// The energy itself, with its gradient, is in UntanglingEnergy.h.
+//
 // Decisions:
 // - Reference shape: each tet's own shape in `reference` (for a domain image: the model's own
 //   geometry), scaled uniformly so that the reference solid has the volume of the current one
@@ -89,17 +91,6 @@ UntanglingReport untangle(const std::vector<Tet>& tets,
   const std::vector<char>& fixed,
   const UntanglingOptions& options = {},
   const ProgressCallback& progress = {});
-
-/// The energy above at (eps, lambda) for the map `positions` (the reference scaled as above), and
-/// into `gradient` (when given) its gradient per point, zero at fixed points: what untangle
-/// minimizes, for checks and diagnostics.
-double untanglingEnergy(const std::vector<Tet>& tets,
-  const std::vector<Vec3>& reference,
-  const std::vector<Vec3>& positions,
-  const std::vector<char>& fixed,
-  double eps,
-  double lambda,
-  std::vector<Vec3>* gradient = nullptr);
 
 /// The same with the mesh's own points as reference shapes.
 UntanglingReport untangle(const TetMesh& reference,

@@ -5,6 +5,7 @@
 // mirrored fixed boundary cannot be untangled and says so within the bounds; bad input is
 // refused. The L-BFGS minimizer alone on Rosenbrock's function.
 #include "Untangling.h"
+#include "UntanglingEnergy.h"
 
 #include "ExactPredicates.h"
 #include "Lbfgs.h"

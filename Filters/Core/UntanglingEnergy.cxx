@@ -1,0 +1,184 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "UntanglingEnergy.h"
+
+#include "ExactPredicates.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace crossvol
+{
+double chi(double d, double eps)
+{
+  return 0.5 * (d + std::sqrt(eps * eps + d * d));
+}
+
+UntanglingEnergy::UntanglingEnergy(const std::vector<Tet>& tets,
+  const std::vector<Vec3>& reference,
+  const std::vector<Vec3>& positions,
+  const std::vector<char>& fixed,
+  double lambda)
+  : Positions(positions)
+  , Lambda(lambda)
+{
+  this->FreeIndex.assign(positions.size(), -1);
+  for (std::size_t v = 0; v < positions.size(); ++v)
+  {
+    if (!fixed[v])
+    {
+      this->FreeIndex[v] = static_cast<Id>(this->FreeVertices.size());
+      this->FreeVertices.push_back(static_cast<Id>(v));
+    }
+  }
+  double referenceVolume = 0, currentVolume = 0;
+  for (const Tet& t : tets)
+  {
+    referenceVolume += signedVolume(reference[t[0]], reference[t[1]], reference[t[2]], reference[t[3]]);
+    currentVolume += signedVolume(positions[t[0]], positions[t[1]], positions[t[2]], positions[t[3]]);
+  }
+  // The reference solid at the current solid's volume (see Untangling.h).
+  double scale = std::cbrt(std::abs(currentVolume) / referenceVolume);
+  if (!(scale > 0) || !std::isfinite(scale))
+  {
+    scale = 1.0;
+  }
+  double weightSum = 0;
+  for (const Tet& t : tets)
+  {
+    if (fixed[t[0]] && fixed[t[1]] && fixed[t[2]] && fixed[t[3]])
+    {
+      continue; // nothing to move: its energy is a constant
+    }
+    Eigen::Matrix3d edges;
+    for (int i = 0; i < 3; ++i)
+    {
+      const Vec3 e = scale * (reference[t[i + 1]] - reference[t[0]]);
+      edges.col(i) = Eigen::Vector3d(e[0], e[1], e[2]);
+    }
+    // J = sum_k p_k N_k^T: rows 1..3 of N are the rows of edges^-1, row 0 minus their sum.
+    const Eigen::Matrix3d inverse = edges.inverse();
+    Eigen::Matrix<double, 4, 3> shape;
+    shape.row(0) = -inverse.colwise().sum();
+    shape.bottomRows<3>() = inverse;
+    this->Tets.push_back(t);
+    this->Shapes.push_back(shape);
+    this->Weights.push_back(edges.determinant() / 6.0);
+    weightSum += this->Weights.back();
+  }
+  for (double& w : this->Weights)
+  {
+    w /= weightSum;
+  }
+}
+
+Eigen::VectorXd UntanglingEnergy::coordinates() const
+{
+  Eigen::VectorXd x(3 * this->FreeVertices.size());
+  for (std::size_t i = 0; i < this->FreeVertices.size(); ++i)
+  {
+    const Vec3& p = this->Positions[this->FreeVertices[i]];
+    x.segment<3>(3 * i) = Eigen::Vector3d(p[0], p[1], p[2]);
+  }
+  return x;
+}
+
+void UntanglingEnergy::scatter(const Eigen::VectorXd& x, std::vector<Vec3>& positions) const
+{
+  for (std::size_t i = 0; i < this->FreeVertices.size(); ++i)
+  {
+    positions[this->FreeVertices[i]] = { x[3 * i], x[3 * i + 1], x[3 * i + 2] };
+  }
+}
+
+double UntanglingEnergy::minDeterminant(const Eigen::VectorXd& x) const
+{
+  double smallest = std::numeric_limits<double>::infinity();
+  for (std::size_t k = 0; k < this->Tets.size(); ++k)
+  {
+    smallest = std::min(smallest, this->jacobian(k, x).determinant());
+  }
+  return smallest;
+}
+
+double UntanglingEnergy::operator()(const Eigen::VectorXd& x, Eigen::VectorXd& gradient) const
+{
+  gradient.setZero();
+  double energy = 0;
+  for (std::size_t k = 0; k < this->Tets.size(); ++k)
+  {
+    const Eigen::Matrix3d j = this->jacobian(k, x);
+    const double d = j.determinant();
+    // Cofactor matrix = d(det J)/dJ, column i = J.col(i+1) x J.col(i+2); valid at d = 0 too.
+    Eigen::Matrix3d cofactor;
+    for (int i = 0; i < 3; ++i)
+    {
+      cofactor.col(i) = j.col((i + 1) % 3).cross(j.col((i + 2) % 3));
+    }
+    const double c = chi(d, this->Eps);
+    const double dc = c / std::sqrt(this->Eps * this->Eps + d * d); // chi'(d)
+    const double frobenius = j.squaredNorm();
+    const double c23 = std::cbrt(c * c);
+    const double shape = frobenius / c23;
+    const double volume = (d * d + 1.0) / c;
+    energy += this->Weights[k] * (shape + this->Lambda * volume);
+    const Eigen::Matrix3d dj = (2.0 / c23) * j +
+      (-(2.0 / 3.0) * shape * dc / c + this->Lambda * (2.0 * d - volume * dc) / c) * cofactor;
+    // dE/dp_v = dj N_v for each vertex v of the tet.
+    const Eigen::Matrix<double, 3, 4> perVertex = this->Weights[k] * dj * this->Shapes[k].transpose();
+    const Tet& t = this->Tets[k];
+    for (int v = 0; v < 4; ++v)
+    {
+      const Id i = this->FreeIndex[t[v]];
+      if (i >= 0)
+      {
+        gradient.segment<3>(3 * i) += perVertex.col(v);
+      }
+    }
+  }
+  return energy;
+}
+
+Eigen::Matrix3d UntanglingEnergy::jacobian(std::size_t k, const Eigen::VectorXd& x) const
+{
+  Eigen::Matrix<double, 3, 4> points;
+  const Tet& t = this->Tets[k];
+  for (int v = 0; v < 4; ++v)
+  {
+    const Id i = this->FreeIndex[t[v]];
+    if (i >= 0)
+    {
+      points.col(v) = x.segment<3>(3 * i);
+    }
+    else
+    {
+      const Vec3& p = this->Positions[t[v]];
+      points.col(v) = Eigen::Vector3d(p[0], p[1], p[2]);
+    }
+  }
+  return points * this->Shapes[k];
+}
+
+double untanglingEnergy(const std::vector<Tet>& tets,
+  const std::vector<Vec3>& reference,
+  const std::vector<Vec3>& positions,
+  const std::vector<char>& fixed,
+  double eps,
+  double lambda,
+  std::vector<Vec3>* gradient)
+{
+  UntanglingEnergy energy(tets, reference, positions, fixed, lambda);
+  energy.Eps = eps;
+  const Eigen::VectorXd x = energy.coordinates();
+  Eigen::VectorXd g(x.size());
+  const double value = energy(x, g);
+  if (gradient)
+  {
+    gradient->assign(positions.size(), { 0, 0, 0 });
+    energy.scatter(g, *gradient);
+  }
+  return value;
+}
+} // namespace crossvol

@@ -1,0 +1,63 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The energy that crossvol::untangle minimizes (Untangling.h): Garanzha et al.'s f_eps per tet,
+// averaged with reference-volume weights, as a function of the free vertices' coordinates, with
+// its gradient. On its own so that the energy can be checked against its derivative.
+#pragma once
+
+#include "Types.h"
+
+#include <Eigen/Core>
+
+#include <vector>
+
+namespace crossvol
+{
+/// chi(D, eps) = (D + sqrt(eps^2 + D^2)) / 2: positive for every D once eps > 0.
+double chi(double d, double eps);
+
+/// The untangling energy of the tets with a free vertex, as a function of the free vertices'
+/// coordinates (x = 3 per free vertex, in the order of their ids). Reference tets are scaled to
+/// the current solid's volume (see Untangling.h).
+class UntanglingEnergy
+{
+public:
+  UntanglingEnergy(const std::vector<Tet>& tets,
+    const std::vector<Vec3>& reference,
+    const std::vector<Vec3>& positions,
+    const std::vector<char>& fixed,
+    double lambda);
+
+  bool hasFreeVertices() const { return !this->FreeVertices.empty() && !this->Tets.empty(); }
+  /// The free vertices' current coordinates.
+  Eigen::VectorXd coordinates() const;
+  /// Writes x into the free vertices of `positions`.
+  void scatter(const Eigen::VectorXd& x, std::vector<Vec3>& positions) const;
+  /// Smallest det J at x over the tets with a free vertex.
+  double minDeterminant(const Eigen::VectorXd& x) const;
+  /// The energy at x for Eps, its gradient into `gradient` (sized like x).
+  double operator()(const Eigen::VectorXd& x, Eigen::VectorXd& gradient) const;
+
+  double Eps = 0;
+
+private:
+  Eigen::Matrix3d jacobian(std::size_t k, const Eigen::VectorXd& x) const;
+
+  const std::vector<Vec3>& Positions; ///< the fixed vertices' positions are read from here
+  const double Lambda;
+  std::vector<Id> FreeIndex; ///< per point: its index among the free vertices, -1 when fixed
+  std::vector<Id> FreeVertices;
+  std::vector<Tet> Tets;     ///< the tets with a free vertex
+  std::vector<Eigen::Matrix<double, 4, 3>> Shapes; ///< J = sum_k p_k Shapes.row(k)
+  std::vector<double> Weights; ///< reference volumes, summing to 1
+};
+
+/// The energy at (eps, lambda) for the map `positions`, and into `gradient` (when given) its
+/// gradient per point, zero at fixed points: what untangle minimizes, for checks and diagnostics.
+double untanglingEnergy(const std::vector<Tet>& tets,
+  const std::vector<Vec3>& reference,
+  const std::vector<Vec3>& positions,
+  const std::vector<char>& fixed,
+  double eps,
+  double lambda,
+  std::vector<Vec3>* gradient = nullptr);
+} // namespace crossvol
