@@ -17,8 +17,10 @@ set(classes
   vtkCrossVolThinPlateSplineWarp
 )
 # Not wrapped: these expose core types.
-set(sources CrossVolGridConversion.cxx CrossVolMapFit.cxx CrossVolMapScores.cxx)
-set(private_headers CrossVolFieldData.h CrossVolGridConversion.h CrossVolMapFit.h CrossVolMapScores.h CrossVolProgress.h)
+set(sources CrossVolGridConversion.cxx CrossVolMapFit.cxx CrossVolMapScores.cxx CrossVolDomainImage.cxx
+  CrossVolDomainLocation.cxx)
+set(private_headers CrossVolFieldData.h CrossVolGridConversion.h CrossVolMapFit.h CrossVolMapScores.h CrossVolProgress.h
+  CrossVolDomainImage.h CrossVolDomainLocation.h)
 
 vtk_module_add_module(CrossVol::Filters
   CLASSES         ${classes}

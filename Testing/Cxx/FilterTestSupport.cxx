@@ -3,6 +3,8 @@
 
 #include "AnchorSampling.h"
 #include "vtkCrossVolOFFReader.h"
+#include "vtkCrossVolPatchDecomposition.h"
+#include "vtkCrossVolPeeler.h"
 #include "vtkCrossVolTetGenMesher.h"
 
 #include <ExactPredicates.h>
@@ -132,13 +134,34 @@ void collect(vtkObject*, unsigned long, void* clientData, void* callData)
 }
 } // namespace
 
+DecompositionPipeline::DecompositionPipeline()
+  : patches(vtkSmartPointer<vtkCrossVolPatchDecomposition>::New())
+  , peeler(vtkSmartPointer<vtkCrossVolPeeler>::New())
+{
+}
+
+DecompositionPipeline::~DecompositionPipeline() = default;
+
+void DecompositionPipeline::connect(vtkUnstructuredGrid* model, vtkAlgorithmOutput* psi)
+{
+  this->patches->SetInputData(model);
+  this->patches->SetTemplateConnection(psi);
+  this->peeler->SetInputConnection(this->patches->GetOutputPort());
+  this->peeler->SetTemplateConnection(psi);
+}
+
 std::vector<std::string> updateCollectingErrors(vtkAlgorithm* algorithm)
+{
+  return updateCollecting(algorithm, vtkCommand::ErrorEvent);
+}
+
+std::vector<std::string> updateCollecting(vtkAlgorithm* algorithm, unsigned long event)
 {
   std::vector<std::string> messages;
   vtkNew<vtkCallbackCommand> callback;
   callback->SetCallback(collect);
   callback->SetClientData(&messages);
-  const unsigned long tag = algorithm->AddObserver(vtkCommand::ErrorEvent, callback);
+  const unsigned long tag = algorithm->AddObserver(event, callback);
   algorithm->Update();
   algorithm->RemoveObserver(tag);
   return messages;
@@ -152,6 +175,22 @@ void recordProgress(vtkAlgorithm* algorithm, std::vector<double>& values)
     static_cast<std::vector<double>*>(clientData)->push_back(*static_cast<double*>(callData));
   });
   algorithm->AddObserver(vtkCommand::ProgressEvent, callback);
+}
+
+std::vector<Tet> tetsOf(vtkUnstructuredGrid* grid)
+{
+  std::vector<Tet> tets;
+  vtkNew<vtkIdList> ids;
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+  {
+    if (grid->GetCellType(c) == VTK_TETRA)
+    {
+      grid->GetCellPoints(c, ids);
+      tets.push_back({ static_cast<Id>(ids->GetId(0)), static_cast<Id>(ids->GetId(1)),
+        static_cast<Id>(ids->GetId(2)), static_cast<Id>(ids->GetId(3)) });
+    }
+  }
+  return tets;
 }
 
 long long countTets(vtkUnstructuredGrid* grid)

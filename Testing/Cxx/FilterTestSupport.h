@@ -3,6 +3,7 @@
 #pragma once
 
 #include "ModelTestSupport.h" // makeAnchors, farthestPoints, domainsOf
+#include "Types.h"
 
 #include <vtkSmartPointer.h>
 
@@ -12,6 +13,9 @@
 #include <vector>
 
 class vtkAlgorithm;
+class vtkAlgorithmOutput;
+class vtkCrossVolPatchDecomposition;
+class vtkCrossVolPeeler;
 class vtkPolyData;
 class vtkUnstructuredGrid;
 
@@ -43,12 +47,27 @@ struct BentCopy
 };
 BentCopy bentCopy(vtkPolyData* surface, const std::vector<std::array<double, 3>>& anchors, double maxAngle);
 
+/// A model decomposed against a template: its boundary (vtkCrossVolPatchDecomposition), then its
+/// volume (vtkCrossVolPeeler), both reading the template from the same port.
+struct DecompositionPipeline
+{
+  DecompositionPipeline();
+  ~DecompositionPipeline();
+  void connect(vtkUnstructuredGrid* model, vtkAlgorithmOutput* psi);
+  vtkSmartPointer<vtkCrossVolPatchDecomposition> patches;
+  vtkSmartPointer<vtkCrossVolPeeler> peeler;
+};
+
 /// Updates the algorithm, returning the error messages it raised (empty when none).
 std::vector<std::string> updateCollectingErrors(vtkAlgorithm* algorithm);
+/// The same for the messages of another event (vtkCommand::WarningEvent, ...).
+std::vector<std::string> updateCollecting(vtkAlgorithm* algorithm, unsigned long event);
 /// Appends every progress value the algorithm reports (its ProgressEvents) to `values`, which
 /// must outlive the algorithm's updates.
 void recordProgress(vtkAlgorithm* algorithm, std::vector<double>& values);
 
+/// The grid's VTK_TETRA cells as core tets (point ids), in cell order.
+std::vector<Tet> tetsOf(vtkUnstructuredGrid* grid);
 /// Number of tets / of points with AnchorId >= 0 / of tets with non-positive exact orientation.
 long long countTets(vtkUnstructuredGrid* grid);
 long long countAnchors(vtkUnstructuredGrid* grid);

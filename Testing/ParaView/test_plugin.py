@@ -59,11 +59,22 @@ print(f"plugin peeler: {decomposed.GetNumberOfCells()} cells, C-polys of the tet
 assert tet_domains == {0}, tet_domains
 assert decomposed.GetFieldData().GetArray("NumberOfPatches") is not None
 
+# The MVC warp of that model into itself: untangling on by default, its counts in the field data.
+warp = CrossVolMVCWarp(Source=peeler, Target=peeler, Template=builder)  # noqa: F821
+assert warp.Untangle == 1, warp.Untangle
+warp.UpdatePipeline()
+warped = servermanager.Fetch(warp)
+fields = warped.GetFieldData()
+figures = {name: fields.GetArray(name).GetValue(0) for name in (
+    "InvertedTets", "UnlocatedPoints", "TargetDomainInvertedBefore", "TargetDomainInverted")}
+print(f"plugin MVC warp: {figures}")
+assert figures == {"InvertedTets": 0, "UnlocatedPoints": 0, "TargetDomainInvertedBefore": 0,
+                   "TargetDomainInverted": 0}, figures
+
 # The one-cell model warped onto itself (the identity), and a structure carried through it: the
 # tetrahedron's surface shrunken about its centroid (0.25, 0.25, 0.25) stays where it is.
 from paraview.simple import Transform  # noqa: E402
 
-warp = CrossVolMVCWarp(Source=peeler, Target=peeler, Template=builder)  # noqa: F821
 inner = Transform(Input=tet_reader)
 inner.Transform.Translate = [0.125, 0.125, 0.125]
 inner.Transform.Scale = [0.5, 0.5, 0.5]
