@@ -66,7 +66,7 @@ void MinimumCut::buildAdjacency()
   Epsilon = 1e-12 * std::max(largest, 1e-300);
 }
 
-bool MinimumCut::buildLevels()
+void MinimumCut::residualDistances()
 {
   Level.assign(Nodes + 2, -1);
   std::queue<Id> queue;
@@ -86,6 +86,11 @@ bool MinimumCut::buildLevels()
       }
     }
   }
+}
+
+bool MinimumCut::buildLevels()
+{
+  residualDistances();
   return Level[Sink] >= 0;
 }
 
@@ -170,23 +175,11 @@ double MinimumCut::solve()
     }
   }
   // The source side: reachable from the source in the residual graph.
+  residualDistances();
   SourceSide.assign(Nodes + 2, 0);
-  std::queue<Id> queue;
-  SourceSide[Source] = 1;
-  queue.push(Source);
-  while (!queue.empty())
+  for (Id v = 0; v < Nodes + 2; ++v)
   {
-    const Id v = queue.front();
-    queue.pop();
-    for (Id k = FirstArc[v]; k < FirstArc[v + 1]; ++k)
-    {
-      const Arc& arc = Arcs[ArcOrder[k]];
-      if (arc.residual > Epsilon && !SourceSide[arc.to])
-      {
-        SourceSide[arc.to] = 1;
-        queue.push(arc.to);
-      }
-    }
+    SourceSide[v] = Level[v] >= 0 ? 1 : 0;
   }
   return flow;
 }

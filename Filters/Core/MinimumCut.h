@@ -52,6 +52,7 @@ private:
   };
   void addArcPair(Id a, Id b, double forward, double backward);
   void buildAdjacency();
+  void residualDistances(); ///< BFS levels from the source over arcs with residual capacity
   bool buildLevels();
   double push(Id v, double limit);
 

@@ -207,6 +207,17 @@ TetMesh tetgenMeshFromOff(const std::string& path, const std::string& switches)
   return tetgenMesh(readOffForTest(path), switches);
 }
 
+std::vector<Id> loopEdges(const TetMesh& mesh, const std::vector<Id>& loop)
+{
+  std::vector<Id> edges;
+  for (std::size_t i = 0; i < loop.size(); ++i)
+  {
+    edges.push_back(mesh.findEdge(loop[i], loop[(i + 1) % loop.size()]));
+  }
+  std::sort(edges.begin(), edges.end());
+  return edges;
+}
+
 TetMesh singleTetMesh()
 {
   return buildPositive({ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } }, { { 0, 1, 2, 3 } });

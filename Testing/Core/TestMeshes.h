@@ -30,6 +30,9 @@ int eulerCharacteristic(const OffSurface& surface);
 TetMesh tetgenMesh(const OffSurface& surface, const std::string& switches);
 TetMesh tetgenMeshFromOff(const std::string& path, const std::string& switches);
 
+/// The mesh edge ids of a closed vertex loop (consecutive vertices and the last and first joined
+/// by edges), ascending: what a patch spanning the loop must have as its boundary edges.
+std::vector<Id> loopEdges(const TetMesh& mesh, const std::vector<Id>& loop);
 /// The unit tet (0,0,0) (1,0,0) (0,1,0) (0,0,1).
 TetMesh singleTetMesh();
 /// The cube [0,1]^3 split into 5 tets: four corner tets around a central one. Point id

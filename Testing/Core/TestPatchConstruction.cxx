@@ -66,17 +66,6 @@ std::vector<Id> gridLoop(int k, const std::vector<GridPoint>& corners)
   return loop;
 }
 
-std::vector<Id> loopEdges(const TetMesh& mesh, const std::vector<Id>& loop)
-{
-  std::vector<Id> edges;
-  for (std::size_t i = 0; i < loop.size(); ++i)
-  {
-    edges.push_back(mesh.findEdge(loop[i], loop[(i + 1) % loop.size()]));
-  }
-  std::sort(edges.begin(), edges.end());
-  return edges;
-}
-
 double patchArea(const TetMesh& mesh, const std::vector<Id>& faces)
 {
   double area = 0;
@@ -99,7 +88,7 @@ double patchArea(const TetMesh& mesh, const std::vector<Id>& faces)
       << " components, " << topology.boundaryLoops << " boundary loops, chi "
       << topology.eulerCharacteristic();
   }
-  if (topology.boundaryEdges != loopEdges(mesh, loop))
+  if (topology.boundaryEdges != test::loopEdges(mesh, loop))
   {
     return ::testing::AssertionFailure() << "the disk's boundary is not the loop";
   }
@@ -304,7 +293,7 @@ TEST(PatchGrowth, GrowsABallThatCoversTheLoop)
   {
     PatchLoop loop;
     loop.vertices = gridLoop(k, corners);
-    loop.edges = loopEdges(model.mesh, loop.vertices);
+    loop.edges = test::loopEdges(model.mesh, loop.vertices);
     for (std::size_t i = 0; i < loop.vertices.size(); ++i)
     {
       loop.position[loop.vertices[i]] = i;

@@ -71,14 +71,6 @@ double area(const TetMesh& mesh, const std::vector<Id>& faces)
   return sum;
 }
 
-std::vector<Id> loopEdges(const TetMesh& mesh, const std::vector<Id>& loop)
-{
-  std::vector<Id> edges;
-  for (std::size_t i = 0; i < loop.size(); ++i)
-    edges.push_back(mesh.findEdge(loop[i], loop[(i + 1) % loop.size()]));
-  std::sort(edges.begin(), edges.end());
-  return edges;
-}
 } // namespace
 
 TEST(PatchCut, TheFlatSquareSpansTheLoopAroundTheBox)
@@ -96,7 +88,7 @@ TEST(PatchCut, TheFlatSquareSpansTheLoopAroundTheBox)
   }
   const FaceSetTopology topology = analyzeFaceSet(mesh, patch.faces);
   EXPECT_TRUE(topology.isDisk());
-  EXPECT_EQ(topology.boundaryEdges, loopEdges(mesh, loop));
+  EXPECT_EQ(topology.boundaryEdges, test::loopEdges(mesh, loop));
 }
 
 TEST(PatchCut, FacesThatMayNotBeCutMakeItGoAround)
@@ -128,7 +120,7 @@ TEST(PatchCut, FacesThatMayNotBeCutMakeItGoAround)
   }
   const FaceSetTopology topology = analyzeFaceSet(mesh, patch.faces);
   EXPECT_TRUE(topology.isDisk());
-  EXPECT_EQ(topology.boundaryEdges, loopEdges(mesh, loop));
+  EXPECT_EQ(topology.boundaryEdges, test::loopEdges(mesh, loop));
 }
 
 TEST(PatchCut, SidesJoinedOutsideTheAllowedFacesAreAnError)
