@@ -7,7 +7,9 @@
 #include "CrossVolGridConversion.h"
 #include "CrossVolMapScores.h"
 #include "CrossVolMapFit.h"
+#include "CrossVolProgress.h"
 #include "Stopwatch.h"
+#include "WarpUntangling.h"
 
 #include <vtkFieldData.h>
 #include <vtkInformation.h>
@@ -64,7 +66,7 @@ std::string prepareModels(vtkUnstructuredGrid* const grids[3],
     if (error.empty())
     {
       error = crossvol::vtkbridge::mapOntoTemplate(
-        *models[m], psi, untangle, *images[m], algorithm, 0.3 * m, 0.3 * (m + 1));
+        *models[m], psi, untangle, *images[m], algorithm, 0.25 * m, 0.25 * (m + 1));
     }
     if (!error.empty())
     {
@@ -98,6 +100,8 @@ int vtkCrossVolMVCWarp::RequestData(vtkInformation*,
   vtkUnstructuredGrid* output = vtkUnstructuredGrid::GetData(outputVector);
   output->Initialize();
   this->InvertedTets = 0;
+  this->InvertedTetsBefore = 0;
+  this->WarpUntangleSeconds = 0;
   this->UnlocatedPoints = 0;
   this->SourceDomainInverted = 0;
   this->TargetDomainInverted = 0;
@@ -152,7 +156,7 @@ int vtkCrossVolMVCWarp::RequestData(vtkInformation*,
   {
     if (v % 1024 == 0)
     {
-      this->UpdateProgress(0.6 + 0.3 * static_cast<double>(v) / static_cast<double>(n));
+      this->UpdateProgress(0.5 + 0.2 * static_cast<double>(v) / static_cast<double>(n));
       if (this->CheckAbort())
       {
         vtkErrorMacro("Cannot warp: aborted");
@@ -171,9 +175,29 @@ int vtkCrossVolMVCWarp::RequestData(vtkInformation*,
     }
   }
 
+  if (this->UntangleWarp)
+  {
+    // The composed warp can fold where both domain images are valid (WarpUntangling.h).
+    const crossvol::UntanglingReport untangling =
+      crossvol::untangleWarp(source, this->FixSkeleton, warped, bridge::progressOf(this, 0.7, 0.95));
+    if (!untangling.error.empty())
+    {
+      vtkErrorMacro("Cannot warp: " << (untangling.error == "aborted" ? "" : "cannot untangle the warp: ")
+                                    << untangling.error);
+      return 1;
+    }
+    this->InvertedTetsBefore = untangling.invertedBefore;
+    this->WarpUntangleSeconds = untangling.seconds;
+  }
+
+  // Every score is of the final warp, after its untangling.
   bridge::writeWarpedGrid(grids[0], sourceMesh.points(), warped, output);
   const crossvol::MapQuality scores = bridge::addMapScores(output, sourceMesh.points(), warped);
   this->InvertedTets = scores.invertedTets;
+  if (!this->UntangleWarp)
+  {
+    this->InvertedTetsBefore = this->InvertedTets;
+  }
   this->L2StretchMean = scores.l2StretchMean;
   this->L2StretchMax = scores.l2StretchMax;
   const bridge::TargetSolid solid(target.mesh);
@@ -183,6 +207,8 @@ int vtkCrossVolMVCWarp::RequestData(vtkInformation*,
   this->MapSeconds = watch.seconds();
   vtkNew<vtkFieldData> fieldData;
   bridge::addFieldValue(fieldData, "InvertedTets", this->InvertedTets);
+  bridge::addFieldValue(fieldData, "InvertedTetsBefore", this->InvertedTetsBefore);
+  bridge::addFieldValue(fieldData, "WarpUntangleSeconds", this->WarpUntangleSeconds);
   bridge::addFieldValue(fieldData, "AnchorError", this->AnchorError);
   bridge::addFieldValue(fieldData, "UnlocatedPoints", this->UnlocatedPoints);
   bridge::addFieldValue(fieldData, "BoundaryFit", this->BoundaryFit);
@@ -214,7 +240,11 @@ void vtkCrossVolMVCWarp::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "LocationTolerance: " << this->LocationTolerance << "\n";
   os << indent << "Untangle: " << this->Untangle << "\n";
+  os << indent << "UntangleWarp: " << this->UntangleWarp << "\n";
+  os << indent << "FixSkeleton: " << this->FixSkeleton << "\n";
   os << indent << "InvertedTets: " << this->InvertedTets << "\n";
+  os << indent << "InvertedTetsBefore: " << this->InvertedTetsBefore << "\n";
+  os << indent << "WarpUntangleSeconds: " << this->WarpUntangleSeconds << "\n";
   os << indent << "L2StretchMean: " << this->L2StretchMean << "\n";
   os << indent << "L2StretchMax: " << this->L2StretchMax << "\n";
   os << indent << "UnlocatedPoints: " << this->UnlocatedPoints << "\n";

@@ -78,8 +78,26 @@ public:
   ///@}
 
   ///@{
+  /// Untangle the composed warp when it has inverted tets (default on): the last step, with the
+  /// source boundary and the anchors fixed (see above); off keeps the composed warp.
+  vtkSetMacro(UntangleWarp, bool);
+  vtkGetMacro(UntangleWarp, bool);
+  vtkBooleanMacro(UntangleWarp, bool);
+  ///@}
+
+  ///@{
+  /// While untangling the warp, also keep every interior skeleton point (curves, patches) where
+  /// the composed warp put it (default off: see above).
+  vtkSetMacro(FixSkeleton, bool);
+  vtkGetMacro(FixSkeleton, bool);
+  vtkBooleanMacro(FixSkeleton, bool);
+  ///@}
+
+  ///@{
   /// Figures of the last update (also in the output's field data).
   vtkGetMacro(InvertedTets, vtkIdType);
+  vtkGetMacro(InvertedTetsBefore, vtkIdType);
+  vtkGetMacro(WarpUntangleSeconds, double);
   vtkGetMacro(UnlocatedPoints, vtkIdType);
   vtkGetMacro(SourceDomainInverted, vtkIdType);
   vtkGetMacro(TargetDomainInverted, vtkIdType);
@@ -103,7 +121,11 @@ protected:
 
   double LocationTolerance = 1e-9;
   bool Untangle = true;
+  bool UntangleWarp = true;
+  bool FixSkeleton = false;
   vtkIdType InvertedTets = 0;
+  vtkIdType InvertedTetsBefore = 0;
+  double WarpUntangleSeconds = 0;
   vtkIdType UnlocatedPoints = 0;
   vtkIdType SourceDomainInverted = 0;
   vtkIdType TargetDomainInverted = 0;

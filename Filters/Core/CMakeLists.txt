@@ -36,6 +36,7 @@ set(crossvol_core_sources
   Stretching.cxx
   Untangling.cxx
   UntanglingEnergy.cxx
+  WarpUntangling.cxx
   VolumeDecomposition.cxx
   MinimumCut.cxx
   PatchCut.cxx

@@ -218,6 +218,36 @@ std::vector<Id> loopEdges(const TetMesh& mesh, const std::vector<Id>& loop)
   return edges;
 }
 
+std::vector<Id> pushThroughStars(const TetMesh& mesh, const std::vector<char>& movable, int count, std::vector<Vec3>& points)
+{
+  std::vector<Id> pushed;
+  std::set<Id> blocked; // pushed vertices and their neighbours
+  for (Id v = 0; v < mesh.numberOfPoints() && static_cast<int>(pushed.size()) < count; v += 3)
+  {
+    if (blocked.count(v) || !movable[v])
+    {
+      continue;
+    }
+    Id farthest = InvalidId;
+    for (Id e : mesh.vertexEdges(v))
+    {
+      const Id u = mesh.otherVertex(e, v);
+      if (farthest == InvalidId || distance(points[u], points[v]) > distance(points[farthest], points[v]))
+      {
+        farthest = u;
+      }
+    }
+    points[v] = points[farthest] + 0.5 * (points[farthest] - points[v]);
+    pushed.push_back(v);
+    blocked.insert(v);
+    for (Id e : mesh.vertexEdges(v))
+    {
+      blocked.insert(mesh.otherVertex(e, v));
+    }
+  }
+  return pushed;
+}
+
 TetMesh singleTetMesh()
 {
   return buildPositive({ { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } }, { { 0, 1, 2, 3 } });

@@ -33,6 +33,10 @@ TetMesh tetgenMeshFromOff(const std::string& path, const std::string& switches);
 /// The mesh edge ids of a closed vertex loop (consecutive vertices and the last and first joined
 /// by edges), ascending: what a patch spanning the loop must have as its boundary edges.
 std::vector<Id> loopEdges(const TetMesh& mesh, const std::vector<Id>& loop);
+/// Tangles the map `points` of `mesh`: up to `count` of the `movable` vertices (every third
+/// one, none next to another) are pushed through their stars, each half an edge beyond its
+/// farthest neighbour. Returns the pushed vertices.
+std::vector<Id> pushThroughStars(const TetMesh& mesh, const std::vector<char>& movable, int count, std::vector<Vec3>& points);
 /// The unit tet (0,0,0) (1,0,0) (0,1,0) (0,0,1).
 TetMesh singleTetMesh();
 /// The cube [0,1]^3 split into 5 tets: four corner tets around a central one. Point id

@@ -59,35 +59,16 @@ std::vector<Vec3> deformed(const TetMesh& mesh)
   return points;
 }
 
-/// The deformed ball with up to `count` interior vertices, none next to another, pushed through
-/// their stars: each goes half an edge beyond its farthest neighbour.
+/// The deformed ball with up to `count` interior vertices pushed through their stars.
 std::vector<Vec3> tangled(const TetMesh& mesh, int count, std::vector<Id>& pushed)
 {
   std::vector<Vec3> points = deformed(mesh);
-  std::set<Id> blocked; // pushed vertices and their neighbours
-  for (Id v = 0; v < mesh.numberOfPoints() && static_cast<int>(pushed.size()) < count; v += 3)
+  std::vector<char> interior(static_cast<std::size_t>(mesh.numberOfPoints()), 0);
+  for (Id v = 0; v < mesh.numberOfPoints(); ++v)
   {
-    if (blocked.count(v) || mesh.isBoundaryVertex(v) || mesh.vertexTets(v).empty())
-    {
-      continue;
-    }
-    Id farthest = InvalidId;
-    for (Id e : mesh.vertexEdges(v))
-    {
-      const Id u = mesh.otherVertex(e, v);
-      if (farthest == InvalidId || distance(points[u], points[v]) > distance(points[farthest], points[v]))
-      {
-        farthest = u;
-      }
-    }
-    points[v] = points[farthest] + 0.5 * (points[farthest] - points[v]);
-    pushed.push_back(v);
-    blocked.insert(v);
-    for (Id e : mesh.vertexEdges(v))
-    {
-      blocked.insert(mesh.otherVertex(e, v));
-    }
+    interior[v] = !mesh.isBoundaryVertex(v) && !mesh.vertexTets(v).empty();
   }
+  pushed = test::pushThroughStars(mesh, interior, count, points);
   return points;
 }
 } // namespace

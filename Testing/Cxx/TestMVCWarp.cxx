@@ -6,11 +6,11 @@
 // target surface; the MVC domain image of the target has inverted tets that untangling (on by
 // default) repairs, and with untangling off they are reported by a warning. A missing template
 // must be refused. The centred sphere (4 anchors and its centre, four C-polys) into a coarser
-// mesh of itself measures the multi-C-poly case.
+// mesh of itself is the multi-C-poly case: its composed warp folds, and untangling the warp
+// itself (UntangleWarp, on by default) must leave no inverted tet.
 #include "FilterTestSupport.h"
 
 #include "AnchorSampling.h"
-#include "Untangling.h"
 
 #include "vtkCrossVolAnchorReader.h"
 #include "vtkCrossVolMVCWarp.h"
@@ -23,6 +23,7 @@
 #include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
+#include <vtkMath.h>
 #include <vtkNew.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
@@ -159,8 +160,9 @@ TEST(MVCWarp, SphereIntoItsBentCopy)
   }
   const double invertedTets = fieldValue(output, "InvertedTets");
   std::cout << "MVCWarp sphere -> bent sphere: " << countTets(output) << " source tets into "
-            << countTets(pair.targetPeeler->GetOutput()) << " target tets, " << invertedTets
-            << " inverted (domain images: source " << fieldValue(output, "SourceDomainInvertedBefore")
+            << countTets(pair.targetPeeler->GetOutput()) << " target tets, "
+            << fieldValue(output, "InvertedTetsBefore") << " -> " << invertedTets << " inverted ("
+            << fieldValue(output, "WarpUntangleSeconds") << " s; domain images: source " << fieldValue(output, "SourceDomainInvertedBefore")
             << " -> " << fieldValue(output, "SourceDomainInverted") << ", target "
             << fieldValue(output, "TargetDomainInvertedBefore") << " -> "
             << fieldValue(output, "TargetDomainInverted") << " by untangling in "
@@ -169,6 +171,12 @@ TEST(MVCWarp, SphereIntoItsBentCopy)
             << fieldValue(output, "BoundaryFit") << ", " << fieldValue(output, "MapSeconds")
             << " s\n";
   EXPECT_EQ(invertedTets, 0);
+  EXPECT_EQ(warp->GetInvertedTets(), 0);
+  // The composed warp's count (0 on this pair when this test was written: nothing to untangle).
+  const double invertedBefore = fieldValue(output, "InvertedTetsBefore");
+  EXPECT_GE(invertedBefore, invertedTets);
+  EXPECT_EQ(warp->GetInvertedTetsBefore(), invertedBefore);
+  EXPECT_GE(fieldValue(output, "WarpUntangleSeconds"), 0.0);
   EXPECT_EQ(invertedTets, invertedSum);
   EXPECT_EQ(invertedTets, static_cast<double>(countNonPositiveTets(output)));
 
@@ -253,131 +261,155 @@ void printWarp(const char* label, vtkCrossVolMVCWarp* warp)
             << warp->GetSourceDomainInverted() << ", target " << warp->GetTargetDomainInvertedBefore()
             << " -> " << warp->GetTargetDomainInverted() << " inverted (untangling "
             << warp->GetUntangleSeconds() << " s); " << warp->GetUnlocatedPoints()
-            << " unlocated points, " << warp->GetInvertedTets() << " inverted warped tets, L2 stretch mean "
+            << " unlocated points, " << warp->GetInvertedTetsBefore() << " -> " << warp->GetInvertedTets()
+            << " inverted warped tets (" << warp->GetWarpUntangleSeconds() << " s), L2 stretch mean "
             << warp->GetL2StretchMean() << " max " << warp->GetL2StretchMax() << ", anchor error "
             << warp->GetAnchorError() << ", boundary fit " << warp->GetBoundaryFit() << ", "
             << warp->GetMapSeconds() << " s\n";
 }
 } // namespace
 
-// A measurement, not part of the suite (about 75 s, most of it untangling): run it with
-// TestCrossVolFilters --gtest_also_run_disabled_tests --gtest_filter='*CentredSphere*'.
-TEST(MVCWarp, DISABLED_CentredSphereIntoACoarserCopy)
+namespace
 {
-  // Examples/Data/sphere-4+centre.anchors.csv: four surface anchors and an interior one, four
-  // C-polys around the centre; the source at 20000 target tets, the target at 7000.
-  vtkNew<vtkCrossVolAnchorReader> reader;
-  reader->SetFileName(examplePath("sphere-4+centre.anchors.csv").c_str());
-  reader->Update();
-  vtkPolyData* anchorData = reader->GetOutput();
-  std::vector<std::array<double, 3>> anchors;
-  std::vector<long long> ids;
-  vtkDataArray* anchorIds = anchorData->GetPointData()->GetArray("AnchorId");
-  ASSERT_NE(anchorIds, nullptr);
-  for (vtkIdType p = 0; p < anchorData->GetNumberOfPoints(); ++p)
-  {
-    std::array<double, 3> x;
-    anchorData->GetPoint(p, x.data());
-    anchors.push_back(x);
-    ids.push_back(static_cast<long long>(anchorIds->GetTuple1(p)));
-  }
-  vtkSmartPointer<vtkPolyData> sphere = readOff(meshPath("sphere.off"));
-  vtkSmartPointer<vtkUnstructuredGrid> source = meshModel(sphere, anchors, ids, 20000);
-  vtkSmartPointer<vtkUnstructuredGrid> target = meshModel(sphere, anchors, ids, 7000);
+/// The centred sphere (Examples/Data/sphere-4+centre.anchors.csv: four surface anchors and an
+/// interior one, four C-polys around the centre), the source at 20000 target tets, the target,
+/// the same shape, at 7000: the multi-C-poly case.
+struct CentredSpherePair
+{
   vtkNew<vtkCrossVolTemplateBuilder> builder;
-  builder->SetInputData(source);
   DecompositionPipeline sourceDecomposition;
-  sourceDecomposition.connect(source, builder->GetOutputPort());
   DecompositionPipeline targetDecomposition;
-  targetDecomposition.connect(target, builder->GetOutputPort());
-  vtkCrossVolPeeler* sourcePeeler = sourceDecomposition.peeler;
-  vtkCrossVolPeeler* targetPeeler = targetDecomposition.peeler;
-  ASSERT_TRUE(updateCollectingErrors(sourcePeeler).empty());
-  ASSERT_TRUE(updateCollectingErrors(targetPeeler).empty());
-  std::cout << "centred sphere: " << countTets(sourcePeeler->GetOutput()) << " source tets into "
-            << countTets(targetPeeler->GetOutput()) << " target tets, "
-            << domainsOf(sourcePeeler->GetOutput(), VTK_TETRA).size() << " C-polys\n";
 
+  CentredSpherePair()
+  {
+    vtkNew<vtkCrossVolAnchorReader> reader;
+    reader->SetFileName(examplePath("sphere-4+centre.anchors.csv").c_str());
+    reader->Update();
+    vtkPolyData* anchorData = reader->GetOutput();
+    std::vector<std::array<double, 3>> anchors;
+    std::vector<long long> ids;
+    vtkDataArray* anchorIds = anchorData->GetPointData()->GetArray("AnchorId");
+    for (vtkIdType p = 0; anchorIds && p < anchorData->GetNumberOfPoints(); ++p)
+    {
+      std::array<double, 3> x;
+      anchorData->GetPoint(p, x.data());
+      anchors.push_back(x);
+      ids.push_back(static_cast<long long>(anchorIds->GetTuple1(p)));
+    }
+    vtkSmartPointer<vtkPolyData> sphere = readOff(meshPath("sphere.off"));
+    vtkSmartPointer<vtkUnstructuredGrid> source = meshModel(sphere, anchors, ids, 20000);
+    vtkSmartPointer<vtkUnstructuredGrid> target = meshModel(sphere, anchors, ids, 7000);
+    builder->SetInputData(source);
+    sourceDecomposition.connect(source, builder->GetOutputPort());
+    targetDecomposition.connect(target, builder->GetOutputPort());
+  }
+
+  /// Decomposes both models (false, with a test failure, when one fails).
+  bool decompose()
+  {
+    const bool done = updateCollectingErrors(sourceDecomposition.peeler).empty() &&
+      updateCollectingErrors(targetDecomposition.peeler).empty();
+    EXPECT_TRUE(done);
+    std::cout << "centred sphere: " << countTets(sourceDecomposition.peeler->GetOutput()) << " source tets into "
+              << countTets(targetDecomposition.peeler->GetOutput()) << " target tets, "
+              << domainsOf(sourceDecomposition.peeler->GetOutput(), VTK_TETRA).size() << " C-polys\n";
+    return done;
+  }
+
+  void connect(vtkCrossVolMVCWarp* warp)
+  {
+    warp->SetSourceConnection(sourceDecomposition.peeler->GetOutputPort());
+    warp->SetTargetConnection(targetDecomposition.peeler->GetOutputPort());
+    warp->SetTemplateConnection(builder->GetOutputPort());
+  }
+};
+} // namespace
+
+// The multi-C-poly case: the composed warp folds (hundreds of tets, most touching the skeleton),
+// untangling the warp itself repairs every one with anchors and boundary where they were.
+TEST(MVCWarp, CentredSphereIntoACoarserCopy)
+{
+  CentredSpherePair pair;
+  ASSERT_TRUE(pair.decompose());
+  vtkNew<vtkCrossVolMVCWarp> warp;
+  EXPECT_TRUE(warp->GetUntangleWarp());
+  EXPECT_FALSE(warp->GetFixSkeleton());
+  pair.connect(warp);
+  std::vector<double> progress;
+  recordProgress(warp, progress);
+  ASSERT_TRUE(updateCollectingErrors(warp).empty());
+  printWarp("centred sphere", warp);
+  vtkUnstructuredGrid* output = warp->GetOutput();
+  EXPECT_EQ(warp->GetSourceDomainInverted(), 0);
+  EXPECT_EQ(warp->GetTargetDomainInverted(), 0);
+  EXPECT_EQ(warp->GetUnlocatedPoints(), 0);
+  EXPECT_GT(fieldValue(output, "InvertedTetsBefore"), 0); // 251 when this test was written
+  EXPECT_EQ(fieldValue(output, "InvertedTets"), 0);
+  EXPECT_EQ(countNonPositiveTets(output), 0);
+  EXPECT_GT(fieldValue(output, "WarpUntangleSeconds"), 0.0);
+  EXPECT_LE(fieldValue(output, "AnchorError"), 1e-12);
+  EXPECT_LE(fieldValue(output, "BoundaryFit"), 1e-9);
+  EXPECT_TRUE(std::isfinite(fieldValue(output, "L2StretchMax")));
+  ASSERT_FALSE(progress.empty());
+  EXPECT_TRUE(std::is_sorted(progress.begin(), progress.end()));
+  EXPECT_DOUBLE_EQ(progress.back(), 1.0);
+}
+
+// A measurement, not part of the suite (about 40 s): every untangling switched off and on, and
+// how far freeing the skeleton moves it. Run it with
+// TestCrossVolFilters --gtest_also_run_disabled_tests --gtest_filter='*CentredSphereVariants*'.
+TEST(MVCWarp, DISABLED_CentredSphereVariants)
+{
+  CentredSpherePair pair;
+  ASSERT_TRUE(pair.decompose());
   vtkNew<vtkCrossVolMVCWarp> plain;
   plain->UntangleOff();
+  plain->UntangleWarpOff();
+  vtkNew<vtkCrossVolMVCWarp> composed; // domain images untangled, the warp not
+  composed->UntangleWarpOff();
+  vtkNew<vtkCrossVolMVCWarp> skeletonFixed;
+  skeletonFixed->FixSkeletonOn();
   vtkNew<vtkCrossVolMVCWarp> untangled;
-  for (vtkCrossVolMVCWarp* warp : { plain.Get(), untangled.Get() })
+  for (vtkCrossVolMVCWarp* warp : { plain.Get(), composed.Get(), skeletonFixed.Get(), untangled.Get() })
   {
-    warp->SetSourceConnection(sourcePeeler->GetOutputPort());
-    warp->SetTargetConnection(targetPeeler->GetOutputPort());
-    warp->SetTemplateConnection(builder->GetOutputPort());
+    pair.connect(warp);
     updateCollectingErrors(warp);
   }
   printWarp("without untangling", plain);
-  printWarp("with untangling", untangled);
-  // Where the inverted warped tets are: by their number of skeleton points (points of patch
-  // faces, curve edges and anchors).
-  vtkUnstructuredGrid* warped = untangled->GetOutput();
-  std::vector<char> onSkeleton(static_cast<size_t>(warped->GetNumberOfPoints()), 0);
+  printWarp("domain images untangled", composed);
+  printWarp("warp untangled, skeleton fixed", skeletonFixed);
+  printWarp("warp untangled", untangled);
+  // How far untangling with the skeleton free moves skeleton points (of non-tet cells), over the
+  // target's diagonal: what the free skeleton costs the C-poly correspondence.
+  vtkUnstructuredGrid* before = composed->GetOutput();
+  vtkUnstructuredGrid* after = untangled->GetOutput();
+  std::vector<char> onSkeleton(static_cast<size_t>(after->GetNumberOfPoints()), 0);
   vtkNew<vtkIdList> cellPoints;
-  for (vtkIdType c = 0; c < warped->GetNumberOfCells(); ++c)
+  for (vtkIdType c = 0; c < after->GetNumberOfCells(); ++c)
   {
-    if (warped->GetCellType(c) != VTK_TETRA)
+    if (after->GetCellType(c) != VTK_TETRA)
     {
-      warped->GetCellPoints(c, cellPoints);
+      after->GetCellPoints(c, cellPoints);
       for (vtkIdType k = 0; k < cellPoints->GetNumberOfIds(); ++k)
       {
         onSkeleton[cellPoints->GetId(k)] = 1;
       }
     }
   }
-  std::array<int, 5> bySkeletonPoints{};
-  vtkDataArray* inverted = warped->GetCellData()->GetArray("Inverted");
-  ASSERT_NE(inverted, nullptr);
-  for (vtkIdType c = 0; c < warped->GetNumberOfCells(); ++c)
+  double drift = 0;
+  vtkIdType moved = 0;
+  for (vtkIdType p = 0; p < after->GetNumberOfPoints(); ++p)
   {
-    if (warped->GetCellType(c) == VTK_TETRA && inverted->GetTuple1(c) > 0)
-    {
-      warped->GetCellPoints(c, cellPoints);
-      int count = 0;
-      for (vtkIdType k = 0; k < 4; ++k)
-      {
-        count += onSkeleton[cellPoints->GetId(k)];
-      }
-      ++bySkeletonPoints[count];
-    }
+    double x[3], y[3];
+    before->GetPoint(p, x);
+    after->GetPoint(p, y);
+    const double d = std::sqrt(vtkMath::Distance2BetweenPoints(x, y));
+    drift = onSkeleton[p] ? std::max(drift, d) : drift;
+    moved += onSkeleton[p] && d > 0 ? 1 : 0;
   }
-  // What untangling the warp itself would do (a figure for the next step, not the filter's job
-  // yet): source positions as reference, the warped boundary (on the target surface) and the
-  // anchors fixed.
-  std::vector<crossvol::Vec3> reference(static_cast<size_t>(warped->GetNumberOfPoints()));
-  std::vector<crossvol::Vec3> positions(reference.size());
-  vtkDataArray* sourcePosition = warped->GetPointData()->GetArray("SourcePosition");
-  for (vtkIdType p = 0; p < warped->GetNumberOfPoints(); ++p)
-  {
-    sourcePosition->GetTuple(p, reference[p].data());
-    warped->GetPoint(p, positions[p].data());
-  }
-  crossvol::TetMesh sourceMesh;
-  ASSERT_EQ(sourceMesh.build(reference, tetsOf(warped)), "");
-  std::vector<char> boundary(reference.size(), 0);
-  for (crossvol::Id v : sourceMesh.boundaryVertices())
-  {
-    boundary[v] = 1;
-  }
-  vtkDataArray* warpedAnchors = warped->GetPointData()->GetArray("AnchorId");
-  for (vtkIdType p = 0; p < warped->GetNumberOfPoints(); ++p)
-  {
-    boundary[p] = boundary[p] || warpedAnchors->GetTuple1(p) >= 0; // the centre stays too
-  }
-  const crossvol::UntanglingReport warpUntangling = crossvol::untangle(sourceMesh, positions, boundary);
-  std::cout << "untangling the warp with its boundary and anchors fixed: " << warpUntangling.invertedBefore << " -> "
-            << warpUntangling.invertedAfter << " inverted, " << warpUntangling.seconds << " s\n";
-  std::cout << "inverted warped tets by skeleton points 0..4: " << bySkeletonPoints[0] << " "
-            << bySkeletonPoints[1] << " " << bySkeletonPoints[2] << " " << bySkeletonPoints[3]
-            << " " << bySkeletonPoints[4] << "\n";
-  // Measured: domain images 148 -> 0 (source) and 76 -> 0 (target), 13 -> 0 unlocated points,
-  // 562 -> 555 inverted warped tets (most of them touch the skeleton: untangled domain images
-  // are not enough for a foldover-free warp; untangling the warp itself, below, takes them to 0).
-  EXPECT_GT(plain->GetTargetDomainInvertedBefore(), 0);
-  EXPECT_EQ(untangled->GetTargetDomainInvertedBefore(), plain->GetTargetDomainInvertedBefore());
-  EXPECT_EQ(untangled->GetSourceDomainInverted(), 0);
-  EXPECT_EQ(untangled->GetTargetDomainInverted(), 0);
-  EXPECT_EQ(untangled->GetUnlocatedPoints(), 0);
-  EXPECT_LT(untangled->GetInvertedTets(), plain->GetInvertedTets());
+  std::cout << "freeing the skeleton moved " << moved << " skeleton points, at most "
+            << drift / pair.targetDecomposition.peeler->GetOutput()->GetLength() << " of the target's diagonal\n";
+  EXPECT_EQ(untangled->GetInvertedTetsBefore(), composed->GetInvertedTets());
+  EXPECT_EQ(skeletonFixed->GetInvertedTets(), 0);
+  EXPECT_EQ(untangled->GetInvertedTets(), 0);
 }

@@ -1,0 +1,35 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The last step of the MVC warp (vtkCrossVolMVCWarp, issue 5): untangling the composed map of a
+// decomposed source model itself (untangle, Untangling.h). Untangled domain images do not make a
+// foldover-free warp: locating a source point in the target's domain image composes two
+// piecewise-linear maps, and a source tet whose points land in different target tets can still
+// fold, mostly next to the skeleton (measured on the centred sphere: 555 inverted warped tets
+// with both domain images untangled).
+//
+// Decisions:
+// - Reference shapes: the source tets (the warp should look like the identity on them, up to
+//   scale).
+// - Fixed: every source boundary point (the composed warp put it on the target surface: the
+//   boundary fit must not change), every anchor (interpolated exactly, surface or interior),
+//   points of no tet (no shape to untangle), and with `fixSkeleton` every interior skeleton
+//   point (curve edges, patch faces) too, which keeps the C-poly correspondence exact but leaves
+//   the untangler less room; vtkCrossVolMVCWarp.h has the measured choice.
+#pragma once
+
+#include "CellComplex.h"
+#include "Untangling.h"
+
+#include <vector>
+
+namespace crossvol
+{
+/// Per source point: stays where the composed warp put it (see above).
+std::vector<char> fixedWarpPoints(const ModelComplex& source, bool fixSkeleton);
+
+/// Untangles `warped` (per source point: its warped position) in place; a warp with no inverted
+/// tet is returned unchanged. The report's invertedBefore is the composed warp's count.
+UntanglingReport untangleWarp(const ModelComplex& source,
+  bool fixSkeleton,
+  std::vector<Vec3>& warped,
+  const ProgressCallback& progress = {});
+} // namespace crossvol

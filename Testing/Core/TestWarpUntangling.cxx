@@ -1,0 +1,197 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// untangleWarp (WarpUntangling.h), the MVC warp's last step, on a small known tangled warp: the
+// Kuhn grid [0,2]^3 (48 C-polys, an interior anchor at its centre) refined to a few thousand
+// tets, mapped by an affine map with some interior vertices pushed through their stars. With the
+// boundary and the anchors fixed the warp comes out with no inverted tet (exact orientation),
+// those points bit-identical; with the skeleton fixed too, every curve and patch point stays as
+// well; a valid warp is returned unchanged; the fixed flags are exactly boundary + anchors
+// (+ skeleton).
+#include "WarpUntangling.h"
+
+#include "ExactPredicates.h"
+#include "TestMeshes.h"
+
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+using namespace crossvol;
+
+namespace
+{
+Id countNonPositive(const TetMesh& mesh, const std::vector<Vec3>& points)
+{
+  Id count = 0;
+  for (const Tet& t : mesh.tets())
+  {
+    count += orientation(points[t[0]], points[t[1]], points[t[2]], points[t[3]]) <= 0 ? 1 : 0;
+  }
+  return count;
+}
+
+/// The decomposed Kuhn grid: 27 anchors (the centre (1, 1, 1) interior), every template edge a
+/// curve and every face a patch.
+const ModelComplex& grid()
+{
+  static const ModelComplex model = test::uniformlyRefinedModel(test::kuhnGridTemplate(2), 6000);
+  return model;
+}
+
+/// A shear, scale and shift with positive determinant: a valid warp of any positive mesh.
+Vec3 affine(const Vec3& p)
+{
+  return { 1.2 * p[0] + 0.3 * p[1] + 0.5, 0.9 * p[1] - 0.2 * p[2], 0.1 * p[0] + 1.1 * p[2] - 1.0 };
+}
+
+std::vector<Vec3> affineWarp(const TetMesh& mesh)
+{
+  std::vector<Vec3> warped = mesh.points();
+  for (Vec3& p : warped)
+  {
+    p = affine(p);
+  }
+  return warped;
+}
+
+std::vector<char> skeletonPoints(const ModelComplex& model)
+{
+  std::vector<char> on(static_cast<std::size_t>(model.mesh.numberOfPoints()), 0);
+  for (const LabeledEdge& edge : model.curveEdges)
+  {
+    on[edge.vertices[0]] = on[edge.vertices[1]] = 1;
+  }
+  for (const LabeledFace& face : model.patchFaces)
+  {
+    on[face.vertices[0]] = on[face.vertices[1]] = on[face.vertices[2]] = 1;
+  }
+  return on;
+}
+
+/// The affine warp with up to `count` of the `movable` points pushed through their stars.
+std::vector<Vec3> tangledWarp(const std::vector<char>& movable, int count, std::vector<Id>& pushed)
+{
+  std::vector<Vec3> warped = affineWarp(grid().mesh);
+  pushed = test::pushThroughStars(grid().mesh, movable, count, warped);
+  return warped;
+}
+
+void expectUntangled(const UntanglingReport& report, const std::vector<Vec3>& warped, Id invertedBefore)
+{
+  EXPECT_EQ(report.error, "");
+  EXPECT_EQ(report.invertedBefore, invertedBefore);
+  EXPECT_EQ(report.invertedAfter, 0);
+  EXPECT_EQ(countNonPositive(grid().mesh, warped), 0);
+}
+
+void expectPulledBack(const std::vector<Id>& pushed, const std::vector<Vec3>& before, const std::vector<Vec3>& after)
+{
+  // Back into their stars, near their affine places, not merely somewhere valid.
+  for (Id v : pushed)
+  {
+    const Vec3 target = affine(grid().mesh.point(v));
+    EXPECT_LT(distance(after[v], target), 0.5 * distance(before[v], target)) << "vertex " << v;
+  }
+}
+} // namespace
+
+TEST(WarpUntangling, FixedPointsAreTheBoundaryTheAnchorsAndOnRequestTheSkeleton)
+{
+  const ModelComplex& model = grid();
+  const TetMesh& mesh = model.mesh;
+  const std::vector<char> skeleton = skeletonPoints(model);
+  const std::vector<char> loose = fixedWarpPoints(model, false);
+  const std::vector<char> tight = fixedWarpPoints(model, true);
+  ASSERT_EQ(loose.size(), static_cast<std::size_t>(mesh.numberOfPoints()));
+  ASSERT_EQ(tight.size(), loose.size());
+  Id interiorAnchors = 0, freeSkeleton = 0, freeInterior = 0;
+  for (Id v = 0; v < mesh.numberOfPoints(); ++v)
+  {
+    const bool anchor = model.anchorOfPoint[v] != InvalidId;
+    const bool boundary = mesh.isBoundaryVertex(v);
+    EXPECT_EQ(loose[v] != 0, boundary || anchor) << "point " << v;
+    EXPECT_EQ(tight[v] != 0, boundary || anchor || skeleton[v]) << "point " << v;
+    interiorAnchors += anchor && !boundary ? 1 : 0;
+    freeSkeleton += skeleton[v] && !loose[v] ? 1 : 0;
+    freeInterior += !skeleton[v] && !loose[v] ? 1 : 0;
+  }
+  EXPECT_EQ(interiorAnchors, 1); // the centre
+  EXPECT_GT(freeSkeleton, 0);
+  EXPECT_GT(freeInterior, 0);
+}
+
+TEST(WarpUntangling, PushedPointsComeBackWithTheBoundaryAndAnchorsFixed)
+{
+  const ModelComplex& model = grid();
+  const std::vector<char> fixed = fixedWarpPoints(model, false);
+  std::vector<char> movable(fixed.size());
+  for (std::size_t v = 0; v < fixed.size(); ++v)
+  {
+    movable[v] = !fixed[v]; // skeleton points too: they are free here
+  }
+  std::vector<Id> pushed;
+  std::vector<Vec3> warped = tangledWarp(movable, 30, pushed);
+  const std::vector<Vec3> before = warped;
+  const Id invertedBefore = countNonPositive(model.mesh, warped);
+  ASSERT_GE(invertedBefore, 30) << pushed.size() << " pushed points";
+  const std::vector<char> skeleton = skeletonPoints(model);
+  ASSERT_TRUE(std::any_of(pushed.begin(), pushed.end(), [&](Id v) { return skeleton[v] != 0; }))
+    << "the test needs pushed skeleton points";
+
+  const UntanglingReport report = untangleWarp(model, false, warped);
+  std::printf("warp untangling, Kuhn grid: %d tets, %zu pushed points, inverted %d -> %d, %d regions, %.3f s\n",
+    model.mesh.numberOfTets(), pushed.size(), report.invertedBefore, report.invertedAfter, report.regions,
+    report.seconds);
+  expectUntangled(report, warped, invertedBefore);
+  for (std::size_t v = 0; v < fixed.size(); ++v)
+  {
+    if (fixed[v])
+    {
+      ASSERT_EQ(warped[v], before[v]) << "fixed point " << v << " moved";
+    }
+  }
+  expectPulledBack(pushed, before, warped);
+}
+
+TEST(WarpUntangling, WithTheSkeletonFixedOnlyPointsOffItMove)
+{
+  const ModelComplex& model = grid();
+  const std::vector<char> fixed = fixedWarpPoints(model, true);
+  std::vector<char> movable(fixed.size());
+  for (std::size_t v = 0; v < fixed.size(); ++v)
+  {
+    movable[v] = !fixed[v];
+  }
+  std::vector<Id> pushed;
+  std::vector<Vec3> warped = tangledWarp(movable, 30, pushed);
+  const std::vector<Vec3> before = warped;
+  const Id invertedBefore = countNonPositive(model.mesh, warped);
+  ASSERT_GE(invertedBefore, 10) << pushed.size() << " pushed points";
+
+  const UntanglingReport report = untangleWarp(model, true, warped);
+  expectUntangled(report, warped, invertedBefore);
+  const std::vector<char> skeleton = skeletonPoints(model);
+  Id moved = 0;
+  for (std::size_t v = 0; v < fixed.size(); ++v)
+  {
+    if (fixed[v] || skeleton[v])
+    {
+      ASSERT_EQ(warped[v], before[v]) << "point " << v << " on the skeleton or the boundary moved";
+    }
+    moved += warped[v] == before[v] ? 0 : 1;
+  }
+  EXPECT_GE(moved, static_cast<Id>(pushed.size()));
+  expectPulledBack(pushed, before, warped);
+}
+
+TEST(WarpUntangling, AValidWarpIsKeptBitForBit)
+{
+  const ModelComplex& model = grid();
+  std::vector<Vec3> warped = affineWarp(model.mesh);
+  const std::vector<Vec3> before = warped;
+  const UntanglingReport report = untangleWarp(model, false, warped);
+  EXPECT_EQ(report.error, "");
+  EXPECT_EQ(report.invertedBefore, 0);
+  EXPECT_EQ(report.invertedAfter, 0);
+  EXPECT_EQ(report.regions, 0);
+  EXPECT_EQ(warped, before);
+}
