@@ -22,6 +22,24 @@
  * largest smallest barycentric coordinate wins, accepted down to -LocationTolerance), and mapped
  * back with the located tet's barycentric coordinates applied to the target's own positions.
  *
+ * The composed warp can still fold where both domain images are valid (a source tet whose
+ * points land in different target tets), mostly next to the skeleton. So with UntangleWarp on
+ * (the default) the last step untangles the warp itself (crossvol::untangleWarp,
+ * Filters/Core/WarpUntangling.h): the source tets are the reference shapes, every source boundary
+ * point (already on the target surface) and every anchor stay fixed, so anchors stay exact and
+ * the boundary fit unchanged. Interior skeleton points (curves, patches) are free by default:
+ * measured on the centred sphere (sphere-4+centre, 26735 source tets into 12373, four C-polys),
+ * the composed warp has 251 inverted tets; untangling with the skeleton free takes them to 0 in
+ * 1.7 s (L2 stretch mean 1.107 -> 1.004, max 696 -> 3.4), with the skeleton fixed (FixSkeleton
+ * on) also to 0 but in 13 s with max 13.0 (mean 1.060): the folds sit against the skeleton, and
+ * fixing it leaves only slivers as a way out. Freeing it means the warped interior curves and
+ * patches are no longer exactly on the target's (the C-poly correspondence is approximate near
+ * the folds); FixSkeleton keeps it exact. The untangling's first region is 4 vertex rings around
+ * the inverted tets (Untangling.h): on the centred sphere 2 rings took 15.8 s (the region's held
+ * rim leaves too little room), 4 rings reach the same result as the whole interior (1.7 s).
+ * On the sphere into its bent copy the composed warp has no inverted tet and the step costs only
+ * its count.
+ *
  * Output: the source grid (same points in the same order, same cells, point and cell data) with
  * the warped positions as points; point data `SourcePosition` (the input positions); cell data
  * `Inverted` (1 for a warped tet whose exact orientation is not positive, 0 otherwise); field
@@ -33,8 +51,11 @@
  * (tets of each MVC domain image whose exact orientation is not positive),
  * `SourceDomainInverted` and `TargetDomainInverted` (the same counts after untangling, equal to
  * the Before counts with Untangle off: a non-zero target count makes locations ambiguous),
- * `UntangleSeconds`, `L2StretchMean`, `L2StretchMax` (cell data `L2Stretch`:
- * crossvol::measureMap, both solids at equal volume) and `MapSeconds` (all of it).
+ * `UntangleSeconds` (both domain images), `InvertedTetsBefore` (the composed warp's inverted
+ * tets; `InvertedTets` is the final count, equal to it with UntangleWarp off),
+ * `WarpUntangleSeconds`, `L2StretchMean`, `L2StretchMax` (cell data `L2Stretch`:
+ * crossvol::measureMap, both solids at equal volume; like AnchorError and BoundaryFit, of the
+ * final warp) and `MapSeconds` (all of it).
  *
  * Unlocated points raise one vtkErrorMacro (the output is still written, so that the failure
  * can be inspected); a target domain image still inverted after untangling raises a warning with

@@ -194,9 +194,10 @@
       <Documentation short_help="Warps a decomposed source model into a decomposed target through their template.">
         Maps each model onto the template (skeleton by arc length and mean-value patch maps, C-poly interiors by
         3D mean value coordinates), untangles each domain image with the skeleton fixed (optional), locates every
-        source point in the target's domain image within its C-poly and maps it back with barycentric coordinates.
+        source point in the target's domain image within its C-poly and maps it back with barycentric coordinates,
+        then untangles the composed warp with the boundary and the anchors fixed (optional).
         Output: the source grid with warped points, point data SourcePosition, cell data Inverted and L2Stretch;
-        field data InvertedTets, AnchorError, BoundaryFit, UnlocatedPoints, SourceDomainInvertedBefore,
+        field data InvertedTets (final), InvertedTetsBefore (the composed warp's), WarpUntangleSeconds, AnchorError, BoundaryFit, UnlocatedPoints, SourceDomainInvertedBefore,
         TargetDomainInvertedBefore, SourceDomainInverted and TargetDomainInverted (after untangling),
         UntangleSeconds, L2StretchMean, L2StretchMax, MapSeconds.
       </Documentation>
@@ -222,6 +223,14 @@
       <IntVectorProperty name="Untangle" command="SetUntangle" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Untangle each domain image with inverted tets (Garanzha et al. 2021) with the skeleton fixed, before locating.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="UntangleWarp" command="SetUntangleWarp" number_of_elements="1" default_values="1">
+        <BooleanDomain name="bool"/>
+        <Documentation>Untangle the composed warp when it has inverted tets (the source tets as reference shapes), with every source boundary point and every anchor fixed: the last step.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="FixSkeleton" command="SetFixSkeleton" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>While untangling the warp, keep the interior curves and patches fixed too: the C-poly correspondence stays exact, but the untangler has less room (slower, higher stretch).</Documentation>
       </IntVectorProperty>
     </SourceProxy>
     <SourceProxy name="CrossVolStructureTransfer" class="vtkCrossVolStructureTransfer" label="CrossVol Structure Transfer">

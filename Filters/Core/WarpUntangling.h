@@ -3,8 +3,8 @@
 // decomposed source model itself (untangle, Untangling.h). Untangled domain images do not make a
 // foldover-free warp: locating a source point in the target's domain image composes two
 // piecewise-linear maps, and a source tet whose points land in different target tets can still
-// fold, mostly next to the skeleton (measured on the centred sphere: 555 inverted warped tets
-// with both domain images untangled).
+// fold, mostly next to the skeleton (measured on the centred sphere: 251 of 26735 warped tets
+// inverted with both domain images untangled).
 //
 // Decisions:
 // - Reference shapes: the source tets (the warp should look like the identity on them, up to
@@ -14,6 +14,13 @@
 //   points of no tet (no shape to untangle), and with `fixSkeleton` every interior skeleton
 //   point (curve edges, patch faces) too, which keeps the C-poly correspondence exact but leaves
 //   the untangler less room; vtkCrossVolMVCWarp.h has the measured choice.
+// - First region: 4 vertex rings around the inverted tets instead of untangle's 2. The warp's
+//   folds lie along the whole skeleton, and a 2-ring region's held rim leaves too little room:
+//   on the centred sphere 2 rings took 15.8 s (79 eps updates), 4 rings 1.7 s (13), the same
+//   result as every interior point at once; still a region, for large meshes with few folds.
+//   (The domain images keep 2 rings: there 4 rings and the whole image were slower, 6.7 and
+//   5.8 s against 4.0 s.) Single-threaded: at 1.7 s a split over this machine's 2 shared cores
+//   would save under a second.
 #pragma once
 
 #include "CellComplex.h"

@@ -62,6 +62,8 @@ assert decomposed.GetFieldData().GetArray("NumberOfPatches") is not None
 # The MVC warp of that model into itself: untangling on by default, its counts in the field data.
 warp = CrossVolMVCWarp(Source=peeler, Target=peeler, Template=builder)  # noqa: F821
 assert warp.Untangle == 1, warp.Untangle
+assert warp.UntangleWarp == 1, warp.UntangleWarp
+assert warp.FixSkeleton == 0, warp.FixSkeleton
 warp.UpdatePipeline()
 warped = servermanager.Fetch(warp)
 fields = warped.GetFieldData()

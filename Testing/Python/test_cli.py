@@ -210,6 +210,7 @@ def test_map_warps_the_sphere_into_its_bent_copy(cli, bent_pair, tmp_path, stret
     assert report["ok"] is True and report["stretch"] is stretch
     mvc, tps = report["mvc"], report["tps"]
     assert mvc["InvertedTets"] == 0
+    assert mvc["InvertedTetsBefore"] >= mvc["InvertedTets"]  # the composed warp's, before untangling it
     assert mvc["AnchorError"] <= 1e-12
     assert mvc["BoundaryFit"] <= 1e-9
     assert mvc["UnlocatedPoints"] == 0
