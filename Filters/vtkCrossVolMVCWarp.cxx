@@ -102,6 +102,7 @@ int vtkCrossVolMVCWarp::RequestData(vtkInformation*,
   this->InvertedTets = 0;
   this->InvertedTetsBefore = 0;
   this->WarpUntangleSeconds = 0;
+  this->SkeletonDrift = 0;
   this->UnlocatedPoints = 0;
   this->SourceDomainInverted = 0;
   this->TargetDomainInverted = 0;
@@ -175,9 +176,11 @@ int vtkCrossVolMVCWarp::RequestData(vtkInformation*,
     }
   }
 
+  std::vector<Vec3> composed;
   if (this->UntangleWarp)
   {
     // The composed warp can fold where both domain images are valid (WarpUntangling.h).
+    composed = warped;
     const crossvol::UntanglingReport untangling =
       crossvol::untangleWarp(source, this->FixSkeleton, warped, bridge::progressOf(this, 0.7, 0.95));
     if (!untangling.error.empty())
@@ -203,12 +206,15 @@ int vtkCrossVolMVCWarp::RequestData(vtkInformation*,
   const bridge::TargetSolid solid(target.mesh);
   this->AnchorError = bridge::largestAnchorGap(source, target, warped) / solid.diagonal();
   this->BoundaryFit = bridge::largestBoundaryGap(sourceMesh, solid, warped) / solid.diagonal();
+  this->SkeletonDrift =
+    composed.empty() ? 0.0 : crossvol::largestSkeletonMove(source, composed, warped) / solid.diagonal();
 
   this->MapSeconds = watch.seconds();
   vtkNew<vtkFieldData> fieldData;
   bridge::addFieldValue(fieldData, "InvertedTets", this->InvertedTets);
   bridge::addFieldValue(fieldData, "InvertedTetsBefore", this->InvertedTetsBefore);
   bridge::addFieldValue(fieldData, "WarpUntangleSeconds", this->WarpUntangleSeconds);
+  bridge::addFieldValue(fieldData, "SkeletonDrift", this->SkeletonDrift);
   bridge::addFieldValue(fieldData, "AnchorError", this->AnchorError);
   bridge::addFieldValue(fieldData, "UnlocatedPoints", this->UnlocatedPoints);
   bridge::addFieldValue(fieldData, "BoundaryFit", this->BoundaryFit);
@@ -245,6 +251,7 @@ void vtkCrossVolMVCWarp::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "InvertedTets: " << this->InvertedTets << "\n";
   os << indent << "InvertedTetsBefore: " << this->InvertedTetsBefore << "\n";
   os << indent << "WarpUntangleSeconds: " << this->WarpUntangleSeconds << "\n";
+  os << indent << "SkeletonDrift: " << this->SkeletonDrift << "\n";
   os << indent << "L2StretchMean: " << this->L2StretchMean << "\n";
   os << indent << "L2StretchMax: " << this->L2StretchMax << "\n";
   os << indent << "UnlocatedPoints: " << this->UnlocatedPoints << "\n";

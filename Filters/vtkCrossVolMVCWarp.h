@@ -33,8 +33,9 @@
  * 1.7 s (L2 stretch mean 1.107 -> 1.004, max 696 -> 3.4), with the skeleton fixed (FixSkeleton
  * on) also to 0 but in 13 s with max 13.0 (mean 1.060): the folds sit against the skeleton, and
  * fixing it leaves only slivers as a way out. Freeing it means the warped interior curves and
- * patches are no longer exactly on the target's (the C-poly correspondence is approximate near
- * the folds); FixSkeleton keeps it exact. The untangling's first region is 4 vertex rings around
+ * patches are no longer exactly on the target's near the folds (there: 457 skeleton points
+ * moved, at most 8% of the diagonal, field data SkeletonDrift); FixSkeleton keeps the C-poly
+ * correspondence exact. The untangling's first region is 4 vertex rings around
  * the inverted tets (Untangling.h): on the centred sphere 2 rings took 15.8 s (the region's held
  * rim leaves too little room), 4 rings reach the same result as the whole interior (1.7 s).
  * On the sphere into its bent copy the composed warp has no inverted tet and the step costs only
@@ -53,7 +54,8 @@
  * the Before counts with Untangle off: a non-zero target count makes locations ambiguous),
  * `UntangleSeconds` (both domain images), `InvertedTetsBefore` (the composed warp's inverted
  * tets; `InvertedTets` is the final count, equal to it with UntangleWarp off),
- * `WarpUntangleSeconds`, `L2StretchMean`, `L2StretchMax` (cell data `L2Stretch`:
+ * `WarpUntangleSeconds`, `SkeletonDrift` (how far that moved skeleton points: the largest
+ * distance over the diagonal), `L2StretchMean`, `L2StretchMax` (cell data `L2Stretch`:
  * crossvol::measureMap, both solids at equal volume; like AnchorError and BoundaryFit, of the
  * final warp) and `MapSeconds` (all of it).
  *
@@ -119,6 +121,9 @@ public:
   vtkGetMacro(InvertedTets, vtkIdType);
   vtkGetMacro(InvertedTetsBefore, vtkIdType);
   vtkGetMacro(WarpUntangleSeconds, double);
+  /// How far untangling the warp moved the skeleton (largest distance, over the target's
+  /// diagonal; 0 with FixSkeleton or UntangleWarp off, or nothing to untangle).
+  vtkGetMacro(SkeletonDrift, double);
   vtkGetMacro(UnlocatedPoints, vtkIdType);
   vtkGetMacro(SourceDomainInverted, vtkIdType);
   vtkGetMacro(TargetDomainInverted, vtkIdType);
@@ -147,6 +152,7 @@ protected:
   vtkIdType InvertedTets = 0;
   vtkIdType InvertedTetsBefore = 0;
   double WarpUntangleSeconds = 0;
+  double SkeletonDrift = 0;
   vtkIdType UnlocatedPoints = 0;
   vtkIdType SourceDomainInverted = 0;
   vtkIdType TargetDomainInverted = 0;

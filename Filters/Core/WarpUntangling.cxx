@@ -1,8 +1,30 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "WarpUntangling.h"
 
+#include <algorithm>
+
 namespace crossvol
 {
+std::vector<char> skeletonPoints(const ModelComplex& source)
+{
+  std::vector<char> on(static_cast<std::size_t>(source.mesh.numberOfPoints()), 0);
+  for (const LabeledEdge& edge : source.curveEdges)
+  {
+    for (Id v : edge.vertices)
+    {
+      on[v] = 1;
+    }
+  }
+  for (const LabeledFace& face : source.patchFaces)
+  {
+    for (Id v : face.vertices)
+    {
+      on[v] = 1;
+    }
+  }
+  return on;
+}
+
 std::vector<char> fixedWarpPoints(const ModelComplex& source, bool fixSkeleton)
 {
   const TetMesh& mesh = source.mesh;
@@ -18,19 +40,10 @@ std::vector<char> fixedWarpPoints(const ModelComplex& source, bool fixSkeleton)
   }
   if (fixSkeleton)
   {
-    for (const LabeledEdge& edge : source.curveEdges)
+    const std::vector<char> skeleton = skeletonPoints(source);
+    for (std::size_t v = 0; v < fixed.size(); ++v)
     {
-      for (Id v : edge.vertices)
-      {
-        fixed[v] = 1;
-      }
-    }
-    for (const LabeledFace& face : source.patchFaces)
-    {
-      for (Id v : face.vertices)
-      {
-        fixed[v] = 1;
-      }
+      fixed[v] = fixed[v] || skeleton[v];
     }
   }
   return fixed;
@@ -44,5 +57,16 @@ UntanglingReport untangleWarp(const ModelComplex& source,
   UntanglingOptions options;
   options.rings = 4; // see the header
   return untangle(source.mesh, warped, fixedWarpPoints(source, fixSkeleton), options, progress);
+}
+
+double largestSkeletonMove(const ModelComplex& source, const std::vector<Vec3>& before, const std::vector<Vec3>& after)
+{
+  const std::vector<char> skeleton = skeletonPoints(source);
+  double move = 0;
+  for (std::size_t v = 0; v < skeleton.size() && v < before.size() && v < after.size(); ++v)
+  {
+    move = skeleton[v] ? std::max(move, distance(before[v], after[v])) : move;
+  }
+  return move;
 }
 } // namespace crossvol

@@ -30,6 +30,9 @@
 
 namespace crossvol
 {
+/// Per source point: on a curve edge or a patch face (boundary patches included).
+std::vector<char> skeletonPoints(const ModelComplex& source);
+
 /// Per source point: stays where the composed warp put it (see above).
 std::vector<char> fixedWarpPoints(const ModelComplex& source, bool fixSkeleton);
 
@@ -39,4 +42,9 @@ UntanglingReport untangleWarp(const ModelComplex& source,
   bool fixSkeleton,
   std::vector<Vec3>& warped,
   const ProgressCallback& progress = {});
+
+/// Largest distance between `before[v]` and `after[v]` over the skeleton points v of `source`:
+/// how far untangling with the skeleton free moved it (what that costs the C-poly
+/// correspondence; 0 with the skeleton fixed).
+double largestSkeletonMove(const ModelComplex& source, const std::vector<Vec3>& before, const std::vector<Vec3>& after);
 } // namespace crossvol

@@ -5,7 +5,7 @@
 // boundary and the anchors fixed the warp comes out with no inverted tet (exact orientation),
 // those points bit-identical; with the skeleton fixed too, every curve and patch point stays as
 // well; a valid warp is returned unchanged; the fixed flags are exactly boundary + anchors
-// (+ skeleton).
+// (+ skeleton), and the skeleton's largest move is measured on exactly the skeleton points.
 #include "WarpUntangling.h"
 
 #include "ExactPredicates.h"
@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 
 using namespace crossvol;
@@ -53,7 +54,7 @@ std::vector<Vec3> affineWarp(const TetMesh& mesh)
   return warped;
 }
 
-std::vector<char> skeletonPoints(const ModelComplex& model)
+std::vector<char> curveAndPatchPoints(const ModelComplex& model)
 {
   std::vector<char> on(static_cast<std::size_t>(model.mesh.numberOfPoints()), 0);
   for (const LabeledEdge& edge : model.curveEdges)
@@ -98,7 +99,7 @@ TEST(WarpUntangling, FixedPointsAreTheBoundaryTheAnchorsAndOnRequestTheSkeleton)
 {
   const ModelComplex& model = grid();
   const TetMesh& mesh = model.mesh;
-  const std::vector<char> skeleton = skeletonPoints(model);
+  const std::vector<char> skeleton = curveAndPatchPoints(model);
   const std::vector<char> loose = fixedWarpPoints(model, false);
   const std::vector<char> tight = fixedWarpPoints(model, true);
   ASSERT_EQ(loose.size(), static_cast<std::size_t>(mesh.numberOfPoints()));
@@ -114,6 +115,7 @@ TEST(WarpUntangling, FixedPointsAreTheBoundaryTheAnchorsAndOnRequestTheSkeleton)
     freeSkeleton += skeleton[v] && !loose[v] ? 1 : 0;
     freeInterior += !skeleton[v] && !loose[v] ? 1 : 0;
   }
+  EXPECT_EQ(crossvol::skeletonPoints(model), skeleton);
   EXPECT_EQ(interiorAnchors, 1); // the centre
   EXPECT_GT(freeSkeleton, 0);
   EXPECT_GT(freeInterior, 0);
@@ -133,7 +135,7 @@ TEST(WarpUntangling, PushedPointsComeBackWithTheBoundaryAndAnchorsFixed)
   const std::vector<Vec3> before = warped;
   const Id invertedBefore = countNonPositive(model.mesh, warped);
   ASSERT_GE(invertedBefore, 30) << pushed.size() << " pushed points";
-  const std::vector<char> skeleton = skeletonPoints(model);
+  const std::vector<char> skeleton = curveAndPatchPoints(model);
   ASSERT_TRUE(std::any_of(pushed.begin(), pushed.end(), [&](Id v) { return skeleton[v] != 0; }))
     << "the test needs pushed skeleton points";
 
@@ -142,14 +144,18 @@ TEST(WarpUntangling, PushedPointsComeBackWithTheBoundaryAndAnchorsFixed)
     model.mesh.numberOfTets(), pushed.size(), report.invertedBefore, report.invertedAfter, report.regions,
     report.seconds);
   expectUntangled(report, warped, invertedBefore);
+  double skeletonMove = 0;
   for (std::size_t v = 0; v < fixed.size(); ++v)
   {
     if (fixed[v])
     {
       ASSERT_EQ(warped[v], before[v]) << "fixed point " << v << " moved";
     }
+    skeletonMove = skeleton[v] ? std::max(skeletonMove, distance(warped[v], before[v])) : skeletonMove;
   }
   expectPulledBack(pushed, before, warped);
+  EXPECT_GT(skeletonMove, 0.0);
+  EXPECT_DOUBLE_EQ(largestSkeletonMove(model, before, warped), skeletonMove);
 }
 
 TEST(WarpUntangling, WithTheSkeletonFixedOnlyPointsOffItMove)
@@ -169,7 +175,7 @@ TEST(WarpUntangling, WithTheSkeletonFixedOnlyPointsOffItMove)
 
   const UntanglingReport report = untangleWarp(model, true, warped);
   expectUntangled(report, warped, invertedBefore);
-  const std::vector<char> skeleton = skeletonPoints(model);
+  const std::vector<char> skeleton = curveAndPatchPoints(model);
   Id moved = 0;
   for (std::size_t v = 0; v < fixed.size(); ++v)
   {
@@ -181,6 +187,7 @@ TEST(WarpUntangling, WithTheSkeletonFixedOnlyPointsOffItMove)
   }
   EXPECT_GE(moved, static_cast<Id>(pushed.size()));
   expectPulledBack(pushed, before, warped);
+  EXPECT_EQ(largestSkeletonMove(model, before, warped), 0.0);
 }
 
 TEST(WarpUntangling, AValidWarpIsKeptBitForBit)

@@ -177,6 +177,10 @@ TEST(MVCWarp, SphereIntoItsBentCopy)
   EXPECT_GE(invertedBefore, invertedTets);
   EXPECT_EQ(warp->GetInvertedTetsBefore(), invertedBefore);
   EXPECT_GE(fieldValue(output, "WarpUntangleSeconds"), 0.0);
+  if (invertedBefore == 0)
+  {
+    EXPECT_EQ(fieldValue(output, "SkeletonDrift"), 0.0); // nothing untangled, nothing moved
+  }
   EXPECT_EQ(invertedTets, invertedSum);
   EXPECT_EQ(invertedTets, static_cast<double>(countNonPositiveTets(output)));
 
@@ -262,7 +266,8 @@ void printWarp(const char* label, vtkCrossVolMVCWarp* warp)
             << " -> " << warp->GetTargetDomainInverted() << " inverted (untangling "
             << warp->GetUntangleSeconds() << " s); " << warp->GetUnlocatedPoints()
             << " unlocated points, " << warp->GetInvertedTetsBefore() << " -> " << warp->GetInvertedTets()
-            << " inverted warped tets (" << warp->GetWarpUntangleSeconds() << " s), L2 stretch mean "
+            << " inverted warped tets (" << warp->GetWarpUntangleSeconds() << " s, skeleton drift "
+            << warp->GetSkeletonDrift() << "), L2 stretch mean "
             << warp->GetL2StretchMean() << " max " << warp->GetL2StretchMax() << ", anchor error "
             << warp->GetAnchorError() << ", boundary fit " << warp->GetBoundaryFit() << ", "
             << warp->GetMapSeconds() << " s\n";
@@ -349,6 +354,9 @@ TEST(MVCWarp, CentredSphereIntoACoarserCopy)
   EXPECT_GT(fieldValue(output, "WarpUntangleSeconds"), 0.0);
   EXPECT_LE(fieldValue(output, "AnchorError"), 1e-12);
   EXPECT_LE(fieldValue(output, "BoundaryFit"), 1e-9);
+  // The free skeleton moves (8% of the diagonal at most when this test was written).
+  EXPECT_GT(fieldValue(output, "SkeletonDrift"), 0.0);
+  EXPECT_LT(fieldValue(output, "SkeletonDrift"), 0.25);
   EXPECT_TRUE(std::isfinite(fieldValue(output, "L2StretchMax")));
   ASSERT_FALSE(progress.empty());
   EXPECT_TRUE(std::is_sorted(progress.begin(), progress.end()));
@@ -409,6 +417,9 @@ TEST(MVCWarp, DISABLED_CentredSphereVariants)
   }
   std::cout << "freeing the skeleton moved " << moved << " skeleton points, at most "
             << drift / pair.targetDecomposition.peeler->GetOutput()->GetLength() << " of the target's diagonal\n";
+  EXPECT_NEAR(untangled->GetSkeletonDrift(),
+    drift / pair.targetDecomposition.peeler->GetOutput()->GetLength(), 1e-12);
+  EXPECT_EQ(skeletonFixed->GetSkeletonDrift(), 0.0);
   EXPECT_EQ(untangled->GetInvertedTetsBefore(), composed->GetInvertedTets());
   EXPECT_EQ(skeletonFixed->GetInvertedTets(), 0);
   EXPECT_EQ(untangled->GetInvertedTets(), 0);
