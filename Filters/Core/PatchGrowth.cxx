@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <queue>
+#include <unordered_set>
 
 namespace crossvol
 {
@@ -152,16 +153,18 @@ bool vertexInS(const PatchRegion& region, Id v)
 }
 
 /// The face-connected piece of `candidates` that contains `seed`.
-std::vector<Id> componentOf(const TetMesh& mesh, Id seed, const std::vector<Id>& candidates)
+std::vector<Id> componentOf(const TetMesh& mesh, Id seed, std::vector<Id> candidates)
 {
+  // Sorted lookups: after closing refinements a star holds thousands of tets.
+  std::sort(candidates.begin(), candidates.end());
+  std::unordered_set<Id> reached{ seed };
   std::vector<Id> piece{ seed };
   for (std::size_t k = 0; k < piece.size(); ++k)
   {
     for (int i = 0; i < 4; ++i)
     {
       const Id c = mesh.neighbor(piece[k], i);
-      if (c != InvalidId && std::find(candidates.begin(), candidates.end(), c) != candidates.end() &&
-        std::find(piece.begin(), piece.end(), c) == piece.end())
+      if (c != InvalidId && std::binary_search(candidates.begin(), candidates.end(), c) && reached.insert(c).second)
       {
         piece.push_back(c);
       }
@@ -609,7 +612,9 @@ std::vector<char> slabAround(const TetMesh& mesh, const PatchLoop& loop, const s
 bool canAddPocket(const PatchRegion& region, const std::vector<Id>& pocket)
 {
   const TetMesh& mesh = region.mesh();
-  const auto inPocket = [&](Id t) { return std::find(pocket.begin(), pocket.end(), t) != pocket.end(); };
+  std::vector<Id> sorted = pocket;
+  std::sort(sorted.begin(), sorted.end());
+  const auto inPocket = [&](Id t) { return std::binary_search(sorted.begin(), sorted.end(), t); };
   std::vector<Id> shared, outer;
   for (Id t : pocket)
   {

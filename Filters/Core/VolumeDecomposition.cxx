@@ -21,6 +21,7 @@
 #include <cstdio>
 #include <cstdlib>
 #include <map>
+#include <tuple>
 #include <memory>
 
 namespace crossvol
@@ -611,23 +612,41 @@ std::string attemptPatch(ModelComplex& model, const TemplateComplex& psi, Skelet
   return keepSkeletonFull(model, psi, skeleton, region);
 }
 
-/// The next cell of the advancing front: not finished, with a built face, most faces built
-/// (lowest id on ties). InvalidId when none is left.
-Id nextFrontCell(const TemplateComplex& psi, const Skeleton& skeleton, bool& unreachable)
+/// Curves of face f's loop with no built patch around them yet (f would be their first patch, so
+/// its sides are not known and it cannot be cut: PatchCutSetup.h).
+int openCurves(const TemplateComplex& psi, const Skeleton& skeleton, Id f)
 {
-  Id best = InvalidId;
-  std::size_t bestBuilt = 0;
-  unreachable = false;
+  int open = 0;
+  for (const auto& [e, backwards] : loopEdges(psi, f))
+  {
+    (void)backwards;
+    const std::vector<Id>& around = psi.EdgeFaces[e];
+    open += std::none_of(around.begin(), around.end(), [&](Id g) { return skeleton.faceBuilt[g] != 0; }) ? 1 : 0;
+  }
+  return open;
+}
+
+/// The next face of the advancing front, with its cell: a missing face, not skipped, of a cell
+/// that has a built face - the cell with most faces built first (the paper's order), then the face
+/// with fewest open curves (a face all of whose curves have patches is cut, not grown), then the
+/// lowest ids. {InvalidId, InvalidId} when there is none.
+std::pair<Id, Id> nextFrontFace(const TemplateComplex& psi, const Skeleton& skeleton, const std::vector<char>& skip)
+{
+  std::pair<Id, Id> best{ InvalidId, InvalidId };
+  std::tuple<std::size_t, int> bestKey{ 0, 0 };
   for (Id c = 0; c < static_cast<Id>(psi.cellFaces.size()); ++c)
   {
     const std::vector<Id>& faces = psi.cellFaces[c];
     const auto built = static_cast<std::size_t>(
       std::count_if(faces.begin(), faces.end(), [&](Id g) { return skeleton.faceBuilt[g] != 0; }));
-    unreachable = unreachable || built == 0;
-    if (built < faces.size() && built > bestBuilt)
+    for (Id g : built > 0 ? faces : std::vector<Id>{})
     {
-      best = c;
-      bestBuilt = built;
+      const std::tuple<std::size_t, int> key{ built, -openCurves(psi, skeleton, g) };
+      if (!skeleton.faceBuilt[g] && !skip[g] && (best.first == InvalidId || key > bestKey))
+      {
+        best = { c, g };
+        bestKey = key;
+      }
     }
   }
   return best;
@@ -643,40 +662,52 @@ std::string describeCell(const TemplateComplex& psi, Id c)
   return "cell " + std::to_string(c) + " (anchors " + anchors + ")";
 }
 
-/// Builds every missing interior patch, cell by cell from the front. Bounded: each round finishes
-/// one cell or fails.
+/// How many other faces of the front are tried after a face could not be built, before the
+/// construction stops with the first failure. Another face built first can give the failed one
+/// patches around all its curves, and then it is cut instead of grown.
+constexpr int MaxAlternatives = 3;
+
+/// Builds every missing interior patch, face by face from the front (nextFrontFace). Bounded: a
+/// face that fails is skipped until the next success, at most MaxAlternatives + 1 failures in a
+/// row, and every success builds a face.
 std::string buildInteriorPatches(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton,
   const ProgressCallback& progress, Id& patchesBuilt, Id& patchesCut)
 {
   std::unique_ptr<PatchRegion> region;
   const Id missing = static_cast<Id>(std::count(skeleton.faceBuilt.begin(), skeleton.faceBuilt.end(), 0));
-  for (std::size_t round = 0; round < psi.cellFaces.size(); ++round)
+  std::vector<char> failed(psi.faces.size(), 0);
+  std::string firstFailure;
+  int failures = 0;
+  while (true)
   {
-    bool unreachable = false;
-    const Id c = nextFrontCell(psi, skeleton, unreachable);
+    const auto [c, g] = nextFrontFace(psi, skeleton, failed);
     if (c == InvalidId)
     {
-      return unreachable ? "some template cells are not connected to the boundary through faces" : "";
+      const bool done = std::all_of(skeleton.faceBuilt.begin(), skeleton.faceBuilt.end(), [](char b) { return b != 0; });
+      return !firstFailure.empty() ? firstFailure
+        : done                     ? std::string()
+                                   : "some template cells are not connected to the boundary through faces";
     }
-    for (Id g : psi.cellFaces[c])
+    const std::string error = buildPatch(model, psi, skeleton, region, g, patchesCut);
+    if (!error.empty())
     {
-      if (skeleton.faceBuilt[g])
+      firstFailure = firstFailure.empty() ? describeCell(psi, c) + ", " + error : firstFailure;
+      failed[g] = 1;
+      if (++failures > MaxAlternatives)
       {
-        continue;
+        return firstFailure;
       }
-      const std::string error = buildPatch(model, psi, skeleton, region, g, patchesCut);
-      if (!error.empty())
-      {
-        return describeCell(psi, c) + ", " + error;
-      }
-      ++patchesBuilt;
-      if (progress && !progress(0.5 + 0.4 * patchesBuilt / std::max<Id>(missing, 1)))
-      {
-        return "aborted";
-      }
+      continue;
+    }
+    ++patchesBuilt;
+    std::fill(failed.begin(), failed.end(), 0);
+    firstFailure.clear();
+    failures = 0;
+    if (progress && !progress(0.5 + 0.4 * patchesBuilt / std::max<Id>(missing, 1)))
+    {
+      return "aborted";
     }
   }
-  return {};
 }
 
 /// Paper section 3.3: an anchor whose tets all lie in one C-poly that it is not a corner of

@@ -3,12 +3,15 @@
 // decomposed, the interior curves, the interior patches in advancing-front order and the C-polys.
 //
 //   1. trace every missing interior curve (traceMissingInteriorCurves);
-//   2. repeatedly take the template cell adjacent to the front (a cell with a built face) that has
-//      the most faces built, and build its missing patches: where every curve of the loop has
-//      built patches around it, as the least-area cut between the sides of those patches towards
-//      the face (PatchCut.h, PatchCutSetup.h); otherwise, or when that cut is no disk bounded by
-//      the loop, with constructPatch (growing and peeling), forbidding the tets next to other
-//      curves or patches and the tets in wrong sectors around the loop's curves;
+//   2. repeatedly take a missing face of the template cell adjacent to the front (a cell with a
+//      built face) that has the most faces built - the face with fewest curves without a patch
+//      first - and build it: where every curve of the loop has built patches around it, as the
+//      least-area cut between the sides of those patches towards the face (PatchCut.h,
+//      PatchCutSetup.h); otherwise, or when that cut is no disk bounded by the loop, with
+//      constructPatch (growing and peeling), forbidding the tets next to other curves or patches
+//      and the tets in wrong sectors around the loop's curves. A face that fails is skipped for
+//      up to MaxAlternatives other faces (another face first can give it patches around all its
+//      curves, so that it is cut); the first failure is reported when none of them succeeds;
 //   3. label the pieces between the patches with their cells (labelCPolys);
 //   4. check non-blocking: no anchor strictly inside a C-poly it is not a corner of.
 //
