@@ -629,8 +629,10 @@ int openCurves(const TemplateComplex& psi, const Skeleton& skeleton, Id f)
 /// The next face of the advancing front, with its cell: a missing face, not skipped, of a cell
 /// that has a built face - the cell with most faces built first (the paper's order), then the face
 /// with fewest open curves (a face all of whose curves have patches is cut, not grown), then the
-/// lowest ids. {InvalidId, InvalidId} when there is none.
-std::pair<Id, Id> nextFrontFace(const TemplateComplex& psi, const Skeleton& skeleton, const std::vector<char>& skip)
+/// lowest ids; with `cutOnly`, only faces without open curves. {InvalidId, InvalidId} when there
+/// is none.
+std::pair<Id, Id> nextFrontFace(const TemplateComplex& psi, const Skeleton& skeleton, const std::vector<char>& skip,
+  bool cutOnly)
 {
   std::pair<Id, Id> best{ InvalidId, InvalidId };
   std::tuple<std::size_t, int> bestKey{ 0, 0 };
@@ -641,8 +643,9 @@ std::pair<Id, Id> nextFrontFace(const TemplateComplex& psi, const Skeleton& skel
       std::count_if(faces.begin(), faces.end(), [&](Id g) { return skeleton.faceBuilt[g] != 0; }));
     for (Id g : built > 0 ? faces : std::vector<Id>{})
     {
-      const std::tuple<std::size_t, int> key{ built, -openCurves(psi, skeleton, g) };
-      if (!skeleton.faceBuilt[g] && !skip[g] && (best.first == InvalidId || key > bestKey))
+      const int open = openCurves(psi, skeleton, g);
+      const std::tuple<std::size_t, int> key{ built, -open };
+      if (!skeleton.faceBuilt[g] && !skip[g] && (open == 0 || !cutOnly) && (best.first == InvalidId || key > bestKey))
       {
         best = { c, g };
         bestKey = key;
@@ -664,8 +667,12 @@ std::string describeCell(const TemplateComplex& psi, Id c)
 
 /// How many other faces of the front are tried after a face could not be built, before the
 /// construction stops with the first failure. Another face built first can give the failed one
-/// patches around all its curves, and then it is cut instead of grown.
+/// patches around all its curves, and then it is cut instead of grown. Only faces that are cut
+/// count as alternatives (see buildInteriorPatches).
 constexpr int MaxAlternatives = 3;
+/// How many grown faces may fail in one construction before only cut faces are tried after a
+/// failure (growing that fails is the expensive part).
+constexpr int MaxFailedGrowths = 3;
 
 /// Builds every missing interior patch, face by face from the front (nextFrontFace). Bounded: a
 /// face that fails is skipped until the next success, at most MaxAlternatives + 1 failures in a
@@ -678,9 +685,13 @@ std::string buildInteriorPatches(ModelComplex& model, const TemplateComplex& psi
   std::vector<char> failed(psi.faces.size(), 0);
   std::string firstFailure;
   int failures = 0;
+  int failedGrowthsLeft = MaxFailedGrowths;
   while (true)
   {
-    const auto [c, g] = nextFrontFace(psi, skeleton, failed);
+    // Growing that fails costs seconds per face (measured: the cube took over five minutes when
+    // any face could be tried after any failure), so after a failure grown faces are tried only
+    // while the construction's budget of failed growths lasts; cut faces always are.
+    const auto [c, g] = nextFrontFace(psi, skeleton, failed, failures > 0 && failedGrowthsLeft == 0);
     if (c == InvalidId)
     {
       const bool done = std::all_of(skeleton.faceBuilt.begin(), skeleton.faceBuilt.end(), [](char b) { return b != 0; });
@@ -693,6 +704,7 @@ std::string buildInteriorPatches(ModelComplex& model, const TemplateComplex& psi
     {
       firstFailure = firstFailure.empty() ? describeCell(psi, c) + ", " + error : firstFailure;
       failed[g] = 1;
+      failedGrowthsLeft -= openCurves(psi, skeleton, g) > 0 && failedGrowthsLeft > 0 ? 1 : 0;
       if (++failures > MaxAlternatives)
       {
         return firstFailure;

@@ -11,7 +11,8 @@
 //      constructPatch (growing and peeling), forbidding the tets next to other curves or patches
 //      and the tets in wrong sectors around the loop's curves. A face that fails is skipped for
 //      up to MaxAlternatives other faces (another face first can give it patches around all its
-//      curves, so that it is cut); the first failure is reported when none of them succeeds;
+//      curves, so that it is cut); grown alternatives only while MaxFailedGrowths lasts (failed
+//      growing is the expensive part). The first failure is reported when none succeeds;
 //   3. label the pieces between the patches with their cells (labelCPolys);
 //   4. check non-blocking: no anchor strictly inside a C-poly it is not a corner of.
 //
