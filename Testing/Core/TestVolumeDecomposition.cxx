@@ -86,43 +86,65 @@ TEST(VolumeDecomposition, FourAnchorsOnASphereGiveOneCPoly)
   expectFullyDecomposed(model, built.psi, "sphere, 4 anchors");
 }
 
-// Not green yet: 5 of the cube's 18 interior patches are built and 8 of the larger sphere's, then
-// a loop edge cannot be closed: the grown ball reaches its two ends from different parts of their
-// rings (Filters/Core/README.md has the diagnosis; crossvol_decomposition_benchmark the figures).
-TEST(VolumeDecomposition, DISABLED_CubeAndSphereWithEightCornersAndACentre)
+/// The cube with its 8 corners and the centre as anchors (12 cells, 8 interior curves, 18 interior
+/// faces) and the template built from it.
+struct CubeWithCentre
+{
+  ModelComplex model;
+  TemplateComplex psi;
+  std::vector<Anchor> anchors;
+};
+
+CubeWithCentre cubeWithCentre()
 {
   const SurfaceMesh cube = test::loadSurface("cube.off");
-  const SurfaceMesh sphere = test::loadSurface("larger_sphere.off");
-  const std::vector<Anchor> anchors = cubeAnchors(cube);
-  const ModelComplex cubeModel = test::meshedModel(cube, anchors, aroundTets(20000));
-  const TemplateBuildResult built = buildTemplate(cubeModel);
-  ASSERT_EQ(built.error, "");
-  const TemplateComplex& psi = built.psi;
-  ASSERT_EQ(psi.cellFaces.size(), 12u);
-  EXPECT_EQ(interiorCount(psi, false), 8);
-  EXPECT_EQ(interiorCount(psi, true), 18);
-  expectFullyDecomposed(cubeModel, psi, "cube, 8+1 anchors");
+  CubeWithCentre c;
+  c.anchors = cubeAnchors(cube);
+  c.model = test::meshedModel(cube, c.anchors, aroundTets(20000));
+  c.psi = buildTemplate(c.model).psi;
+  return c;
+}
 
-  // The corners' radial images on the sphere (both centred at the origin), put on its surface by a
-  // generous surface tolerance as approximate picks would be.
+// Not green yet: 7 of the cube's 18 interior patches are built, then the first patch at an
+// interior curve cannot be grown: the grown ball reaches the two ends of a loop edge from different
+// parts of its ring (Filters/Core/README.md has the diagnosis; crossvol_decomposition_benchmark
+// the figures).
+TEST(VolumeDecomposition, DISABLED_CubeWithEightCornersAndACentre)
+{
+  const CubeWithCentre cube = cubeWithCentre();
+  ASSERT_EQ(cube.psi.cellFaces.size(), 12u);
+  EXPECT_EQ(interiorCount(cube.psi, false), 8);
+  EXPECT_EQ(interiorCount(cube.psi, true), 18);
+  expectFullyDecomposed(cube.model, cube.psi, "cube, 8+1 anchors");
+}
+
+// The cube's template on the larger sphere (the corners' radial images, put on its surface by a
+// generous surface tolerance as approximate picks would be; paper Fig. 17's cube -> sphere pair).
+// Not green on this mesh: it stops at its first patch (cell 0, face 4: 43 of 44 loop edges). The
+// benchmark's mesh of the same pair (66k tets) decomposes: 18 patches, 11 of them cut.
+TEST(VolumeDecomposition, DISABLED_EightCornersAndACentreOnTheLargerSphere)
+{
+  const CubeWithCentre cube = cubeWithCentre();
+  ASSERT_EQ(cube.psi.cellFaces.size(), 12u);
+  const SurfaceMesh sphere = test::loadSurface("larger_sphere.off");
   double radius = 0;
   for (const Vec3& p : sphere.points)
   {
     radius = std::max(radius, norm(p));
   }
-  std::vector<Anchor> sphereAnchors = anchors;
+  std::vector<Anchor> sphereAnchors = cube.anchors;
   for (size_t i = 0; i + 1 < sphereAnchors.size(); ++i)
   {
-    sphereAnchors[i].position = (radius * 0.999 / norm(anchors[i].position)) * anchors[i].position;
+    sphereAnchors[i].position = (radius * 0.999 / norm(cube.anchors[i].position)) * cube.anchors[i].position;
   }
   MeshingOptions options = aroundTets(20000);
   options.surfaceTolerance = 0.01;
-  expectFullyDecomposed(test::meshedModel(sphere, sphereAnchors, options), psi, "sphere, 8+1 anchors");
+  VolumeDecompositionResult result;
+  expectFullyDecomposed(test::meshedModel(sphere, sphereAnchors, options), cube.psi, "sphere, 8+1 anchors", &result);
+  EXPECT_EQ(result.patchesBuilt, 18);
+  EXPECT_GT(result.patchesCut, 0);
 }
 
-// Four surface anchors and the centre: four cells around an interior anchor, so interior curves,
-// patches along boundary curves, the sectors between patches around a curve and the closing of
-// the last cell are all exercised.
 TEST(VolumeDecomposition, FourAnchorsAndTheCentreOnASphere)
 {
   const SurfaceMesh sphere = test::loadSurface("sphere.off");
