@@ -300,6 +300,7 @@ std::vector<Id> greedyPocket(const PatchRegion& region, const PatchLoop& loop, c
 void closeByPockets(PatchRegion& region, const PatchLoop& loop, const std::vector<char>& forbidden)
 {
   constexpr std::size_t MaxGreedyPocketTets = 16;
+  constexpr std::size_t MaxPocketTets = 256;
   const TetMesh& mesh = region.mesh();
   const std::size_t n = loop.vertices.size();
   for (std::size_t q = 0; q < n; ++q)
@@ -320,7 +321,9 @@ void closeByPockets(PatchRegion& region, const PatchLoop& loop, const std::vecto
       std::vector<Id> pocket;
       for (const std::vector<Id>& candidate : pocketCandidates(region, loop, forbidden, t, a, b))
       {
-        if (canAddPocket(region, candidate))
+        // After closing refinements an end star holds thousands of tets; checking such pockets
+        // took minutes on the genus-2 model and never closed a loop edge.
+        if (candidate.size() <= MaxPocketTets && canAddPocket(region, candidate))
         {
           pocket = candidate;
           break;

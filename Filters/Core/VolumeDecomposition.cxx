@@ -482,7 +482,7 @@ constexpr int MaxClosingRefinements = 2;
 /// some loop edges, the tets of their end vertices' stars are split at their centroids, which
 /// subdivides those vertices' links (the room a closing needs there), and f is tried again.
 std::string buildPatch(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton,
-  std::unique_ptr<PatchRegion>& region, Id f, Id& patchesCut)
+  std::unique_ptr<PatchRegion>& region, Id f, int closingRefinements, Id& patchesCut)
 {
   for (int round = 0;; ++round)
   {
@@ -492,7 +492,7 @@ std::string buildPatch(ModelComplex& model, const TemplateComplex& psi, Skeleton
     {
       ++patchesCut;
     }
-    if (error.empty() || patch.uncoveredLoopEdges.empty() || round == MaxClosingRefinements)
+    if (error.empty() || patch.uncoveredLoopEdges.empty() || round >= closingRefinements)
     {
       return error;
     }
@@ -699,7 +699,11 @@ std::string buildInteriorPatches(ModelComplex& model, const TemplateComplex& psi
         : done                     ? std::string()
                                    : "some template cells are not connected to the boundary through faces";
     }
-    const std::string error = buildPatch(model, psi, skeleton, region, g, patchesCut);
+    // Alternatives are tried without closing refinements: those triple the end stars per round,
+    // and repeated over several failing faces they made every later growth minutes long (measured
+    // on the genus-2 model).
+    const std::string error =
+      buildPatch(model, psi, skeleton, region, g, failures == 0 ? MaxClosingRefinements : 0, patchesCut);
     if (!error.empty())
     {
       firstFailure = firstFailure.empty() ? describeCell(psi, c) + ", " + error : firstFailure;
