@@ -163,14 +163,25 @@ double MinimumCut::solve()
 {
   buildAdjacency();
   double flow = 0;
-  const int maxPhases = static_cast<int>(std::min<Id>(Nodes + 2, 1000000));
-  for (Phases = 0; Phases < maxPhases && buildLevels(); ++Phases)
+  const int maxPhases = static_cast<int>(std::min<Id>(Nodes + 2, MaxPhases));
+  Converged = false;
+  for (Phases = 0;; ++Phases)
   {
+    if (!buildLevels())
+    {
+      Converged = true;
+      break;
+    }
+    if (Phases == maxPhases)
+    {
+      break;
+    }
     Cursor.assign(FirstArc.begin(), FirstArc.end() - 1);
     const double pushed = push(Source, Infinity);
     flow += pushed;
     if (flow >= Infinity / 2 || pushed <= 0)
     {
+      Converged = true; // infinite (the seeds are joined), or nothing left above round-off
       break;
     }
   }

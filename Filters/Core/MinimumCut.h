@@ -14,7 +14,7 @@
 // - Terminal seeds are edges of capacity Infinity; a finite cut value >= Infinity / 2 means a
 //   source seed and a sink seed are joined by a path of infinite edges (the seeds conflict).
 // - Bounded: each phase saturates at least one edge of the level graph and the levels grow; an
-//   explicit phase bound (the node count) guards against round-off anyway.
+//   explicit phase bound (MaxPhases) stops it, reported by converged().
 #pragma once
 
 #include "Types.h"
@@ -43,6 +43,13 @@ public:
   /// in the residual graph). The source side is the smallest minimum cut's side.
   bool onSourceSide(Id a) const { return SourceSide[a] != 0; }
   int phases() const { return Phases; }
+  /// False when solve() stopped at MaxPhases before the flow was maximal: the cut is then not
+  /// minimal and must not be used.
+  bool converged() const { return Converged; }
+  /// The phase bound. Dinic needs at most as many phases as the longest shortest augmenting path;
+  /// on the genus-2 model's long thin arms that ran to minutes per cut (measured), so a cut that
+  /// needs more is given up and the caller grows the patch instead.
+  static constexpr Id MaxPhases = 2000;
 
 private:
   struct Arc
@@ -65,5 +72,6 @@ private:
   std::vector<char> SourceSide;
   double Epsilon = 0;
   int Phases = 0;
+  bool Converged = false;
 };
 } // namespace crossvol

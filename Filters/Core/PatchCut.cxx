@@ -143,6 +143,11 @@ PatchResult cutInRegion(const TetMesh& mesh, const std::vector<Id>& loopEdges, c
   const double value = cut.solve();
   result.stats.growSeconds = stopwatch.seconds();
   result.stats.regionTets = static_cast<Id>(std::count(region.begin(), region.end(), 1));
+  if (!cut.converged())
+  {
+    result.error = "the minimum cut did not converge within " + std::to_string(MinimumCut::MaxPhases) + " phases";
+    return result;
+  }
   if (value >= MinimumCut::Infinity / 2)
   {
     result.error = "the two sides of the loop are joined without crossing a face the patch may use";
