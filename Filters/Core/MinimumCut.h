@@ -47,9 +47,10 @@ public:
   /// minimal and must not be used.
   bool converged() const { return Converged; }
   /// The phase bound. Dinic needs at most as many phases as the longest shortest augmenting path;
-  /// on the genus-2 model's long thin arms that ran to minutes per cut (measured), so a cut that
-  /// needs more is given up and the caller grows the patch instead.
-  static constexpr Id MaxPhases = 2000;
+  /// the cuts that succeed on the hand and the spheres need 40-55 (measured), while on the genus-2
+  /// model's long thin arms 2000 phases still ran for minutes per cut. A cut that needs more is
+  /// given up and the caller grows the patch instead.
+  static constexpr Id MaxPhases = 300;
 
 private:
   struct Arc
