@@ -51,7 +51,8 @@ std::pair<Id, Id> builtNeighboursAround(const TemplateComplex& psi, const Skelet
 std::string sectorAround(const TetMesh& mesh, const Skeleton& skeleton, Id u, Id v, std::pair<Id, Id> around,
   CurveSector& sector)
 {
-  const TetRing ring = tetRingAroundEdge(mesh, u, v);
+  sector.ring = tetRingAroundEdge(mesh, u, v);
+  const TetRing& ring = sector.ring;
   const std::string where = "around mesh edge " + std::to_string(u) + "-" + std::to_string(v);
   if (!ring.valid)
   {

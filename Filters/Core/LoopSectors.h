@@ -10,6 +10,7 @@
 #include "InteriorCurveTracer.h" // describeTemplateEdge
 #include "DecompositionSkeleton.h"
 #include "TetMesh.h"
+#include "TetRing.h"
 
 #include <array>
 #include <string>
@@ -38,6 +39,9 @@ struct CurveSector
   /// Some face between two inside tets has its third vertex on no curve or patch: the patch can
   /// leave the edge there without touching the skeleton.
   bool hasFreeFace = false;
+  /// The walk around the edge the sector was taken from (its tets and faces in order), so that
+  /// callers that need the faces between sector tets do not walk the ring again.
+  TetRing ring;
 };
 
 /// The sector of f around mesh edge u -> v (a curve edge of the template edge whose order gave

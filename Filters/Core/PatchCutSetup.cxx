@@ -124,7 +124,7 @@ std::string patchCutInput(const ModelComplex& model, const TemplateComplex& psi,
       {
         return describeTemplateEdge(psi, e) + ": " + error;
       }
-      const TetRing ring = tetRingAroundEdge(mesh, path[i], path[i + 1]);
+      const TetRing& ring = sector.ring;
       const std::size_t n = ring.tets.size();
       const auto inside = [&](Id t) { return std::find(sector.inside.begin(), sector.inside.end(), t) != sector.inside.end(); };
       for (std::size_t k = 0; k < ring.faces.size(); ++k)
