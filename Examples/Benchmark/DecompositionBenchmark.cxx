@@ -142,9 +142,9 @@ bool runCase(const std::string& meshDir, const Case& c, bool boundaryOnly)
       verdict = found.empty() ? "" : "oracle: " + formatViolations(found).substr(0, 200);
     }
     allPassed = allPassed && verdict.empty();
-    std::printf("%-28s %4s %4zu %8d %6.2f %6.2f %6s %6.2f %6.2f %6.2f %5d %4d %7.0f  %s\n", c.name.c_str(), names[index++],
+    std::printf("%-28s %4s %4zu %8d %6.2f %6.2f %6s %6.2f %6.2f %6.2f %5d %4d %4d %7.0f  %s\n", c.name.c_str(), names[index++],
       c.anchors.size() + c.interiorAnchors.size(), model->mesh.numberOfTets(), tMesh, tLayout, convex ? "convex" : "-",
-      tBoundary, volume.curveSeconds, volume.patchSeconds + volume.labelSeconds, volume.patchesBuilt, volume.patchesCut, peakMegabytes(),
+      tBoundary, volume.curveSeconds, volume.patchSeconds + volume.labelSeconds, volume.patchesBuilt, volume.patchesCut, volume.patchesSpanned, peakMegabytes(),
       verdict.empty() ? "PASS" : ("FAIL " + verdict).c_str());
     std::fflush(stdout);
   }
@@ -210,8 +210,8 @@ int main(int argc, char* argv[])
         farthestPointAnchors(s, count, start), {}, 0, 1.5 });
     }
   }
-  std::printf("%-28s %4s %4s %8s %6s %6s %6s %6s %6s %6s %5s %4s %7s  %s\n", "case", "model", "anch", "tets", "mesh",
-    "tmpl", "embed", "bound", "curves", "patch", "built", "cut", "peakMB", "verdict");
+  std::printf("%-28s %4s %4s %8s %6s %6s %6s %6s %6s %6s %5s %4s %4s %7s  %s\n", "case", "model", "anch", "tets", "mesh",
+    "tmpl", "embed", "bound", "curves", "patch", "built", "cut", "span", "peakMB", "verdict");
   int passed = 0;
   int run = 0;
   for (const Case& c : cases)

@@ -41,6 +41,7 @@ set(crossvol_core_sources
   MinimumCut.cxx
   PatchCut.cxx
   PatchCutSetup.cxx
+  PatchSpan.cxx
   LoopSectors.cxx
 )
 add_library(CrossVolCore ${crossvol_core_sources})

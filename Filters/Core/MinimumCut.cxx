@@ -40,6 +40,22 @@ void MinimumCut::addSinkSeed(Id a)
   addArcPair(a, Sink, Infinity, 0);
 }
 
+void MinimumCut::addSourceEdge(Id a, double capacity)
+{
+  if (capacity > 0)
+  {
+    addArcPair(Source, a, capacity, 0);
+  }
+}
+
+void MinimumCut::addSinkEdge(Id a, double capacity)
+{
+  if (capacity > 0)
+  {
+    addArcPair(a, Sink, capacity, 0);
+  }
+}
+
 void MinimumCut::buildAdjacency()
 {
   const Id total = Nodes + 2;

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // A minimum s-t cut on an undirected graph with non-negative capacities (Dinic's max-flow).
 //
-// Used by the cell cut (CellCut.h): the tets are the nodes, the faces between them the edges with
+// Used by the patch cut (PatchCut.h) and the spanning surface (PatchSpan.h): the tets are the nodes, the faces between them the edges with
 // their areas as capacities, so a minimum cut is a least-area surface separating the seeds
 // (Sullivan's discrete minimal surfaces).
 //
@@ -36,6 +36,10 @@ public:
   /// Ties node a to the source / the sink with infinite capacity.
   void addSourceSeed(Id a);
   void addSinkSeed(Id a);
+  /// Ties node a to the source / the sink with a finite capacity (a unary term: the cut pays it
+  /// when a ends on the other side). Used by the spanning-surface descent (PatchSpan.h).
+  void addSourceEdge(Id a, double capacity);
+  void addSinkEdge(Id a, double capacity);
 
   /// Computes a maximum flow; returns its value, the capacity of the minimum cut.
   double solve();

@@ -83,6 +83,8 @@ struct PatchResult
   std::vector<Id> uncoveredLoopEdges;
   /// Their end vertices (filled by callers that refine the mesh, which renumbers edges).
   std::vector<EdgeVertices> uncoveredEnds;
+  /// When a least-area span touched itself (PatchSpan.h): the vertices off the loop where.
+  std::vector<Id> pinchVertices;
   PatchStats stats;
   bool ok() const { return error.empty(); }
 };

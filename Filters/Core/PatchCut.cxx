@@ -14,11 +14,6 @@
 
 namespace crossvol
 {
-namespace
-{
-/// The regions tried, as margins around the loop's bounding box (see regionAroundLoop).
-constexpr double RegionMargins[] = { 0.25, 1.0, std::numeric_limits<double>::infinity() };
-
 std::vector<Id> loopEdgeIds(const TetMesh& mesh, const std::vector<Id>& loop, std::string& error)
 {
   std::vector<Id> edges;
@@ -36,6 +31,9 @@ std::vector<Id> loopEdgeIds(const TetMesh& mesh, const std::vector<Id>& loop, st
   std::sort(edges.begin(), edges.end());
   return edges;
 }
+
+namespace
+{
 
 /// The cut faces connected to the loop through edges that are not loop edges.
 std::vector<Id> pieceAtLoop(const TetMesh& mesh, const std::vector<Id>& cutFaces, const std::vector<Id>& loopEdges)
@@ -68,40 +66,6 @@ std::vector<Id> pieceAtLoop(const TetMesh& mesh, const std::vector<Id>& cutFaces
   }
   std::sort(piece.begin(), piece.end());
   return piece;
-}
-
-/// Tets whose centroid lies in the loop's bounding box grown by `margin` times its diagonal (all
-/// tets for an infinite margin).
-std::vector<char> regionAroundLoop(const TetMesh& mesh, const std::vector<Id>& loop, double margin)
-{
-  std::vector<char> inside(mesh.numberOfTets(), 1);
-  if (!std::isfinite(margin))
-  {
-    return inside;
-  }
-  Vec3 low = mesh.point(loop[0]), high = low;
-  for (Id v : loop)
-  {
-    for (int k = 0; k < 3; ++k)
-    {
-      low[k] = std::min(low[k], mesh.point(v)[k]);
-      high[k] = std::max(high[k], mesh.point(v)[k]);
-    }
-  }
-  const double grow = margin * distance(low, high);
-  for (Id t = 0; t < mesh.numberOfTets(); ++t)
-  {
-    Vec3 c{ 0, 0, 0 };
-    for (Id v : mesh.tet(t))
-    {
-      c = c + 0.25 * mesh.point(v);
-    }
-    for (int k = 0; k < 3; ++k)
-    {
-      inside[t] = inside[t] && c[k] >= low[k] - grow && c[k] <= high[k] + grow;
-    }
-  }
-  return inside;
 }
 
 /// The cut within `region` (tets outside it are left out of the graph).
@@ -166,18 +130,61 @@ PatchResult cutInRegion(const TetMesh& mesh, const std::vector<Id>& loopEdges, c
   std::vector<Id> patch = pieceAtLoop(mesh, cutFaces, loopEdges);
   const FaceSetTopology topology = analyzeFaceSet(mesh, patch);
   result.stats.extractSeconds = stopwatch.seconds() - result.stats.growSeconds;
-  if (!topology.isDisk() || topology.boundaryEdges != loopEdges)
+  const std::string notDisk = notADiskBoundedBy(topology, loopEdges);
+  if (!notDisk.empty())
   {
-    result.error = "the least-area cut at the loop is no disk bounded by the loop (" + std::to_string(patch.size()) +
-                   " faces, " + std::to_string(topology.boundaryEdges.size()) + " boundary edges for " +
-                   std::to_string(loopEdges.size()) + " loop edges, Euler " + std::to_string(topology.eulerCharacteristic()) +
-                   (topology.isManifold() ? "" : ", non-manifold") + ")";
+    result.error = "the least-area cut at the loop is " + notDisk;
     return result;
   }
   result.faces = std::move(patch);
   return result;
 }
 } // namespace
+
+std::string notADiskBoundedBy(const FaceSetTopology& topology, const std::vector<Id>& loopEdges)
+{
+  if (topology.isDisk() && topology.boundaryEdges == loopEdges)
+  {
+    return {};
+  }
+  return "no disk bounded by the loop (" + std::to_string(topology.faceCount) + " faces, " +
+         std::to_string(topology.boundaryEdges.size()) + " boundary edges for " + std::to_string(loopEdges.size()) +
+         " loop edges, Euler " + std::to_string(topology.eulerCharacteristic()) +
+         (topology.isManifold() ? "" : ", non-manifold") + ")";
+}
+
+std::vector<char> regionAroundLoop(const TetMesh& mesh, const std::vector<Id>& loop, double margin)
+{
+  std::vector<char> inside(mesh.numberOfTets(), 1);
+  if (!std::isfinite(margin))
+  {
+    return inside;
+  }
+  Vec3 low = mesh.point(loop[0]), high = low;
+  for (Id v : loop)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      low[k] = std::min(low[k], mesh.point(v)[k]);
+      high[k] = std::max(high[k], mesh.point(v)[k]);
+    }
+  }
+  const double grow = margin * distance(low, high);
+  for (Id t = 0; t < mesh.numberOfTets(); ++t)
+  {
+    Vec3 c{ 0, 0, 0 };
+    for (Id v : mesh.tet(t))
+    {
+      c = c + 0.25 * mesh.point(v);
+    }
+    for (int k = 0; k < 3; ++k)
+    {
+      inside[t] = inside[t] && c[k] >= low[k] - grow && c[k] <= high[k] + grow;
+    }
+  }
+  return inside;
+}
+
 
 PatchResult cutPatch(const TetMesh& mesh, const std::vector<Id>& loop, const PatchCutInput& input)
 {
@@ -190,7 +197,7 @@ PatchResult cutPatch(const TetMesh& mesh, const std::vector<Id>& loop, const Pat
   }
   // The region grows until the cut is a disk bounded by the loop: a cut that reaches the
   // region's border is no such disk, so a small region never gives a wrong patch, only a retry.
-  for (double margin : RegionMargins)
+  for (double margin : LoopRegionMargins)
   {
     result = cutInRegion(mesh, loopEdges, input, regionAroundLoop(mesh, loop, margin));
     if (result.ok())

@@ -29,9 +29,12 @@
 // retry. (Measured on the 125k-tet hand: the whole mesh took 12 s for one patch.)
 #pragma once
 
+#include "FaceSetTopology.h"
 #include "PatchConstruction.h"
 #include "TetMesh.h"
 
+#include <limits>
+#include <string>
 #include <vector>
 
 namespace crossvol
@@ -58,6 +61,22 @@ struct PatchCutInput
 
 /// PatchStats::growthStrategy of a patch found by cutPatch.
 inline constexpr const char* CutStrategy = "minimum cut";
+
+/// The regions a loop's patch is first looked for in: its bounding box grown by these margins
+/// times its diagonal (the last, infinite, is the whole mesh). Shared with PatchSpan.h.
+inline constexpr double LoopRegionMargins[] = { 0.25, 1.0, std::numeric_limits<double>::infinity() };
+
+/// Per tet: 1 when its centroid lies in the loop's bounding box grown by `margin` times the box's
+/// diagonal (every tet for an infinite margin).
+std::vector<char> regionAroundLoop(const TetMesh& mesh, const std::vector<Id>& loop, double margin);
+
+/// The mesh edges of the closed loop, ascending; an error when two consecutive vertices are not
+/// joined by an edge.
+std::vector<Id> loopEdgeIds(const TetMesh& mesh, const std::vector<Id>& loop, std::string& error);
+
+/// Empty when the faces analysed in `topology` form a disk bounded exactly by `loopEdges`
+/// (ascending); else "no disk bounded by the loop (...)" with the figures that say why.
+std::string notADiskBoundedBy(const FaceSetTopology& topology, const std::vector<Id>& loopEdges);
 
 /// Cuts the patch of the closed loop `loopVertices` (consecutive ones, and the last and first,
 /// joined by mesh edges). On success `faces` is a disk bounded exactly by the loop's edges, made of

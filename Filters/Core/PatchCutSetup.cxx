@@ -89,6 +89,52 @@ std::string markPatchSide(const TetMesh& mesh, const std::vector<Id>& patchFaces
   }
   return {};
 }
+
+/// Marks the faces of the sector's ring that lie between two of its inside tets: the faces at the
+/// loop edge the patch may leave it by.
+void markSectorFaces(const CurveSector& sector, std::vector<char>& sectorFace)
+{
+  const TetRing& ring = sector.ring;
+  const std::size_t n = ring.tets.size();
+  const auto inside = [&](Id t) { return std::find(sector.inside.begin(), sector.inside.end(), t) != sector.inside.end(); };
+  for (std::size_t k = 0; k < ring.faces.size(); ++k)
+  {
+    // Face k lies between tets k - 1 and k (an open fan's first and last faces have one tet).
+    const bool hasBefore = ring.closed || k > 0, hasAfter = ring.closed || k < n;
+    const Id before = hasBefore ? ring.tets[(k + n - 1) % n] : InvalidId;
+    const Id after = hasAfter ? ring.tets[k % n] : InvalidId;
+    // The far end tet of an open fan is kept out of f's sector for growing only (see
+    // sectorAround); a cut may leave the curve between it and the tet before it.
+    const bool farEnd = !ring.closed && k + 1 == n;
+    sectorFace[ring.faces[k]] = before != InvalidId && after != InvalidId && inside(before) && (inside(after) || farEnd);
+  }
+}
+
+/// The class of every mesh face given the faces in f's sectors at the loop edges: built patches
+/// are seams; faces touching the skeleton off the loop, or with a loop edge outside the sectors,
+/// are never cut; the rest may be.
+void classifyFaces(const TetMesh& mesh, const Skeleton& skeleton, const std::vector<Id>& loop,
+  const std::vector<char>& sectorFace, std::vector<CutFace>& faces)
+{
+  const std::vector<char> onLoop = loopFlags(mesh, loop);
+  faces.assign(mesh.numberOfFaces(), CutFace::Cuttable);
+  for (Id face = 0; face < mesh.numberOfFaces(); ++face)
+  {
+    const Triangle& v = mesh.faceVertices(face);
+    const int loopVertices = onLoop[v[0]] + onLoop[v[1]] + onLoop[v[2]];
+    const bool offLoopSkeleton = std::any_of(v.begin(), v.end(), [&](Id w) { return skeleton.vertexOnSkeleton[w] && !onLoop[w]; });
+    if (skeleton.patchOfFace[face] != InvalidId)
+    {
+      // Every built patch separates regions the new patch does not cross: its faces are never
+      // cut, and the side may change across them (two tets on either side are not glued).
+      faces[face] = CutFace::Seam;
+    }
+    else if (offLoopSkeleton || (loopVertices >= 2 && !sectorFace[face]))
+    {
+      faces[face] = CutFace::Never;
+    }
+  }
+}
 } // namespace
 
 /// The minimum-cut setup of face f (PatchCut.h): faces that may be cut, the patches next to the
@@ -98,7 +144,6 @@ std::string patchCutInput(const ModelComplex& model, const TemplateComplex& psi,
   const std::vector<Id>& loop, PatchCutInput& input)
 {
   const TetMesh& mesh = model.mesh;
-  input.faces.assign(mesh.numberOfFaces(), CutFace::Cuttable);
   input.tets.assign(mesh.numberOfTets(), CutSide::Free);
   std::vector<char> seam(psi.faces.size(), 0);
   std::vector<char> sectorFace(mesh.numberOfFaces(), 0);
@@ -124,20 +169,15 @@ std::string patchCutInput(const ModelComplex& model, const TemplateComplex& psi,
       {
         return describeTemplateEdge(psi, e) + ": " + error;
       }
+      markSectorFaces(sector, sectorFace);
       const TetRing& ring = sector.ring;
       const std::size_t n = ring.tets.size();
-      const auto inside = [&](Id t) { return std::find(sector.inside.begin(), sector.inside.end(), t) != sector.inside.end(); };
       for (std::size_t k = 0; k < ring.faces.size(); ++k)
       {
         // Face k lies between tets k - 1 and k (an open fan's first and last faces have one tet).
-        const bool hasBefore = ring.closed || k > 0, hasAfter = ring.closed || k < n;
-        const Id before = hasBefore ? ring.tets[(k + n - 1) % n] : InvalidId;
-        const Id after = hasAfter ? ring.tets[k % n] : InvalidId;
+        const Id before = ring.closed || k > 0 ? ring.tets[(k + n - 1) % n] : InvalidId;
+        const Id after = ring.closed || k < n ? ring.tets[k % n] : InvalidId;
         const Id g = skeleton.patchOfFace[ring.faces[k]];
-        // The far end tet of an open fan is kept out of f's sector for growing only (see
-        // sectorAround); a cut may leave the curve between it and the tet before it.
-        const bool farEnd = !ring.closed && k + 1 == n;
-        sectorFace[ring.faces[k]] = before != InvalidId && after != InvalidId && inside(before) && (inside(after) || farEnd);
         if (g == around.first && after != InvalidId)
         {
           references.push_back({ g, ring.faces[k], after, firstSide });
@@ -149,27 +189,14 @@ std::string patchCutInput(const ModelComplex& model, const TemplateComplex& psi,
       }
     }
   }
-  const std::vector<char> onLoop = loopFlags(mesh, loop);
+  classifyFaces(mesh, skeleton, loop, sectorFace, input.faces);
   std::map<Id, std::vector<Id>> facesOfPatch;
   for (Id face = 0; face < mesh.numberOfFaces(); ++face)
   {
     const Id g = skeleton.patchOfFace[face];
-    const Triangle& v = mesh.faceVertices(face);
-    const int loopVertices = onLoop[v[0]] + onLoop[v[1]] + onLoop[v[2]];
-    const bool offLoopSkeleton = std::any_of(v.begin(), v.end(), [&](Id w) { return skeleton.vertexOnSkeleton[w] && !onLoop[w]; });
-    if (g != InvalidId)
+    if (g != InvalidId && seam[g])
     {
-      // Every built patch separates regions the new patch does not cross: its faces are never
-      // cut, and the side may change across them (two tets on either side are not glued).
-      input.faces[face] = CutFace::Seam;
-      if (seam[g])
-      {
-        facesOfPatch[g].push_back(face);
-      }
-    }
-    else if (offLoopSkeleton || (loopVertices >= 2 && !sectorFace[face]))
-    {
-      input.faces[face] = CutFace::Never;
+      facesOfPatch[g].push_back(face);
     }
   }
   for (const PatchSide& reference : references)
@@ -184,6 +211,21 @@ std::string patchCutInput(const ModelComplex& model, const TemplateComplex& psi,
       return error;
     }
   }
+  return {};
+}
+
+std::string patchFaceClasses(const ModelComplex& model, const TemplateComplex& psi, const Skeleton& skeleton, Id f,
+  const std::vector<Id>& loop, std::vector<CutFace>& faces)
+{
+  const TetMesh& mesh = model.mesh;
+  std::vector<char> sectorFace(mesh.numberOfFaces(), 0);
+  const std::string error =
+    visitLoopSectors(mesh, psi, skeleton, f, [&](const CurveSector& sector) { markSectorFaces(sector, sectorFace); });
+  if (!error.empty())
+  {
+    return error;
+  }
+  classifyFaces(mesh, skeleton, loop, sectorFace, faces);
   return {};
 }
 } // namespace crossvol

@@ -30,4 +30,10 @@ namespace crossvol
 /// patch around it (no sides to seed) or the sides conflict.
 std::string patchCutInput(const ModelComplex& model, const TemplateComplex& psi, const Skeleton& skeleton, Id f,
   const std::vector<Id>& loop, PatchCutInput& input);
+
+/// The face classes alone (Cuttable, Never, Seam by the same rules), for a construction that
+/// needs no sides (PatchSpan.h): a loop curve with no built patch around it leaves its whole ring
+/// to f. An error when some curve edge's ring cannot be split.
+std::string patchFaceClasses(const ModelComplex& model, const TemplateComplex& psi, const Skeleton& skeleton, Id f,
+  const std::vector<Id>& loop, std::vector<CutFace>& faces);
 } // namespace crossvol

@@ -7,6 +7,7 @@
 #include "DecompositionSkeleton.h"
 #include "LoopSectors.h"
 #include "PatchCutSetup.h"
+#include "PatchSpan.h"
 #include "InteriorCurveTracer.h"
 #include "ExactPredicates.h"
 #include "FaceSetTopology.h"
@@ -473,7 +474,7 @@ std::string refineAroundLoop(ModelComplex& model, const TemplateComplex& psi, Sk
 }
 
 std::string attemptPatch(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton,
-  std::unique_ptr<PatchRegion>& region, Id f, PatchResult& patch);
+  std::unique_ptr<PatchRegion>& region, Id f, bool allowGrowth, PatchResult& patch);
 
 /// How often the stars at loop edges that could not be closed are refined before f is given up.
 constexpr int MaxClosingRefinements = 2;
@@ -482,15 +483,20 @@ constexpr int MaxClosingRefinements = 2;
 /// some loop edges, the tets of their end vertices' stars are split at their centroids, which
 /// subdivides those vertices' links (the room a closing needs there), and f is tried again.
 std::string buildPatch(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton,
-  std::unique_ptr<PatchRegion>& region, Id f, int closingRefinements, Id& patchesCut)
+  std::unique_ptr<PatchRegion>& region, Id f, bool allowGrowth, int closingRefinements, Id& patchesCut,
+  Id& patchesSpanned)
 {
   for (int round = 0;; ++round)
   {
     PatchResult patch;
-    const std::string error = attemptPatch(model, psi, skeleton, region, f, patch);
+    const std::string error = attemptPatch(model, psi, skeleton, region, f, allowGrowth, patch);
     if (error.empty() && patch.stats.growthStrategy == CutStrategy)
     {
       ++patchesCut;
+    }
+    if (error.empty() && patch.stats.growthStrategy == SpanStrategy)
+    {
+      ++patchesSpanned;
     }
     if (error.empty() || patch.uncoveredLoopEdges.empty() || round >= closingRefinements)
     {
@@ -519,8 +525,68 @@ std::string buildPatch(ModelComplex& model, const TemplateComplex& psi, Skeleton
   }
 }
 
+/// How often the room around a span that touched itself is refined before the face is grown.
+constexpr int MaxPinchRounds = 3;
+
+/// The least-area span of f's loop (PatchSpan.h). Where it touches itself it passes twice through
+/// a one-vertex gap between obstacles: the edges from the skeleton vertices next to the pinch to
+/// free vertices are split at their midpoints (which narrows the faces the skeleton forbids, so
+/// the gap widens) and it is tried again, at most MaxPinchRounds times. `patch` is the last span;
+/// a non-empty return is a fatal error (the skeleton could not be rebuilt).
+std::string spanWithRoom(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton,
+  std::unique_ptr<PatchRegion>& region, Id f, const std::vector<Id>& loop, PatchResult& patch, bool& meshChanged)
+{
+  for (int round = 0;; ++round)
+  {
+    std::vector<CutFace> classes;
+    const std::string unusable = patchFaceClasses(model, psi, skeleton, f, loop, classes);
+    if (!unusable.empty())
+    {
+      patch = PatchResult{};
+      patch.error = unusable;
+      return {};
+    }
+    patch = spanPatch(model.mesh, loop, classes);
+    if (patch.ok() && !foreignContacts(model.mesh, skeleton, loop, patch.faces).empty())
+    {
+      patch.error = "the least-area span touches another curve or patch";
+      patch.faces.clear();
+    }
+    if (patch.ok() || patch.pinchVertices.empty() || round == MaxPinchRounds)
+    {
+      return {};
+    }
+    std::vector<Id> room;
+    for (Id v : patch.pinchVertices)
+    {
+      for (Id e : model.mesh.vertexEdges(v))
+      {
+        const Id u = model.mesh.otherVertex(e, v);
+        if (skeleton.vertexOnSkeleton[u])
+        {
+          room.push_back(u);
+        }
+      }
+    }
+    std::sort(room.begin(), room.end());
+    room.erase(std::unique(room.begin(), room.end()), room.end());
+    if (splitFreeEdgesAt(model, skeleton, room) == 0)
+    {
+      return {};
+    }
+    meshChanged = true;
+    region.reset();
+    std::string rebuilt = buildSkeleton(model, psi, skeleton);
+    rebuilt = rebuilt.empty() ? collectCurvePaths(model, psi, skeleton) : rebuilt;
+    if (!rebuilt.empty())
+    {
+      return rebuilt;
+    }
+  }
+}
+
 std::string attemptPatch(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton,
-  std::unique_ptr<PatchRegion>& region, Id f, PatchResult& patch)
+  std::unique_ptr<PatchRegion>& region, Id f, bool allowGrowth, PatchResult& patch)
 {
   {
     const std::string error = refineAroundLoop(model, psi, skeleton, region, f);
@@ -565,6 +631,30 @@ std::string attemptPatch(ModelComplex& model, const TemplateComplex& psi, Skelet
         if (patch.ok() && foreignContacts(model.mesh, skeleton, loop, patch.faces).empty())
         {
           break;
+        }
+        // Where the sides are not known (or the cut failed): the least-area span (PatchSpan.h).
+        bool meshChanged = false;
+        const std::string fatal = spanWithRoom(model, psi, skeleton, region, f, loop, patch, meshChanged);
+        if (!fatal.empty())
+        {
+          return describeTemplateFace(psi, f) + ": " + fatal;
+        }
+        if (patch.ok())
+        {
+          break;
+        }
+        if (!allowGrowth)
+        {
+          return describeTemplateFace(psi, f) + ": " + patch.error;
+        }
+        if (meshChanged)
+        {
+          const std::string error = prepareRoom(model, psi, skeleton, f, loop, rule, region, forbidden);
+          if (!error.empty())
+          {
+            return describeTemplateFace(psi, f) + ": " + error;
+          }
+          region = region ? std::move(region) : std::make_unique<PatchRegion>(model.mesh);
         }
       }
       patch = constructPatch(model, loop, forbidden, options, *region);
@@ -628,11 +718,9 @@ int openCurves(const TemplateComplex& psi, const Skeleton& skeleton, Id f)
 
 /// The next face of the advancing front, with its cell: a missing face, not skipped, of a cell
 /// that has a built face - the cell with most faces built first (the paper's order), then the face
-/// with fewest open curves (a face all of whose curves have patches is cut, not grown), then the
-/// lowest ids; with `cutOnly`, only faces without open curves. {InvalidId, InvalidId} when there
-/// is none.
-std::pair<Id, Id> nextFrontFace(const TemplateComplex& psi, const Skeleton& skeleton, const std::vector<char>& skip,
-  bool cutOnly)
+/// with fewest open curves (a face all of whose curves have patches is cut, not spanned or grown),
+/// then the lowest ids. {InvalidId, InvalidId} when there is none.
+std::pair<Id, Id> nextFrontFace(const TemplateComplex& psi, const Skeleton& skeleton, const std::vector<char>& skip)
 {
   std::pair<Id, Id> best{ InvalidId, InvalidId };
   std::tuple<std::size_t, int> bestKey{ 0, 0 };
@@ -643,9 +731,8 @@ std::pair<Id, Id> nextFrontFace(const TemplateComplex& psi, const Skeleton& skel
       std::count_if(faces.begin(), faces.end(), [&](Id g) { return skeleton.faceBuilt[g] != 0; }));
     for (Id g : built > 0 ? faces : std::vector<Id>{})
     {
-      const int open = openCurves(psi, skeleton, g);
-      const std::tuple<std::size_t, int> key{ built, -open };
-      if (!skeleton.faceBuilt[g] && !skip[g] && (open == 0 || !cutOnly) && (best.first == InvalidId || key > bestKey))
+      const std::tuple<std::size_t, int> key{ built, -openCurves(psi, skeleton, g) };
+      if (!skeleton.faceBuilt[g] && !skip[g] && (best.first == InvalidId || key > bestKey))
       {
         best = { c, g };
         bestKey = key;
@@ -667,31 +754,30 @@ std::string describeCell(const TemplateComplex& psi, Id c)
 
 /// How many other faces of the front are tried after a face could not be built, before the
 /// construction stops with the first failure. Another face built first can give the failed one
-/// patches around all its curves, and then it is cut instead of grown. Only faces that are cut
-/// count as alternatives (see buildInteriorPatches).
+/// patches around all its curves (then it is cut) or room (then it is spanned).
 constexpr int MaxAlternatives = 3;
-/// How many grown faces may fail in one construction before only cut faces are tried after a
-/// failure (growing that fails is the expensive part).
+/// How many faces may be grown without success in one construction; after that a face is only cut
+/// or spanned, which costs well under a second where growing that fails costs seconds to minutes
+/// (measured: the larger sphere's face 21, retried with closing refinements after every later
+/// success, took the mesh from 28k to 493k tets and one attempt 639 s).
 constexpr int MaxFailedGrowths = 3;
 
 /// Builds every missing interior patch, face by face from the front (nextFrontFace). Bounded: a
 /// face that fails is skipped until the next success, at most MaxAlternatives + 1 failures in a
-/// row, and every success builds a face.
+/// row, every success builds a face, at most MaxFailedGrowths growths fail, and a face gets
+/// closing refinements only the first time it is grown.
 std::string buildInteriorPatches(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton,
-  const ProgressCallback& progress, Id& patchesBuilt, Id& patchesCut)
+  const ProgressCallback& progress, Id& patchesBuilt, Id& patchesCut, Id& patchesSpanned)
 {
   std::unique_ptr<PatchRegion> region;
   const Id missing = static_cast<Id>(std::count(skeleton.faceBuilt.begin(), skeleton.faceBuilt.end(), 0));
-  std::vector<char> failed(psi.faces.size(), 0);
+  std::vector<char> failed(psi.faces.size(), 0), grownBefore(psi.faces.size(), 0);
   std::string firstFailure;
   int failures = 0;
   int failedGrowthsLeft = MaxFailedGrowths;
   while (true)
   {
-    // Growing that fails costs seconds per face (measured: the cube took over five minutes when
-    // any face could be tried after any failure), so after a failure grown faces are tried only
-    // while the construction's budget of failed growths lasts; cut faces always are.
-    const auto [c, g] = nextFrontFace(psi, skeleton, failed, failures > 0 && failedGrowthsLeft == 0);
+    const auto [c, g] = nextFrontFace(psi, skeleton, failed);
     if (c == InvalidId)
     {
       const bool done = std::all_of(skeleton.faceBuilt.begin(), skeleton.faceBuilt.end(), [](char b) { return b != 0; });
@@ -699,16 +785,18 @@ std::string buildInteriorPatches(ModelComplex& model, const TemplateComplex& psi
         : done                     ? std::string()
                                    : "some template cells are not connected to the boundary through faces";
     }
-    // Alternatives are tried without closing refinements: those triple the end stars per round,
-    // and repeated over several failing faces they made every later growth minutes long (measured
-    // on the genus-2 model).
-    const std::string error =
-      buildPatch(model, psi, skeleton, region, g, failures == 0 ? MaxClosingRefinements : 0, patchesCut);
+    // Closing refinements triple the end stars per round; repeated for the same face or over
+    // several alternatives they made every later growth minutes long (measured on the genus-2
+    // model and the larger sphere), so a face gets them once, and alternatives none.
+    const bool grow = failedGrowthsLeft > 0;
+    const int refinements = grow && failures == 0 && !grownBefore[g] ? MaxClosingRefinements : 0;
+    const std::string error = buildPatch(model, psi, skeleton, region, g, grow, refinements, patchesCut, patchesSpanned);
+    grownBefore[g] = grownBefore[g] || grow;
     if (!error.empty())
     {
       firstFailure = firstFailure.empty() ? describeCell(psi, c) + ", " + error : firstFailure;
       failed[g] = 1;
-      failedGrowthsLeft -= openCurves(psi, skeleton, g) > 0 && failedGrowthsLeft > 0 ? 1 : 0;
+      failedGrowthsLeft -= grow ? 1 : 0;
       if (++failures > MaxAlternatives)
       {
         return firstFailure;
@@ -788,7 +876,7 @@ VolumeDecompositionResult decomposeVolume(ModelComplex& model, const TemplateCom
   result.error = result.error.empty() ? collectCurvePaths(model, psi, skeleton) : result.error;
   if (result.error.empty())
   {
-    result.error = buildInteriorPatches(model, psi, skeleton, progress, result.patchesBuilt, result.patchesCut);
+    result.error = buildInteriorPatches(model, psi, skeleton, progress, result.patchesBuilt, result.patchesCut, result.patchesSpanned);
   }
   result.patchSeconds = stopwatch.seconds();
   if (!result.error.empty())

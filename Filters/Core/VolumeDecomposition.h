@@ -62,6 +62,7 @@ struct VolumeDecompositionResult
   Id curvesTraced = 0;
   Id patchesBuilt = 0;
   Id patchesCut = 0; ///< of those, found as a least-area cut (PatchCut.h) rather than grown
+  Id patchesSpanned = 0; ///< of those, found as a least-area span (PatchSpan.h)
   Id newPoints = 0; ///< points created by the curve tracer's refinements
   double curveSeconds = 0, patchSeconds = 0, labelSeconds = 0;
 };

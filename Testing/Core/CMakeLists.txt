@@ -27,6 +27,7 @@ set(crossvol_core_tests
   TestVolumeDecomposition
   TestMinimumCut
   TestPatchCut
+  TestPatchSpan
 )
 foreach (test_name IN LISTS crossvol_core_tests)
   add_executable(${test_name} ${test_name}.cxx)

@@ -42,9 +42,9 @@ void expectFullyDecomposed(ModelComplex model, const TemplateComplex& psi, const
     *out = result;
   }
   std::printf("[%s] %d tets, %zu cells: boundary %.3f s, curves %.3f s (%d traced, %d new points), "
-              "patches %.3f s (%d built, %d of them cut), labels %.3f s\n",
+              "patches %.3f s (%d built, %d of them cut, %d spanned), labels %.3f s\n",
     name, model.mesh.numberOfTets(), psi.cellFaces.size(), boundarySeconds, result.curveSeconds,
-    result.curvesTraced, result.newPoints, result.patchSeconds, result.patchesBuilt, result.patchesCut, result.labelSeconds);
+    result.curvesTraced, result.newPoints, result.patchSeconds, result.patchesBuilt, result.patchesCut, result.patchesSpanned, result.labelSeconds);
   EXPECT_GT(progressCalls, 0);
   const auto violations = validateDecomposition(model, psi, ValidationScope::Full);
   EXPECT_TRUE(violations.empty()) << formatViolations(violations);
@@ -105,24 +105,25 @@ CubeWithCentre cubeWithCentre()
   return c;
 }
 
-// Not green yet: 7 of the cube's 18 interior patches are built, then the first patch at an
-// interior curve cannot be grown: the grown ball reaches the two ends of a loop edge from different
-// parts of its ring (Filters/Core/README.md has the diagnosis; crossvol_decomposition_benchmark
-// the figures).
-TEST(VolumeDecomposition, DISABLED_CubeWithEightCornersAndACentre)
+// Paper Fig. 17's cube: 12 cells around the centre. The first patches at the interior curves are
+// least-area spans (growing them failed at the cube's 8th patch), the later ones cuts.
+TEST(VolumeDecomposition, CubeWithEightCornersAndACentre)
 {
   const CubeWithCentre cube = cubeWithCentre();
   ASSERT_EQ(cube.psi.cellFaces.size(), 12u);
   EXPECT_EQ(interiorCount(cube.psi, false), 8);
   EXPECT_EQ(interiorCount(cube.psi, true), 18);
-  expectFullyDecomposed(cube.model, cube.psi, "cube, 8+1 anchors");
+  VolumeDecompositionResult result;
+  expectFullyDecomposed(cube.model, cube.psi, "cube, 8+1 anchors", &result);
+  EXPECT_EQ(result.patchesBuilt, 18);
+  EXPECT_GT(result.patchesSpanned, 0);
+  EXPECT_EQ(result.patchesCut + result.patchesSpanned, 18); // none grown
 }
 
 // The cube's template on the larger sphere (the corners' radial images, put on its surface by a
 // generous surface tolerance as approximate picks would be; paper Fig. 17's cube -> sphere pair).
-// Not green on this mesh: it stops at its first patch (cell 0, face 4: 43 of 44 loop edges). The
-// benchmark's mesh of the same pair (66k tets) decomposes: 18 patches, 11 of them cut.
-TEST(VolumeDecomposition, DISABLED_EightCornersAndACentreOnTheLargerSphere)
+// Face 21 fails (cut, span and growth) until more of its neighbours are built; then it is cut.
+TEST(VolumeDecomposition, EightCornersAndACentreOnTheLargerSphere)
 {
   const CubeWithCentre cube = cubeWithCentre();
   ASSERT_EQ(cube.psi.cellFaces.size(), 12u);
@@ -143,6 +144,7 @@ TEST(VolumeDecomposition, DISABLED_EightCornersAndACentreOnTheLargerSphere)
   expectFullyDecomposed(test::meshedModel(sphere, sphereAnchors, options), cube.psi, "sphere, 8+1 anchors", &result);
   EXPECT_EQ(result.patchesBuilt, 18);
   EXPECT_GT(result.patchesCut, 0);
+  EXPECT_GT(result.patchesSpanned, 0);
 }
 
 TEST(VolumeDecomposition, FourAnchorsAndTheCentreOnASphere)
@@ -156,8 +158,10 @@ TEST(VolumeDecomposition, FourAnchorsAndTheCentreOnASphere)
   expectFullyDecomposed(model, built.psi, "sphere, 4+1 anchors", &result);
   EXPECT_EQ(result.patchesBuilt, 6);
   // The three interior patches whose curves all have patches around them by then (the last
-  // cells' faces) are least-area cuts; the first ones at the curves through the centre are grown.
+  // cells' faces) are least-area cuts; the first ones at the curves through the centre, whose
+  // sides are not known yet, are least-area spans.
   EXPECT_EQ(result.patchesCut, 3);
+  EXPECT_EQ(result.patchesSpanned, 3);
 }
 
 TEST(VolumeDecomposition, AnUndecomposedBoundaryIsReported)

@@ -1,0 +1,460 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "PatchSpan.h"
+
+#include "FaceSetTopology.h"
+#include "MinimumCut.h"
+#include "PatchRegion.h"
+#include "Stopwatch.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+
+namespace crossvol
+{
+namespace
+{
+// Orientations: a face is oriented by its sorted vertices (a, b, c), so that its boundary is
+// [a,b] + [b,c] - [a,c] with edges oriented from their lower to their higher vertex; a tet by
+// its (positive) vertex order, so that two tets sharing a face see it with opposite signs.
+
+/// The coefficient of face f in the boundary of tet t: (-1)^i for the face opposite t's i-th
+/// vertex, times the parity of the remaining vertices' order against the sorted one.
+int faceSignInTet(const TetMesh& mesh, Id t, Id f)
+{
+  const Tet& v = mesh.tet(t);
+  const Triangle& face = mesh.faceVertices(f);
+  int opposite = 0;
+  while (opposite < 3 && std::find(face.begin(), face.end(), v[opposite]) != face.end())
+  {
+    ++opposite;
+  }
+  Id rest[3];
+  for (int i = 0, k = 0; i < 4; ++i)
+  {
+    if (i != opposite)
+    {
+      rest[k++] = v[i];
+    }
+  }
+  const int inversions = (rest[0] > rest[1]) + (rest[0] > rest[2]) + (rest[1] > rest[2]);
+  return (opposite + inversions) % 2 == 0 ? 1 : -1;
+}
+
+/// The coefficient of edge e in the boundary of face f.
+int edgeSignInFace(const TetMesh& mesh, Id f, Id e)
+{
+  const Triangle& face = mesh.faceVertices(f);
+  const EdgeVertices& edge = mesh.edgeVertices(e);
+  return edge[0] == face[0] && edge[1] == face[2] ? -1 : 1;
+}
+
+/// Step 1 of PatchSpan.h: an integer chain of faces (face -> coefficient) with boundary `loop`
+/// inside the region, by collapsing it. An error when the loop bounds nothing there.
+std::string collapseChain(const TetMesh& mesh, const std::vector<Id>& loop, const std::vector<char>& region,
+  const std::vector<Id>& regionTets, std::vector<std::pair<Id, int>>& chain)
+{
+  // Tets through free faces.
+  std::vector<char> faceCount(mesh.numberOfFaces(), 0), faceAlive(mesh.numberOfFaces(), 0);
+  std::vector<char> tetAlive(region.begin(), region.end());
+  std::vector<Id> regionFaces, queue;
+  for (Id t : regionTets)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      const Id f = mesh.tetFace(t, i);
+      if (!faceAlive[f])
+      {
+        faceAlive[f] = 1;
+        regionFaces.push_back(f);
+      }
+      ++faceCount[f];
+    }
+  }
+  for (Id f : regionFaces)
+  {
+    if (faceCount[f] == 1)
+    {
+      queue.push_back(f);
+    }
+  }
+  for (std::size_t k = 0; k < queue.size(); ++k)
+  {
+    const Id f = queue[k];
+    if (faceCount[f] != 1 || !faceAlive[f])
+    {
+      continue;
+    }
+    const std::array<Id, 2>& tets = mesh.faceTets(f);
+    const Id t = tets[0] != InvalidId && tetAlive[tets[0]] ? tets[0] : tets[1];
+    tetAlive[t] = 0;
+    faceAlive[f] = 0;
+    for (int i = 0; i < 4; ++i)
+    {
+      const Id g = mesh.tetFace(t, i);
+      if (--faceCount[g] == 1 && faceAlive[g])
+      {
+        queue.push_back(g);
+      }
+    }
+  }
+  // Faces through free edges; the one face left at an edge is the xor of the faces counted there.
+  std::vector<int> edgeCount(mesh.numberOfEdges(), 0);
+  std::vector<Id> edgeFaceXor(mesh.numberOfEdges(), 0);
+  std::vector<Id> edgesSeen;
+  for (Id f : regionFaces)
+  {
+    for (Id e : faceEdges(mesh, f))
+    {
+      if (faceAlive[f])
+      {
+        edgesSeen.push_back(e);
+        ++edgeCount[e];
+        edgeFaceXor[e] ^= f;
+      }
+    }
+  }
+  queue.clear();
+  for (Id e : edgesSeen)
+  {
+    if (edgeCount[e] == 1)
+    {
+      queue.push_back(e);
+    }
+  }
+  std::vector<std::pair<Id, Id>> collapses; // (face, its free edge), in order
+  for (std::size_t k = 0; k < queue.size(); ++k)
+  {
+    const Id e = queue[k];
+    if (edgeCount[e] != 1)
+    {
+      continue;
+    }
+    const Id g = edgeFaceXor[e];
+    collapses.push_back({ g, e });
+    faceAlive[g] = 0;
+    for (Id other : faceEdges(mesh, g))
+    {
+      edgeFaceXor[other] ^= g;
+      if (--edgeCount[other] == 1)
+      {
+        queue.push_back(other);
+      }
+    }
+  }
+  // The loop's coefficients, removed edge by edge in collapse order: a collapsed edge lies in no
+  // face collapsed after it, so later steps never bring a coefficient back.
+  std::vector<int> coefficient(mesh.numberOfEdges(), 0);
+  for (std::size_t i = 0; i < loop.size(); ++i)
+  {
+    const Id a = loop[i], b = loop[(i + 1) % loop.size()];
+    coefficient[mesh.findEdge(a, b)] += a < b ? 1 : -1;
+  }
+  std::vector<int> faceCoefficient;
+  for (const auto& [g, e] : collapses)
+  {
+    const int k = coefficient[e];
+    if (k == 0)
+    {
+      continue;
+    }
+    const int times = k * edgeSignInFace(mesh, g, e); // the boundary of times * g has k on e
+    chain.push_back({ g, times });
+    for (Id other : faceEdges(mesh, g))
+    {
+      coefficient[other] -= times * edgeSignInFace(mesh, g, other);
+    }
+  }
+  const bool bounds = std::all_of(coefficient.begin(), coefficient.end(), [](int k) { return k == 0; });
+  return bounds ? std::string() : "the loop bounds no surface in the region";
+}
+
+/// One face between two potentials: x_f = chain + sign[0] * y(node[0]) + sign[1] * y(node[1]).
+struct FaceTerm
+{
+  Id face;
+  Id node[2];
+  int sign[2];
+  int chain;
+  double area;
+};
+
+/// The least-area span within `region` (PatchSpan.h, steps 1-3).
+PatchResult spanInRegion(const TetMesh& mesh, const std::vector<Id>& loop, const std::vector<Id>& loopEdges,
+  const std::vector<CutFace>& classes, const std::vector<char>& region)
+{
+  PatchResult result;
+  result.stats.growthStrategy = SpanStrategy;
+  Stopwatch stopwatch;
+  std::vector<Id> regionTets, nodeOfTet(mesh.numberOfTets(), InvalidId);
+  for (Id t = 0; t < mesh.numberOfTets(); ++t)
+  {
+    if (region[t])
+    {
+      nodeOfTet[t] = static_cast<Id>(regionTets.size());
+      regionTets.push_back(t);
+    }
+  }
+  result.stats.regionTets = static_cast<Id>(regionTets.size());
+  std::vector<std::pair<Id, int>> chain;
+  result.error = collapseChain(mesh, loop, region, regionTets, chain);
+  if (!result.error.empty())
+  {
+    return result;
+  }
+  std::vector<int> chainOfFace(mesh.numberOfFaces(), 0);
+  for (const auto& [f, k] : chain)
+  {
+    chainOfFace[f] += k;
+  }
+  // Every face of the region as a term; the outside is one more node whose potential stays 0.
+  const Id outside = static_cast<Id>(regionTets.size());
+  std::vector<FaceTerm> soft, hard;
+  for (Id t : regionTets)
+  {
+    for (int i = 0; i < 4; ++i)
+    {
+      const Id f = mesh.tetFace(t, i);
+      const std::array<Id, 2>& tets = mesh.faceTets(f);
+      const Id other = tets[0] == t ? tets[1] : tets[0];
+      const bool otherInside = other != InvalidId && region[other];
+      if (otherInside && other < t)
+      {
+        continue; // taken from the other tet
+      }
+      FaceTerm term{ f, { nodeOfTet[t], otherInside ? nodeOfTet[other] : outside },
+        { faceSignInTet(mesh, t, f), otherInside ? faceSignInTet(mesh, other, f) : 0 }, chainOfFace[f], 0.0 };
+      if (otherInside && classes[f] == CutFace::Cuttable)
+      {
+        term.area = faceArea(mesh, f);
+        soft.push_back(term);
+      }
+      else
+      {
+        hard.push_back(term);
+      }
+    }
+  }
+  // Step 3: faces that may not be used tie their tets' potentials. Nodes tied together form a
+  // group with one shift; the outside's group never moves.
+  std::vector<std::vector<std::pair<Id, std::size_t>>> ties(outside + 1);
+  for (std::size_t k = 0; k < hard.size(); ++k)
+  {
+    ties[hard[k].node[0]].push_back({ hard[k].node[1], k });
+    ties[hard[k].node[1]].push_back({ hard[k].node[0], k });
+  }
+  std::vector<Id> group(outside + 1, InvalidId);
+  std::vector<long> potential(outside + 1, 0);
+  Id groups = 0;
+  std::vector<Id> seeds{ outside }; // the outside's group first, then every node not reached yet
+  for (Id t = 0; t < outside; ++t)
+  {
+    seeds.push_back(t);
+  }
+  for (Id seed : seeds)
+  {
+    if (group[seed] != InvalidId)
+    {
+      continue;
+    }
+    group[seed] = groups;
+    std::vector<Id> stack{ seed };
+    while (!stack.empty())
+    {
+      const Id u = stack.back();
+      stack.pop_back();
+      for (const auto& [w, k] : ties[u])
+      {
+        const FaceTerm& term = hard[k];
+        const int su = term.node[0] == u ? term.sign[0] : term.sign[1];
+        const int sw = term.node[0] == u ? term.sign[1] : term.sign[0];
+        const long known = term.chain + su * potential[u];
+        if (group[w] == InvalidId)
+        {
+          group[w] = groups;
+          potential[w] = w == outside ? 0 : -sw * known; // sw is +-1 for region tets
+          stack.push_back(w);
+        }
+        else if (known + sw * potential[w] != 0)
+        {
+          result.error = "no surface spanning the loop in the region avoids the faces it may not use";
+          return result;
+        }
+      }
+    }
+    ++groups;
+  }
+  const Id fixedGroup = group[outside];
+  std::vector<long> shift(groups, 0);
+  const auto value = [&](const FaceTerm& term) {
+    long x = term.chain;
+    for (int s = 0; s < 2; ++s)
+    {
+      x += term.sign[s] * (potential[term.node[s]] + shift[group[term.node[s]]]);
+    }
+    return x;
+  };
+  double totalArea = 0;
+  for (const FaceTerm& term : soft)
+  {
+    totalArea += term.area;
+  }
+  // Step 2: steepest descent over group shifts.
+  bool optimal = false;
+  std::vector<double> unary(groups);
+  for (int step = 0; step < MaxDescentSteps && !optimal; ++step)
+  {
+    double bestDelta = 0;
+    int bestDirection = 0;
+    std::vector<char> bestSet;
+    for (int direction : { 1, -1 })
+    {
+      MinimumCut cut(groups);
+      std::fill(unary.begin(), unary.end(), 0.0);
+      for (const FaceTerm& term : soft)
+      {
+        const Id a = group[term.node[0]], b = group[term.node[1]];
+        if (a == b)
+        {
+          continue; // both potentials move together: the face's coefficient stays
+        }
+        const long x = value(term);
+        if (x == 0)
+        {
+          cut.addEdge(a, b, term.area); // the face joins the surface when one side moves alone
+        }
+        else
+        {
+          // |x + d| = |x| + sign(x) d for |x| >= 1 and d in {-1, 0, 1}: linear in each side's move.
+          const double slope = term.area * (x > 0 ? 1 : -1) * direction;
+          unary[a] += slope * term.sign[0];
+          unary[b] += slope * term.sign[1];
+        }
+      }
+      double constant = 0;
+      for (Id g = 0; g < groups; ++g)
+      {
+        if (g == fixedGroup)
+        {
+          cut.addSinkSeed(g);
+        }
+        else if (unary[g] > 0)
+        {
+          cut.addSinkEdge(g, unary[g]);
+        }
+        else if (unary[g] < 0)
+        {
+          cut.addSourceEdge(g, -unary[g]);
+          constant += unary[g];
+        }
+      }
+      const double delta = cut.solve() + constant;
+      if (!cut.converged())
+      {
+        result.error = "the least-area span did not converge within " + std::to_string(MinimumCut::MaxPhases) + " phases";
+        return result;
+      }
+      if (delta < bestDelta)
+      {
+        bestDelta = delta;
+        bestDirection = direction;
+        bestSet.assign(groups, 0);
+        for (Id g = 0; g < groups; ++g)
+        {
+          bestSet[g] = cut.onSourceSide(g) ? 1 : 0;
+        }
+      }
+    }
+    optimal = bestDelta > -1e-9 * totalArea;
+
+    for (Id g = 0; g < groups && !optimal; ++g)
+    {
+      shift[g] += bestSet[g] ? bestDirection : 0;
+    }
+  }
+  result.stats.growSeconds = stopwatch.seconds();
+  if (!optimal)
+  {
+    result.error = "the least-area span took more than " + std::to_string(MaxDescentSteps) + " descent steps";
+    return result;
+  }
+  std::vector<Id> patch;
+  for (const FaceTerm& term : soft)
+  {
+    const long x = value(term);
+    if (std::labs(x) > 1)
+    {
+      result.error = "the least-area span covers face " + std::to_string(term.face) + " " + std::to_string(std::labs(x)) + " times";
+      return result;
+    }
+    if (x != 0)
+    {
+      patch.push_back(term.face);
+    }
+  }
+  std::sort(patch.begin(), patch.end());
+  const FaceSetTopology topology = analyzeFaceSet(mesh, patch);
+  result.stats.extractSeconds = stopwatch.seconds() - result.stats.growSeconds;
+  // Off-loop vertices where the span touches itself, for the caller's refinement.
+  std::vector<char> onLoop(mesh.numberOfPoints(), 0);
+  for (Id v : loop)
+  {
+    onLoop[v] = 1;
+  }
+  for (Id e : topology.nonManifoldEdges)
+  {
+    for (Id v : mesh.edgeVertices(e))
+    {
+      result.pinchVertices.push_back(v);
+    }
+  }
+  result.pinchVertices.insert(result.pinchVertices.end(), topology.nonManifoldVertices.begin(), topology.nonManifoldVertices.end());
+  result.pinchVertices.erase(std::remove_if(result.pinchVertices.begin(), result.pinchVertices.end(), [&](Id v) { return onLoop[v] != 0; }),
+    result.pinchVertices.end());
+  std::sort(result.pinchVertices.begin(), result.pinchVertices.end());
+  result.pinchVertices.erase(std::unique(result.pinchVertices.begin(), result.pinchVertices.end()), result.pinchVertices.end());
+  const std::string notDisk = notADiskBoundedBy(topology, loopEdges);
+  if (!notDisk.empty())
+  {
+    result.error = "the least-area span is " + notDisk;
+    return result;
+  }
+  result.faces = std::move(patch);
+  return result;
+}
+} // namespace
+
+PatchResult spanPatch(const TetMesh& mesh, const std::vector<Id>& loop, const std::vector<CutFace>& faces)
+{
+  PatchResult result;
+  result.stats.growthStrategy = SpanStrategy;
+  const std::vector<Id> loopEdges = loopEdgeIds(mesh, loop, result.error);
+  if (!result.error.empty())
+  {
+    return result;
+  }
+  // As for the cut: a span in a smaller region never uses the region's border, so it is a valid
+  // patch (least-area among those in the region) or an error; then the region grows.
+  Id previousRegion = InvalidId;
+  for (double margin : LoopRegionMargins)
+  {
+    const std::vector<char> region = regionAroundLoop(mesh, loop, margin);
+    const Id regionTets = static_cast<Id>(std::count(region.begin(), region.end(), 1));
+    if (regionTets == previousRegion)
+    {
+      continue; // the same tets as the last region (the box already held the whole mesh)
+    }
+    previousRegion = regionTets;
+    result = spanInRegion(mesh, loop, loopEdges, faces, region);
+    if (!result.pinchVertices.empty())
+    {
+      break; // a larger region has the same neck: the mesh is too coarse there (see the header)
+    }
+    if (result.ok())
+    {
+      break;
+    }
+  }
+  return result;
+}
+} // namespace crossvol
