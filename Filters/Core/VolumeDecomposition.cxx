@@ -761,6 +761,11 @@ constexpr int MaxAlternatives = 3;
 /// (measured: the larger sphere's face 21, retried with closing refinements after every later
 /// success, took the mesh from 28k to 493k tets and one attempt 639 s).
 constexpr int MaxFailedGrowths = 3;
+/// The patch construction stops when its refinements (room next to curves and patches, closing and
+/// pinch refinements) have multiplied the tets it started with by more than this. Measured: the
+/// hand with 21 anchors decomposes going from 125k input tets to 1.9M (3 minutes); a random
+/// 19-anchor set on the hand refined to 5M tets (2.2 GB) in 17 minutes and then failed anyway.
+constexpr Id MaxTetGrowth = 24;
 
 /// Builds every missing interior patch, face by face from the front (nextFrontFace). Bounded: a
 /// face that fails is skipped until the next success, at most MaxAlternatives + 1 failures in a
@@ -771,6 +776,7 @@ std::string buildInteriorPatches(ModelComplex& model, const TemplateComplex& psi
 {
   std::unique_ptr<PatchRegion> region;
   const Id missing = static_cast<Id>(std::count(skeleton.faceBuilt.begin(), skeleton.faceBuilt.end(), 0));
+  const Id startTets = model.mesh.numberOfTets();
   std::vector<char> failed(psi.faces.size(), 0), grownBefore(psi.faces.size(), 0);
   std::string firstFailure;
   int failures = 0;
@@ -804,6 +810,12 @@ std::string buildInteriorPatches(ModelComplex& model, const TemplateComplex& psi
       continue;
     }
     ++patchesBuilt;
+    if (model.mesh.numberOfTets() > MaxTetGrowth * startTets)
+    {
+      return describeCell(psi, c) + ", after " + describeTemplateFace(psi, g) + ": the refinement around the skeleton reached " +
+             std::to_string(model.mesh.numberOfTets()) + " tets, over " + std::to_string(MaxTetGrowth) + " times the " +
+             std::to_string(startTets) + " it started with; add anchors where the curves crowd, or start from a finer mesh";
+    }
     std::fill(failed.begin(), failed.end(), 0);
     firstFailure.clear();
     failures = 0;
