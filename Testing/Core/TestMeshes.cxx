@@ -4,6 +4,7 @@
 #include "AnchorSampling.h"
 #include "ExactPredicates.h"
 #include "BoundaryDecomposition.h"
+#include "PatchRegion.h"
 #include "TetGenMeshing.h"
 #include "VolumeDecomposition.h"
 
@@ -216,6 +217,16 @@ std::vector<Id> loopEdges(const TetMesh& mesh, const std::vector<Id>& loop)
   }
   std::sort(edges.begin(), edges.end());
   return edges;
+}
+
+double facesArea(const TetMesh& mesh, const std::vector<Id>& faces)
+{
+  double area = 0;
+  for (Id f : faces)
+  {
+    area += faceArea(mesh, f);
+  }
+  return area;
 }
 
 std::vector<Id> pushThroughStars(const TetMesh& mesh, const std::vector<char>& movable, int count, std::vector<Vec3>& points)

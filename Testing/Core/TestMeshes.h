@@ -33,6 +33,8 @@ TetMesh tetgenMeshFromOff(const std::string& path, const std::string& switches);
 /// The mesh edge ids of a closed vertex loop (consecutive vertices and the last and first joined
 /// by edges), ascending: what a patch spanning the loop must have as its boundary edges.
 std::vector<Id> loopEdges(const TetMesh& mesh, const std::vector<Id>& loop);
+/// The total area of the given mesh faces.
+double facesArea(const TetMesh& mesh, const std::vector<Id>& faces);
 /// Tangles the map `points` of `mesh`: up to `count` of the `movable` vertices (every third
 /// one, none next to another) are pushed through their stars, each half an edge beyond its
 /// farthest neighbour. Returns the pushed vertices.

@@ -66,16 +66,6 @@ std::vector<Id> gridLoop(int k, const std::vector<GridPoint>& corners)
   return loop;
 }
 
-double patchArea(const TetMesh& mesh, const std::vector<Id>& faces)
-{
-  double area = 0;
-  for (Id f : faces)
-  {
-    area += faceArea(mesh, f);
-  }
-  return area;
-}
-
 /// The patch is a disk whose boundary edges are exactly the loop's.
 ::testing::AssertionResult isDiskBoundedBy(
   const TetMesh& mesh, const std::vector<Id>& faces, const std::vector<Id>& loop)
@@ -315,7 +305,7 @@ TEST(PatchConstruction, FlatSquareGivesADiskNearTheFlatOne)
   ASSERT_TRUE(result.ok()) << result.error;
   printStats("flat square k=8", result);
   EXPECT_TRUE(isDiskBoundedBy(model.mesh, result.faces, loop));
-  EXPECT_LT(patchArea(model.mesh, result.faces), 1.5 * 16.0);
+  EXPECT_LT(test::facesArea(model.mesh, result.faces), 1.5 * 16.0);
 }
 
 // The goal (not met yet, see the report): the minimal surface of a planar loop is the flat
@@ -327,7 +317,7 @@ TEST(PatchConstruction, DISABLED_FlatSquareGivesTheFlatDisk)
   const std::vector<Id> loop = gridLoop(k, { { 2, 2, 4 }, { 6, 2, 4 }, { 6, 6, 4 }, { 2, 6, 4 } });
   const PatchResult result = constructPatch(model, loop, {});
   ASSERT_TRUE(result.ok()) << result.error;
-  EXPECT_NEAR(patchArea(model.mesh, result.faces), 16.0, 0.05 * 16.0);
+  EXPECT_NEAR(test::facesArea(model.mesh, result.faces), 16.0, 0.05 * 16.0);
   EXPECT_EQ(verticesOff(model.mesh, result.faces, 2, 4.0), 0);
 }
 
@@ -343,7 +333,7 @@ TEST(PatchConstruction, SaddleLoopBeatsTheTrivialCaps)
   ASSERT_TRUE(result.ok()) << result.error;
   printStats("saddle k=8", result);
   EXPECT_TRUE(isDiskBoundedBy(model.mesh, result.faces, loop));
-  const double area = patchArea(model.mesh, result.faces);
+  const double area = test::facesArea(model.mesh, result.faces);
   std::cout << "saddle area " << area << " (caps 48)\n";
   EXPECT_LT(area, 0.95 * 48.0);
 }
@@ -390,7 +380,7 @@ TEST(PatchConstruction, TetGenCubeWithInnerFacet)
   ASSERT_TRUE(result.ok()) << result.error;
   printStats("tetgen cube facet (" + std::to_string(model.mesh.numberOfTets()) + " tets)", result);
   EXPECT_TRUE(isDiskBoundedBy(model.mesh, result.faces, loop));
-  const double area = patchArea(model.mesh, result.faces);
+  const double area = test::facesArea(model.mesh, result.faces);
   std::cout << "tetgen facet patch area " << area << " (flat 0.25), off-plane vertices "
             << verticesOff(model.mesh, result.faces, 2, 0.5) << "\n";
   EXPECT_LT(area, 2.0 * 0.25); // measured 0.46; the goal is within a few % of 0.25
@@ -472,7 +462,7 @@ TEST(PatchConstruction, TimingOnLargeGrid)
     ASSERT_TRUE(cg.ok()) << cg.error;
     printStats("k=" + std::to_string(k) + " CG", cg);
     EXPECT_TRUE(isDiskBoundedBy(model.mesh, cg.faces, loop));
-    std::cout << "area " << patchArea(model.mesh, cg.faces) << " flat " << (hi - lo) * (hi - lo)
+    std::cout << "area " << test::facesArea(model.mesh, cg.faces) << " flat " << (hi - lo) * (hi - lo)
               << "\n";
     if (k == 20)
     {

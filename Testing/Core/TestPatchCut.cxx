@@ -63,14 +63,6 @@ PatchCutInput sidesAboveAndBelow(const TetMesh& mesh, double z)
   return input;
 }
 
-double area(const TetMesh& mesh, const std::vector<Id>& faces)
-{
-  double sum = 0;
-  for (Id f : faces)
-    sum += faceArea(mesh, f);
-  return sum;
-}
-
 } // namespace
 
 TEST(PatchCut, TheFlatSquareSpansTheLoopAroundTheBox)
@@ -81,7 +73,7 @@ TEST(PatchCut, TheFlatSquareSpansTheLoopAroundTheBox)
   ASSERT_TRUE(patch.ok()) << patch.error;
   EXPECT_EQ(patch.stats.growthStrategy, CutStrategy);
   EXPECT_EQ(patch.faces.size(), 2u * K * K);
-  EXPECT_NEAR(area(mesh, patch.faces), K * K, 1e-12);
+  EXPECT_NEAR(test::facesArea(mesh, patch.faces), K * K, 1e-12);
   for (Id f : patch.faces)
   {
     EXPECT_EQ(faceCentroidZ(mesh, f), 2.0);
@@ -113,7 +105,7 @@ TEST(PatchCut, FacesThatMayNotBeCutMakeItGoAround)
   }
   const PatchResult patch = cutPatch(mesh, loop, input);
   ASSERT_TRUE(patch.ok()) << patch.error;
-  EXPECT_GT(area(mesh, patch.faces), K * K + 1e-9);
+  EXPECT_GT(test::facesArea(mesh, patch.faces), K * K + 1e-9);
   for (Id f : patch.faces)
   {
     EXPECT_FALSE(forbidden[f]) << "face " << f << " may not be cut";

@@ -37,14 +37,6 @@ std::vector<Id> squareLoop(int low, int high, int z)
   return loop;
 }
 
-double area(const TetMesh& mesh, const std::vector<Id>& faces)
-{
-  double sum = 0;
-  for (Id f : faces)
-    sum += faceArea(mesh, f);
-  return sum;
-}
-
 bool onPlane(const TetMesh& mesh, Id f, double z)
 {
   const Triangle& v = mesh.faceVertices(f);
@@ -67,7 +59,7 @@ TEST(PatchSpan, TheFlatSquareSpansTheLoopAroundTheBox)
   ASSERT_TRUE(patch.ok()) << patch.error;
   EXPECT_EQ(patch.stats.growthStrategy, SpanStrategy);
   EXPECT_EQ(patch.faces.size(), 2u * K * K);
-  EXPECT_NEAR(area(mesh, patch.faces), K * K, 1e-12);
+  EXPECT_NEAR(test::facesArea(mesh, patch.faces), K * K, 1e-12);
   for (Id f : patch.faces)
   {
     EXPECT_TRUE(onPlane(mesh, f, 2)) << "face " << f;
@@ -86,7 +78,7 @@ TEST(PatchSpan, ALoopInsideTheSolidIsSpannedByItsFlatSquare)
     const PatchResult patch = spanPatch(mesh, loop, std::vector<CutFace>(mesh.numberOfFaces(), CutFace::Cuttable));
     ASSERT_TRUE(patch.ok()) << "z = " << z << ": " << patch.error;
     EXPECT_EQ(patch.faces.size(), 8u);
-    EXPECT_NEAR(area(mesh, patch.faces), 4.0, 1e-12);
+    EXPECT_NEAR(test::facesArea(mesh, patch.faces), 4.0, 1e-12);
     for (Id f : patch.faces)
     {
       EXPECT_TRUE(onPlane(mesh, f, z)) << "face " << f;
@@ -126,7 +118,7 @@ TEST(PatchSpan, FacesThatMayNotBeUsedMakeItGoAround)
     }
     const PatchResult patch = spanPatch(mesh, loop, classes);
     ASSERT_TRUE(patch.ok()) << patch.error;
-    EXPECT_GT(area(mesh, patch.faces), K * K + 1e-9);
+    EXPECT_GT(test::facesArea(mesh, patch.faces), K * K + 1e-9);
     for (Id f : patch.faces)
     {
       EXPECT_EQ(classes[f], CutFace::Cuttable) << "face " << f << " may not be used";
@@ -150,7 +142,7 @@ TEST(PatchSpan, ThinLayersStillGiveTheFlatSquare)
   }
   const PatchResult patch = spanPatch(mesh, loop, classes);
   ASSERT_TRUE(patch.ok()) << patch.error;
-  EXPECT_NEAR(area(mesh, patch.faces), 4.0, 1e-9);
+  EXPECT_NEAR(test::facesArea(mesh, patch.faces), 4.0, 1e-9);
   expectDiskBoundedBy(mesh, patch, loop);
 }
 
