@@ -2,6 +2,7 @@
 #include "PatchSpan.h"
 
 #include "FaceSetTopology.h"
+#include "LoopSectors.h"
 #include "MinimumCut.h"
 #include "PatchRegion.h"
 #include "Stopwatch.h"
@@ -169,6 +170,22 @@ std::string collapseChain(const TetMesh& mesh, const std::vector<Id>& loop, cons
   return bounds ? std::string() : "the loop bounds no surface in the region";
 }
 
+/// The vertices off the loop where a span's faces are not a manifold (at a vertex or along an
+/// edge), ascending: where the caller makes room.
+std::vector<Id> pinchesOffLoop(const TetMesh& mesh, const FaceSetTopology& topology, const std::vector<Id>& loop)
+{
+  std::vector<Id> pinches = topology.nonManifoldVertices;
+  for (Id e : topology.nonManifoldEdges)
+  {
+    pinches.insert(pinches.end(), mesh.edgeVertices(e).begin(), mesh.edgeVertices(e).end());
+  }
+  const std::vector<char> onLoop = loopFlags(mesh, loop);
+  pinches.erase(std::remove_if(pinches.begin(), pinches.end(), [&](Id v) { return onLoop[v] != 0; }), pinches.end());
+  std::sort(pinches.begin(), pinches.end());
+  pinches.erase(std::unique(pinches.begin(), pinches.end()), pinches.end());
+  return pinches;
+}
+
 /// One face between two potentials: x_f = chain + sign[0] * y(node[0]) + sign[1] * y(node[1]).
 struct FaceTerm
 {
@@ -246,16 +263,11 @@ PatchResult spanInRegion(const TetMesh& mesh, const std::vector<Id>& loop, const
   std::vector<Id> group(outside + 1, InvalidId);
   std::vector<long> potential(outside + 1, 0);
   Id groups = 0;
-  std::vector<Id> seeds{ outside }; // the outside's group first, then every node not reached yet
-  for (Id t = 0; t < outside; ++t)
-  {
-    seeds.push_back(t);
-  }
-  for (Id seed : seeds)
-  {
-    if (group[seed] != InvalidId)
+  std::string untied;
+  const auto tieFrom = [&](Id seed) {
+    if (group[seed] != InvalidId || !untied.empty())
     {
-      continue;
+      return;
     }
     group[seed] = groups;
     std::vector<Id> stack{ seed };
@@ -277,12 +289,22 @@ PatchResult spanInRegion(const TetMesh& mesh, const std::vector<Id>& loop, const
         }
         else if (known + sw * potential[w] != 0)
         {
-          result.error = "no surface spanning the loop in the region avoids the faces it may not use";
-          return result;
+          untied = "no surface spanning the loop in the region avoids the faces it may not use";
+          return;
         }
       }
     }
     ++groups;
+  };
+  tieFrom(outside); // the outside's group first: its potentials are the fixed ones
+  for (Id t = 0; t < outside; ++t)
+  {
+    tieFrom(t);
+  }
+  if (!untied.empty())
+  {
+    result.error = untied;
+    return result;
   }
   const Id fixedGroup = group[outside];
   std::vector<long> shift(groups, 0);
@@ -395,24 +417,10 @@ PatchResult spanInRegion(const TetMesh& mesh, const std::vector<Id>& loop, const
   std::sort(patch.begin(), patch.end());
   const FaceSetTopology topology = analyzeFaceSet(mesh, patch);
   result.stats.extractSeconds = stopwatch.seconds() - result.stats.growSeconds;
-  // Off-loop vertices where the span touches itself, for the caller's refinement.
-  std::vector<char> onLoop(mesh.numberOfPoints(), 0);
-  for (Id v : loop)
+  if (!topology.isManifold())
   {
-    onLoop[v] = 1;
+    result.pinchVertices = pinchesOffLoop(mesh, topology, loop);
   }
-  for (Id e : topology.nonManifoldEdges)
-  {
-    for (Id v : mesh.edgeVertices(e))
-    {
-      result.pinchVertices.push_back(v);
-    }
-  }
-  result.pinchVertices.insert(result.pinchVertices.end(), topology.nonManifoldVertices.begin(), topology.nonManifoldVertices.end());
-  result.pinchVertices.erase(std::remove_if(result.pinchVertices.begin(), result.pinchVertices.end(), [&](Id v) { return onLoop[v] != 0; }),
-    result.pinchVertices.end());
-  std::sort(result.pinchVertices.begin(), result.pinchVertices.end());
-  result.pinchVertices.erase(std::unique(result.pinchVertices.begin(), result.pinchVertices.end()), result.pinchVertices.end());
   const std::string notDisk = notADiskBoundedBy(topology, loopEdges);
   if (!notDisk.empty())
   {
