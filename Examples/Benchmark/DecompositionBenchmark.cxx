@@ -146,6 +146,15 @@ bool runCase(const std::string& meshDir, const Case& c, bool boundaryOnly)
       c.anchors.size() + c.interiorAnchors.size(), model->mesh.numberOfTets(), tMesh, tLayout, convex ? "convex" : "-",
       tBoundary, volume.curveSeconds, volume.patchSeconds + volume.labelSeconds, volume.patchesBuilt, volume.patchesCut, volume.patchesSpanned, peakMegabytes(),
       verdict.empty() ? "PASS" : ("FAIL " + verdict).c_str());
+    const ConstructionProfile& p = volume.profile;
+    if (p.tetsAtStart > 0)
+    {
+      // The patch stage's profile: tets added by each refinement, then seconds per kind of work.
+      std::printf("    patch profile: %d tets at start; added: full skeleton %d, loop tubes %d, thin sectors %d, "
+                  "closing %d, span room %d, contact room %d; seconds: cut %.2f, span %.2f, grow %.2f, refine %.2f\n",
+        p.tetsAtStart, p.tetsFullSkeleton, p.tetsLoopTubes, p.tetsThinSectors, p.tetsClosing, p.tetsSpanRoom,
+        p.tetsContactRoom, p.cutSeconds, p.spanSeconds, p.growSeconds, p.refineSeconds);
+    }
     std::fflush(stdout);
   }
   return allPassed;

@@ -3,14 +3,14 @@
 
 #include <algorithm>
 #include <cmath>
-#include <queue>
+#include <limits>
 
 namespace crossvol
 {
 MinimumCut::MinimumCut(Id nodes)
   : Nodes(nodes)
-  , Source(nodes)
-  , Sink(nodes + 1)
+  , SourceCapacity(nodes, 0.0)
+  , SinkCapacity(nodes, 0.0)
 {
 }
 
@@ -32,39 +32,32 @@ void MinimumCut::addEdge(Id a, Id b, double capacity)
 
 void MinimumCut::addSourceSeed(Id a)
 {
-  addArcPair(Source, a, Infinity, 0);
+  SourceCapacity[a] = Infinity;
 }
 
 void MinimumCut::addSinkSeed(Id a)
 {
-  addArcPair(a, Sink, Infinity, 0);
+  SinkCapacity[a] = Infinity;
 }
 
 void MinimumCut::addSourceEdge(Id a, double capacity)
 {
-  if (capacity > 0)
-  {
-    addArcPair(Source, a, capacity, 0);
-  }
+  SourceCapacity[a] = std::min(Infinity, SourceCapacity[a] + std::max(capacity, 0.0));
 }
 
 void MinimumCut::addSinkEdge(Id a, double capacity)
 {
-  if (capacity > 0)
-  {
-    addArcPair(a, Sink, capacity, 0);
-  }
+  SinkCapacity[a] = std::min(Infinity, SinkCapacity[a] + std::max(capacity, 0.0));
 }
 
 void MinimumCut::buildAdjacency()
 {
-  const Id total = Nodes + 2;
-  FirstArc.assign(total + 1, 0);
+  FirstArc.assign(Nodes + 1, 0);
   for (Id tail : Tails)
   {
     ++FirstArc[tail + 1];
   }
-  for (Id v = 0; v < total; ++v)
+  for (Id v = 0; v < Nodes; ++v)
   {
     FirstArc[v + 1] += FirstArc[v];
   }
@@ -79,99 +72,248 @@ void MinimumCut::buildAdjacency()
   {
     largest = arc.residual < Infinity ? std::max(largest, arc.residual) : largest;
   }
+  for (Id v = 0; v < Nodes; ++v)
+  {
+    largest = SourceCapacity[v] < Infinity ? std::max(largest, SourceCapacity[v]) : largest;
+    largest = SinkCapacity[v] < Infinity ? std::max(largest, SinkCapacity[v]) : largest;
+  }
   Epsilon = 1e-12 * std::max(largest, 1e-300);
 }
 
-void MinimumCut::residualDistances()
+double MinimumCut::treeResidual(Id v, Id arcToParent) const
 {
-  Level.assign(Nodes + 2, -1);
-  std::queue<Id> queue;
-  Level[Source] = 0;
-  queue.push(Source);
-  while (!queue.empty())
+  return InTree[v] == SourceTree ? Arcs[arcToParent ^ 1].residual : Arcs[arcToParent].residual;
+}
+
+void MinimumCut::markActive(Id v)
+{
+  if (!Active[v])
   {
-    const Id v = queue.front();
-    queue.pop();
-    for (Id k = FirstArc[v]; k < FirstArc[v + 1]; ++k)
-    {
-      const Arc& arc = Arcs[ArcOrder[k]];
-      if (arc.residual > Epsilon && Level[arc.to] < 0)
-      {
-        Level[arc.to] = Level[v] + 1;
-        queue.push(arc.to);
-      }
-    }
+    Active[v] = 1;
+    ActiveQueue.push_back(v);
   }
 }
 
-bool MinimumCut::buildLevels()
+bool MinimumCut::growTrees(Id& meetingArc)
 {
-  residualDistances();
-  return Level[Sink] >= 0;
+  while (ActiveHead < ActiveQueue.size())
+  {
+    const Id p = ActiveQueue[ActiveHead];
+    if (InTree[p] == Free)
+    {
+      Active[p] = 0;
+      ++ActiveHead;
+      continue;
+    }
+    const bool source = InTree[p] == SourceTree;
+    for (Id k = FirstArc[p]; k < FirstArc[p + 1]; ++k)
+    {
+      const Id a = ArcOrder[k]; // p -> q
+      const double capacity = source ? Arcs[a].residual : Arcs[a ^ 1].residual;
+      if (capacity <= Epsilon)
+      {
+        continue;
+      }
+      const Id q = Arcs[a].to;
+      if (InTree[q] == Free)
+      {
+        InTree[q] = InTree[p];
+        ParentArc[q] = a ^ 1; // q -> p
+        Stamp[q] = Stamp[p];
+        Distance[q] = Distance[p] + 1;
+        markActive(q);
+      }
+      else if (InTree[q] != InTree[p])
+      {
+        meetingArc = source ? a : a ^ 1; // oriented from the source tree to the sink tree
+        return true; // p stays active: it may have more paths
+      }
+      else if (Stamp[q] <= Stamp[p] && Distance[q] > Distance[p])
+      {
+        // A shorter way to the terminal (the paper's distance heuristic).
+        ParentArc[q] = a ^ 1;
+        Stamp[q] = Stamp[p];
+        Distance[q] = Distance[p] + 1;
+      }
+    }
+    Active[p] = 0;
+    ++ActiveHead;
+  }
+  return false;
 }
 
-double MinimumCut::push(Id start, double limit)
+double MinimumCut::augment(Id meetingArc)
 {
-  // Iterative DFS along the level graph: the path can be as long as the graph is deep (100k+
-  // nodes), too deep for recursion.
-  std::vector<Id> pathArcs;
-  double pushed = 0;
-  Id v = start;
-  while (true)
+  // Bottleneck: the meeting arc, the source tree's path up to its root, the sink tree's down.
+  double amount = Arcs[meetingArc].residual;
+  const Id sourceEnd = Tails[meetingArc], sinkEnd = Arcs[meetingArc].to;
+  Id v = sourceEnd;
+  for (; ParentArc[v] != TerminalArc; v = Arcs[ParentArc[v]].to)
   {
-    if (v == Sink)
+    amount = std::min(amount, Arcs[ParentArc[v] ^ 1].residual);
+  }
+  amount = std::min(amount, Terminal[v]);
+  for (v = sinkEnd; ParentArc[v] != TerminalArc; v = Arcs[ParentArc[v]].to)
+  {
+    amount = std::min(amount, Arcs[ParentArc[v]].residual);
+  }
+  amount = std::min(amount, -Terminal[v]);
+
+  Arcs[meetingArc].residual -= amount;
+  Arcs[meetingArc ^ 1].residual += amount;
+  for (v = sourceEnd; ParentArc[v] != TerminalArc;)
+  {
+    const Id up = ParentArc[v];
+    const Id parent = Arcs[up].to;
+    Arcs[up ^ 1].residual -= amount; // parent -> v
+    Arcs[up].residual += amount;
+    if (Arcs[up ^ 1].residual <= Epsilon)
     {
-      double amount = limit - pushed;
-      for (Id a : pathArcs)
+      ParentArc[v] = OrphanArc;
+      Orphans.push_back(v);
+    }
+    v = parent;
+  }
+  Terminal[v] -= amount;
+  if (Terminal[v] <= Epsilon)
+  {
+    ParentArc[v] = OrphanArc;
+    Orphans.push_back(v);
+  }
+  for (v = sinkEnd; ParentArc[v] != TerminalArc;)
+  {
+    const Id up = ParentArc[v];
+    const Id parent = Arcs[up].to;
+    Arcs[up].residual -= amount; // v -> parent
+    Arcs[up ^ 1].residual += amount;
+    if (Arcs[up].residual <= Epsilon)
+    {
+      ParentArc[v] = OrphanArc;
+      Orphans.push_back(v);
+    }
+    v = parent;
+  }
+  Terminal[v] += amount;
+  if (-Terminal[v] <= Epsilon)
+  {
+    ParentArc[v] = OrphanArc;
+    Orphans.push_back(v);
+  }
+  return amount;
+}
+
+void MinimumCut::adoptOrphans()
+{
+  ++Time;
+  constexpr Id Unreachable = std::numeric_limits<Id>::max();
+  while (!Orphans.empty())
+  {
+    const Id v = Orphans.back();
+    Orphans.pop_back();
+    // A new parent in the same tree whose own path reaches the terminal, the closest first.
+    Id bestArc = InvalidId, bestDistance = Unreachable;
+    for (Id k = FirstArc[v]; k < FirstArc[v + 1]; ++k)
+    {
+      const Id a = ArcOrder[k]; // v -> q
+      const Id q = Arcs[a].to;
+      if (InTree[q] != InTree[v] || treeResidual(v, a) <= Epsilon)
       {
-        amount = std::min(amount, Arcs[a].residual);
+        continue;
       }
-      for (Id a : pathArcs)
+      Id d = 0;
+      Id j = q;
+      while (true)
       {
-        Arcs[a].residual -= amount;
-        Arcs[a ^ 1].residual += amount;
+        if (Stamp[j] == Time)
+        {
+          d += Distance[j];
+          break;
+        }
+        const Id up = ParentArc[j];
+        ++d;
+        if (up == TerminalArc)
+        {
+          Stamp[j] = Time;
+          Distance[j] = 1;
+          break;
+        }
+        if (up == OrphanArc)
+        {
+          d = Unreachable;
+          break;
+        }
+        j = Arcs[up].to;
       }
-      pushed += amount;
-      if (pushed >= limit)
+      if (d == Unreachable)
       {
-        return pushed;
+        continue;
       }
-      // Back up to the tail of the first saturated arc and go on from there.
-      std::size_t keep = 0;
-      while (keep < pathArcs.size() && Arcs[pathArcs[keep]].residual > Epsilon)
+      if (d < bestDistance)
       {
-        ++keep;
+        bestArc = a;
+        bestDistance = d;
       }
-      pathArcs.resize(keep);
-      v = keep == 0 ? start : Arcs[pathArcs.back()].to;
+      for (j = q; Stamp[j] != Time; j = Arcs[ParentArc[j]].to)
+      {
+        Stamp[j] = Time;
+        Distance[j] = d--;
+      }
+    }
+    if (bestArc != InvalidId)
+    {
+      ParentArc[v] = bestArc;
+      Stamp[v] = Time;
+      Distance[v] = bestDistance + 1;
       continue;
     }
-    bool advanced = false;
-    for (; Cursor[v] < FirstArc[v + 1]; ++Cursor[v])
+    // No parent: v leaves its tree; its children become orphans and its neighbours that could
+    // reach it again are searched from.
+    for (Id k = FirstArc[v]; k < FirstArc[v + 1]; ++k)
     {
-      const Id a = ArcOrder[Cursor[v]];
-      const Arc& arc = Arcs[a];
-      if (arc.residual > Epsilon && Level[arc.to] == Level[v] + 1)
+      const Id a = ArcOrder[k]; // v -> q
+      const Id q = Arcs[a].to;
+      if (InTree[q] != InTree[v])
       {
-        pathArcs.push_back(a);
-        v = arc.to;
-        advanced = true;
-        break;
+        continue;
+      }
+      if (treeResidual(v, a) > Epsilon)
+      {
+        markActive(q);
+      }
+      if (ParentArc[q] == (a ^ 1))
+      {
+        ParentArc[q] = OrphanArc;
+        Orphans.push_back(q);
       }
     }
-    if (advanced)
+    InTree[v] = Free;
+  }
+}
+
+void MinimumCut::sourceReachable()
+{
+  SourceSide.assign(Nodes, 0);
+  std::vector<Id> queue;
+  for (Id v = 0; v < Nodes; ++v)
+  {
+    if (Terminal[v] > Epsilon)
     {
-      continue;
+      SourceSide[v] = 1;
+      queue.push_back(v);
     }
-    // Dead end: v is useless in this phase.
-    Level[v] = -1;
-    if (pathArcs.empty())
+  }
+  for (std::size_t head = 0; head < queue.size(); ++head)
+  {
+    const Id v = queue[head];
+    for (Id k = FirstArc[v]; k < FirstArc[v + 1]; ++k)
     {
-      return pushed;
+      const Arc& arc = Arcs[ArcOrder[k]];
+      if (arc.residual > Epsilon && !SourceSide[arc.to])
+      {
+        SourceSide[arc.to] = 1;
+        queue.push_back(arc.to);
+      }
     }
-    pathArcs.pop_back();
-    v = pathArcs.empty() ? start : Arcs[pathArcs.back()].to;
-    ++Cursor[v];
   }
 }
 
@@ -179,35 +321,62 @@ double MinimumCut::solve()
 {
   buildAdjacency();
   double flow = 0;
-  const int maxPhases = static_cast<int>(std::min<Id>(Nodes + 2, MaxPhases));
+  Terminal.assign(Nodes, 0.0);
+  InTree.assign(Nodes, Free);
+  Active.assign(Nodes, 0);
+  ParentArc.assign(Nodes, InvalidId);
+  Stamp.assign(Nodes, 0);
+  Distance.assign(Nodes, 0);
+  ActiveQueue.clear();
+  Orphans.clear();
+  ActiveHead = 0;
+  Time = 0;
+  Augmentations = 0;
   Converged = false;
-  for (Phases = 0;; ++Phases)
+  for (Id v = 0; v < Nodes; ++v)
   {
-    if (!buildLevels())
+    // Both terminals at one node: their common part flows at once.
+    const double both = std::min(SourceCapacity[v], SinkCapacity[v]);
+    flow += both;
+    Terminal[v] = SourceCapacity[v] >= Infinity && SinkCapacity[v] >= Infinity ? 0.0 : SourceCapacity[v] - SinkCapacity[v];
+    if (std::fabs(Terminal[v]) > Epsilon)
     {
-      Converged = true;
-      break;
-    }
-    if (Phases == maxPhases)
-    {
-      break;
-    }
-    Cursor.assign(FirstArc.begin(), FirstArc.end() - 1);
-    const double pushed = push(Source, Infinity);
-    flow += pushed;
-    if (flow >= Infinity / 2 || pushed <= 0)
-    {
-      Converged = true; // infinite (the seeds are joined), or nothing left above round-off
-      break;
+      InTree[v] = Terminal[v] > 0 ? SourceTree : SinkTree;
+      ParentArc[v] = TerminalArc;
+      Distance[v] = 1;
+      markActive(v);
     }
   }
-  // The source side: reachable from the source in the residual graph.
-  residualDistances();
-  SourceSide.assign(Nodes + 2, 0);
-  for (Id v = 0; v < Nodes + 2; ++v)
+  const std::int64_t maxAugmentations = MaxAugmentationsPerArc * static_cast<std::int64_t>(Arcs.size()) + 1000;
+  if (flow < Infinity / 2)
   {
-    SourceSide[v] = Level[v] >= 0 ? 1 : 0;
+    Id meetingArc = InvalidId;
+    while (true)
+    {
+      if (!growTrees(meetingArc))
+      {
+        Converged = true;
+        break;
+      }
+      if (Augmentations == maxAugmentations)
+      {
+        break;
+      }
+      ++Augmentations;
+      flow += augment(meetingArc);
+      if (flow >= Infinity / 2)
+      {
+        Converged = true; // the seeds are joined by infinite edges
+        break;
+      }
+      adoptOrphans();
+    }
   }
+  else
+  {
+    Converged = true;
+  }
+  sourceReachable();
   return flow;
 }
 } // namespace crossvol

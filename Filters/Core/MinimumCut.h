@@ -1,24 +1,29 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// A minimum s-t cut on an undirected graph with non-negative capacities (Dinic's max-flow).
+// A minimum s-t cut on an undirected graph with non-negative capacities (Boykov-Kolmogorov
+// max-flow: "An experimental comparison of min-cut/max-flow algorithms for energy minimization in
+// vision", PAMI 2004).
 //
-// Used by the patch cut (PatchCut.h) and the spanning surface (PatchSpan.h): the tets are the nodes, the faces between them the edges with
-// their areas as capacities, so a minimum cut is a least-area surface separating the seeds
-// (Sullivan's discrete minimal surfaces).
+// Used by the patch cut (PatchCut.h) and the spanning surface (PatchSpan.h): the tets are the
+// nodes, the faces between them the edges with their areas as capacities, so a minimum cut is a
+// least-area surface separating the seeds (Sullivan's discrete minimal surfaces).
 //
 // Decisions:
-// - Dinic (BFS levels, blocking flows by DFS with per-node edge cursors) and not Boykov-Kolmogorov:
-//   the graphs are a few 100k nodes of degree <= 4 plus terminal edges, on which Dinic needs a few
-//   hundred phases at most (measured in the benchmark), and it is short enough to read.
+// - Boykov-Kolmogorov (two search trees grown from the terminals and reused between
+//   augmentations) and not Dinic, which this class was first: Dinic rebuilt its BFS levels over the
+//   whole graph in every phase and took 40 % of the hand's decomposition (perf, 21 anchors); the
+//   trees only touch the nodes near the cut. Measured in the benchmark (Filters/Core/README.md).
+// - Terminal edges are capacities per node (source minus sink), as in the paper's code.
 // - Capacities are doubles; a residual capacity below Epsilon times the largest finite capacity
 //   counts as saturated, so round-off cannot create endless tiny augmentations.
-// - Terminal seeds are edges of capacity Infinity; a finite cut value >= Infinity / 2 means a
-//   source seed and a sink seed are joined by a path of infinite edges (the seeds conflict).
-// - Bounded: each phase saturates at least one edge of the level graph and the levels grow; an
-//   explicit phase bound (MaxPhases) stops it, reported by converged().
+// - Terminal seeds have capacity Infinity; a finite cut value >= Infinity / 2 means a source seed
+//   and a sink seed are joined by a path of infinite edges (the seeds conflict).
+// - Bounded: every augmentation saturates an edge; at most MaxAugmentationsPerArc times the number
+//   of arcs augmentations are made, then solve() stops, reported by converged().
 #pragma once
 
 #include "Types.h"
 
+#include <cstdint>
 #include <vector>
 
 namespace crossvol
@@ -46,15 +51,13 @@ public:
   /// After solve(): node a lies on the source side of the minimum cut (reachable from the source
   /// in the residual graph). The source side is the smallest minimum cut's side.
   bool onSourceSide(Id a) const { return SourceSide[a] != 0; }
-  int phases() const { return Phases; }
-  /// False when solve() stopped at MaxPhases before the flow was maximal: the cut is then not
-  /// minimal and must not be used.
+  /// Augmenting paths solve() used.
+  std::int64_t augmentations() const { return Augmentations; }
+  /// False when solve() stopped at the augmentation bound before the flow was maximal: the cut is
+  /// then not minimal and must not be used.
   bool converged() const { return Converged; }
-  /// The phase bound. Dinic needs at most as many phases as the longest shortest augmenting path;
-  /// the cuts that succeed on the hand and the spheres need 40-55 (measured), while on the genus-2
-  /// model's long thin arms 2000 phases still ran for minutes per cut. A cut that needs more is
-  /// given up and the caller grows the patch instead.
-  static constexpr Id MaxPhases = 300;
+  /// The augmentation bound per arc (see the header).
+  static constexpr std::int64_t MaxAugmentationsPerArc = 64;
 
 private:
   struct Arc
@@ -62,21 +65,38 @@ private:
     Id to;
     double residual;
   };
+  enum Tree : char
+  {
+    Free = 0,
+    SourceTree = 1,
+    SinkTree = 2
+  };
+  static constexpr Id TerminalArc = -2; ///< parent arc of a node attached to its tree's terminal
+  static constexpr Id OrphanArc = -3;   ///< parent arc of a node that lost its parent
   void addArcPair(Id a, Id b, double forward, double backward);
   void buildAdjacency();
-  void residualDistances(); ///< BFS levels from the source over arcs with residual capacity
-  bool buildLevels();
-  double push(Id v, double limit);
+  /// Residual capacity from v's parent to v (source tree) or from v to its parent (sink tree).
+  double treeResidual(Id v, Id arcToParent) const;
+  bool growTrees(Id& meetingArc);
+  double augment(Id meetingArc);
+  void adoptOrphans();
+  void markActive(Id v);
+  void sourceReachable();
 
-  Id Nodes, Source, Sink;
-  std::vector<Id> Tails;      // tail of each arc, before buildAdjacency
-  std::vector<Arc> Arcs;      // arcs 2k and 2k + 1 are reverses of each other
-  std::vector<Id> FirstArc;   // CSR over arcs by tail
-  std::vector<Id> ArcOrder;   // arc ids sorted by tail
-  std::vector<Id> Cursor, Level;
+  Id Nodes;
+  std::vector<Id> Tails;    // tail of each arc
+  std::vector<Arc> Arcs;    // arcs 2k and 2k + 1 are reverses of each other
+  std::vector<Id> FirstArc; // CSR over arcs by tail
+  std::vector<Id> ArcOrder; // arc ids sorted by tail
+  std::vector<double> SourceCapacity, SinkCapacity, Terminal; // Terminal: residual, > 0 source, < 0 sink
+  std::vector<char> InTree, Active;
+  std::vector<Id> ParentArc, Stamp, Distance;
+  std::vector<Id> ActiveQueue, Orphans;
+  std::size_t ActiveHead = 0;
+  Id Time = 0;
+  std::int64_t Augmentations = 0;
   std::vector<char> SourceSide;
   double Epsilon = 0;
-  int Phases = 0;
   bool Converged = false;
 };
 } // namespace crossvol

@@ -109,7 +109,7 @@ PatchResult cutInRegion(const TetMesh& mesh, const std::vector<Id>& loopEdges, c
   result.stats.regionTets = static_cast<Id>(std::count(region.begin(), region.end(), 1));
   if (!cut.converged())
   {
-    result.error = "the minimum cut did not converge within " + std::to_string(MinimumCut::MaxPhases) + " phases";
+    result.error = "the minimum cut did not converge within its augmentation bound";
     return result;
   }
   if (value >= MinimumCut::Infinity / 2)

@@ -23,7 +23,7 @@
 // error (the caller then grows the patch instead). Cuts elsewhere (around a handle of a genus-2
 // model the two sides also meet the long way round) are dropped.
 //
-// Speed: the cut is first solved among the tets near the loop (its bounding box grown by a quarter,
+// Speed: the cut is first solved among the tets near the loop (its bounding box grown by a tenth,
 // then by all, of its diagonal) and only then on the whole mesh. A cut that reaches the border of
 // such a region is no disk bounded by the loop, so a region never gives a wrong patch, only a
 // retry. (Measured on the 125k-tet hand: the whole mesh took 12 s for one patch.)
@@ -63,8 +63,11 @@ struct PatchCutInput
 inline constexpr const char* CutStrategy = "minimum cut";
 
 /// The regions a loop's patch is first looked for in: its bounding box grown by these margins
-/// times its diagonal (the last, infinite, is the whole mesh). Shared with PatchSpan.h.
-inline constexpr double LoopRegionMargins[] = { 0.25, 1.0, std::numeric_limits<double>::infinity() };
+/// times its diagonal (the last, infinite, is the whole mesh). Shared with PatchSpan.h. A tenth
+/// first (a least-area surface stays near the convex hull of its loop): on the hand with 21
+/// anchors every patch found with a quarter was also found with a tenth, and the patch stage took
+/// 167 / 101 s instead of 176 / 120 s (base / bent copy).
+inline constexpr double LoopRegionMargins[] = { 0.1, 1.0, std::numeric_limits<double>::infinity() };
 
 /// Per tet: 1 when its centroid lies in the loop's bounding box grown by `margin` times the box's
 /// diagonal (every tet for an infinite margin).

@@ -373,7 +373,7 @@ PatchResult spanInRegion(const TetMesh& mesh, const std::vector<Id>& loop, const
       const double delta = cut.solve() + constant;
       if (!cut.converged())
       {
-        result.error = "the least-area span did not converge within " + std::to_string(MinimumCut::MaxPhases) + " phases";
+        result.error = "the least-area span's minimum cut did not converge within its augmentation bound";
         return result;
       }
       if (delta < bestDelta)

@@ -69,8 +69,10 @@ void followMesh(ModelComplex& model, const SplitResult& split)
 }
 } // namespace
 
-SkeletonRefinementResult makeSkeletonFull(ModelComplex& model)
+SkeletonRefinementResult makeSkeletonFull(ModelComplex& model, const std::vector<char>& near)
 {
+  // New points are never flagged: the splits of this pass never need splitting again.
+  const auto isNear = [&](Id v) { return near.empty() || (v < static_cast<Id>(near.size()) && near[v]); };
   TetMesh& mesh = model.mesh;
   model.anchorOfPoint.resize(mesh.numberOfPoints(), InvalidId);
   model.tetDomain.resize(mesh.numberOfTets(), InvalidId);
@@ -92,7 +94,8 @@ SkeletonRefinementResult makeSkeletonFull(ModelComplex& model)
   for (Id e = 0; e < edgeCount; ++e)
   {
     const EdgeVertices ends = mesh.edgeVertices(e);
-    if (!sets.vertex[ends[0]] || !sets.vertex[ends[1]] || sets.edges.count(edgeKey(ends[0], ends[1])))
+    if (!sets.vertex[ends[0]] || !sets.vertex[ends[1]] || (!isNear(ends[0]) && !isNear(ends[1])) ||
+        sets.edges.count(edgeKey(ends[0], ends[1])))
     {
       continue;
     }
@@ -104,7 +107,8 @@ SkeletonRefinementResult makeSkeletonFull(ModelComplex& model)
   for (Id f = 0; f < faceCount; ++f)
   {
     const Triangle v = mesh.faceVertices(f);
-    if (sets.face[f] || !sets.vertex[v[0]] || !sets.vertex[v[1]] || !sets.vertex[v[2]])
+    if (sets.face[f] || !sets.vertex[v[0]] || !sets.vertex[v[1]] || !sets.vertex[v[2]] ||
+        (!isNear(v[0]) && !isNear(v[1]) && !isNear(v[2])))
     {
       continue;
     }

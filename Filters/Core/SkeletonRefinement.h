@@ -16,7 +16,8 @@
 // sector between two patches around a curve always has a face to a free vertex. Without it,
 // TetGen meshes often join two boundary vertices by an interior edge (thin parts of the solid),
 // and the interior curves' and patches' neighbourhoods are cut into unreachable islands.
-// Cost: a scan of the mesh's edges and faces plus O(star) per split.
+// Cost: a scan of the mesh's edges and faces plus O(star) per split. The volume decomposition makes
+// it full only near the next patch's loop (the `near` points), see VolumeDecomposition.h.
 #pragma once
 
 #include "CellComplex.h"
@@ -31,7 +32,8 @@ struct SkeletonRefinementResult
 };
 
 /// Makes the skeleton of `model` full (see above). anchorOfPoint and tetDomain follow the mesh
-/// (new points are no anchors, new tets take their parent's domain).
-SkeletonRefinementResult makeSkeletonFull(ModelComplex& model);
+/// (new points are no anchors, new tets take their parent's domain). With `near` (per point), only
+/// the edges and faces with a flagged vertex are split: the skeleton is full there.
+SkeletonRefinementResult makeSkeletonFull(ModelComplex& model, const std::vector<char>& near = {});
 
 } // namespace crossvol

@@ -39,6 +39,33 @@ Vec3 tetCentroid(const TetMesh& mesh, Id t)
   return centroid;
 }
 
+/// Adds the tets a refinement step created and its time to the profile, when it goes out of scope.
+class ProfiledRefinement
+{
+public:
+  ProfiledRefinement(const TetMesh& mesh, Id& tets, double& seconds)
+    : Mesh(mesh)
+    , Tets(tets)
+    , Seconds(seconds)
+    , Before(mesh.numberOfTets())
+  {
+  }
+  ~ProfiledRefinement()
+  {
+    Tets += Mesh.numberOfTets() - Before;
+    Seconds += Watch.seconds();
+  }
+  ProfiledRefinement(const ProfiledRefinement&) = delete;
+  ProfiledRefinement& operator=(const ProfiledRefinement&) = delete;
+
+private:
+  const TetMesh& Mesh;
+  Id& Tets;
+  double& Seconds;
+  const Id Before;
+  Stopwatch Watch;
+};
+
 /// Curve paths of every template edge into the skeleton (CurvePaths.h).
 std::string collectCurvePaths(const ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton)
 {
@@ -251,13 +278,14 @@ std::string thinSectorTets(const ModelComplex& model, const TemplateComplex& psi
   });
 }
 
-/// Restores the full-skeleton invariant (SkeletonRefinement.h) after the skeleton grew; when that
-/// refined the mesh, the skeleton lookups are rebuilt and `region` (mesh-sized) is dropped. Curve
-/// paths stay valid: the refinement never cuts a skeleton edge.
+/// Makes the skeleton full (SkeletonRefinement.h) at the points flagged in `near` (everywhere when
+/// empty); when that refined the mesh, the skeleton lookups are rebuilt and `region` (mesh-sized)
+/// is dropped. Curve paths stay valid: the refinement never cuts a skeleton edge.
 std::string keepSkeletonFull(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton,
-  std::unique_ptr<PatchRegion>& region)
+  std::unique_ptr<PatchRegion>& region, ConstructionProfile& profile, const std::vector<char>& near = {})
 {
-  const SkeletonRefinementResult refined = makeSkeletonFull(model);
+  const ProfiledRefinement tally(model.mesh, profile.tetsFullSkeleton, profile.refineSeconds);
+  const SkeletonRefinementResult refined = makeSkeletonFull(model, near);
   if (refined.edgeSplits + refined.faceSplits == 0)
   {
     return {};
@@ -319,13 +347,47 @@ Id splitSkeletonEdges(ModelComplex& model, const std::vector<EdgeVertices>& edge
   return splits;
 }
 
+/// How many edge rings around a loop the skeleton is made full in before its patch is built.
+constexpr int RoomRings = 3;
+
+/// Points within RoomRings edges of the loop.
+std::vector<char> pointsNearLoop(const TetMesh& mesh, const std::vector<Id>& loop)
+{
+  std::vector<char> near(mesh.numberOfPoints(), 0);
+  std::vector<Id> front = loop;
+  for (Id v : loop)
+  {
+    near[v] = 1;
+  }
+  for (int ring = 0; ring < RoomRings; ++ring)
+  {
+    std::vector<Id> next;
+    for (Id v : front)
+    {
+      for (Id e : mesh.vertexEdges(v))
+      {
+        const Id u = mesh.otherVertex(e, v);
+        if (!near[u])
+        {
+          near[u] = 1;
+          next.push_back(u);
+        }
+      }
+    }
+    front.swap(next);
+  }
+  return near;
+}
+
 /// How often the room around the loop is refined before the patch is tried with what there is.
 constexpr int MaxRefinementRounds = 3;
 
 /// Forbidden tets of f under `rule`, after refining thin sectors (bounded rounds). Refinement changes the mesh: the skeleton lookups are rebuilt and `region` dropped.
 std::string prepareRoom(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton, Id f,
-  const std::vector<Id>& loop, ObstacleRule rule, std::unique_ptr<PatchRegion>& region, std::vector<char>& forbidden)
+  const std::vector<Id>& loop, ObstacleRule rule, std::unique_ptr<PatchRegion>& region, std::vector<char>& forbidden,
+  ConstructionProfile& profile)
 {
+  const ProfiledRefinement tally(model.mesh, profile.tetsThinSectors, profile.refineSeconds);
   for (int round = 0;; ++round)
   {
     std::vector<Id> tight;
@@ -453,8 +515,9 @@ constexpr int MaxTubeRounds = 3;
 /// Makes the loop of f a tube (loopContactsToSplit), in bounded rounds; the skeleton lookups are
 /// rebuilt after any split. Returns an error or "".
 std::string refineAroundLoop(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton,
-  std::unique_ptr<PatchRegion>& region, Id f)
+  std::unique_ptr<PatchRegion>& region, Id f, ConstructionProfile& profile)
 {
+  const ProfiledRefinement tally(model.mesh, profile.tetsLoopTubes, profile.refineSeconds);
   for (int round = 0; round < MaxTubeRounds; ++round)
   {
     const std::vector<EdgeVertices> contacts = loopContactsToSplit(model.mesh, faceLoop(psi, skeleton, f));
@@ -474,7 +537,7 @@ std::string refineAroundLoop(ModelComplex& model, const TemplateComplex& psi, Sk
 }
 
 std::string attemptPatch(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton,
-  std::unique_ptr<PatchRegion>& region, Id f, bool allowGrowth, PatchResult& patch);
+  std::unique_ptr<PatchRegion>& region, Id f, bool allowGrowth, PatchResult& patch, ConstructionProfile& profile);
 
 /// How often the stars at loop edges that could not be closed are refined before f is given up.
 constexpr int MaxClosingRefinements = 2;
@@ -484,12 +547,13 @@ constexpr int MaxClosingRefinements = 2;
 /// subdivides those vertices' links (the room a closing needs there), and f is tried again.
 std::string buildPatch(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton,
   std::unique_ptr<PatchRegion>& region, Id f, bool allowGrowth, int closingRefinements, Id& patchesCut,
-  Id& patchesSpanned)
+  Id& patchesSpanned, ConstructionProfile& profile)
 {
+  bool everywhere = false;
   for (int round = 0;; ++round)
   {
     PatchResult patch;
-    const std::string error = attemptPatch(model, psi, skeleton, region, f, allowGrowth, patch);
+    const std::string error = attemptPatch(model, psi, skeleton, region, f, allowGrowth, patch, profile);
     if (error.empty() && patch.stats.growthStrategy == CutStrategy)
     {
       ++patchesCut;
@@ -497,6 +561,19 @@ std::string buildPatch(ModelComplex& model, const TemplateComplex& psi, Skeleton
     if (error.empty() && patch.stats.growthStrategy == SpanStrategy)
     {
       ++patchesSpanned;
+    }
+    if (!error.empty() && !everywhere)
+    {
+      // The skeleton is full only near the loops built so far; a patch that found no room may
+      // need it elsewhere (between two patches far from its loop): once everywhere, then again.
+      everywhere = true;
+      const std::string fatal = keepSkeletonFull(model, psi, skeleton, region, profile);
+      if (!fatal.empty())
+      {
+        return describeTemplateFace(psi, f) + ": " + fatal;
+      }
+      --round;
+      continue;
     }
     if (error.empty() || patch.uncoveredLoopEdges.empty() || round >= closingRefinements)
     {
@@ -512,6 +589,7 @@ std::string buildPatch(ModelComplex& model, const TemplateComplex& psi, Skeleton
         stars.insert(stars.end(), model.mesh.vertexTets(v).begin(), model.mesh.vertexTets(v).end());
       }
     }
+    const ProfiledRefinement tally(model.mesh, profile.tetsClosing, profile.refineSeconds);
     if (splitAtCentroids(model, stars) == 0)
     {
       return error;
@@ -534,7 +612,8 @@ constexpr int MaxPinchRounds = 3;
 /// the gap widens) and it is tried again, at most MaxPinchRounds times. `patch` is the last span;
 /// a non-empty return is a fatal error (the skeleton could not be rebuilt).
 std::string spanWithRoom(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton,
-  std::unique_ptr<PatchRegion>& region, Id f, const std::vector<Id>& loop, PatchResult& patch, bool& meshChanged)
+  std::unique_ptr<PatchRegion>& region, Id f, const std::vector<Id>& loop, PatchResult& patch, bool& meshChanged,
+  ConstructionProfile& profile)
 {
   for (int round = 0;; ++round)
   {
@@ -546,7 +625,9 @@ std::string spanWithRoom(ModelComplex& model, const TemplateComplex& psi, Skelet
       patch.error = unusable;
       return {};
     }
+    Stopwatch spanning;
     patch = spanPatch(model.mesh, loop, classes);
+    profile.spanSeconds += spanning.seconds();
     if (patch.ok() && !foreignContacts(model.mesh, skeleton, loop, patch.faces).empty())
     {
       patch.error = "the least-area span touches another curve or patch";
@@ -570,6 +651,7 @@ std::string spanWithRoom(ModelComplex& model, const TemplateComplex& psi, Skelet
     }
     std::sort(room.begin(), room.end());
     room.erase(std::unique(room.begin(), room.end()), room.end());
+    const ProfiledRefinement tally(model.mesh, profile.tetsSpanRoom, profile.refineSeconds);
     if (splitFreeEdgesAt(model, skeleton, room) == 0)
     {
       return {};
@@ -586,10 +668,17 @@ std::string spanWithRoom(ModelComplex& model, const TemplateComplex& psi, Skelet
 }
 
 std::string attemptPatch(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton,
-  std::unique_ptr<PatchRegion>& region, Id f, bool allowGrowth, PatchResult& patch)
+  std::unique_ptr<PatchRegion>& region, Id f, bool allowGrowth, PatchResult& patch, ConstructionProfile& profile)
 {
   {
-    const std::string error = refineAroundLoop(model, psi, skeleton, region, f);
+    const std::string error = keepSkeletonFull(model, psi, skeleton, region, profile, pointsNearLoop(model.mesh, faceLoop(psi, skeleton, f)));
+    if (!error.empty())
+    {
+      return describeTemplateFace(psi, f) + ": " + error;
+    }
+  }
+  {
+    const std::string error = refineAroundLoop(model, psi, skeleton, region, f, profile);
     if (!error.empty())
     {
       return error;
@@ -605,7 +694,7 @@ std::string attemptPatch(ModelComplex& model, const TemplateComplex& psi, Skelet
     for (int round = 0; round <= MaxContactRounds; ++round)
     {
       std::vector<char> forbidden;
-      const std::string error = prepareRoom(model, psi, skeleton, f, loop, rule, region, forbidden);
+      const std::string error = prepareRoom(model, psi, skeleton, f, loop, rule, region, forbidden, profile);
       if (!error.empty())
       {
         return describeTemplateFace(psi, f) + ": " + error;
@@ -626,7 +715,9 @@ std::string attemptPatch(ModelComplex& model, const TemplateComplex& psi, Skelet
         // Where both sides of every loop edge are known, the least-area cut first (PatchCut.h).
         PatchCutInput input;
         const std::string unusable = patchCutInput(model, psi, skeleton, f, loop, input);
+        Stopwatch cutting;
         patch = unusable.empty() ? cutPatch(model.mesh, loop, input) : PatchResult{};
+        profile.cutSeconds += cutting.seconds();
         patch.error = unusable.empty() ? patch.error : unusable;
         if (patch.ok() && foreignContacts(model.mesh, skeleton, loop, patch.faces).empty())
         {
@@ -634,7 +725,7 @@ std::string attemptPatch(ModelComplex& model, const TemplateComplex& psi, Skelet
         }
         // Where the sides are not known (or the cut failed): the least-area span (PatchSpan.h).
         bool meshChanged = false;
-        const std::string fatal = spanWithRoom(model, psi, skeleton, region, f, loop, patch, meshChanged);
+        const std::string fatal = spanWithRoom(model, psi, skeleton, region, f, loop, patch, meshChanged, profile);
         if (!fatal.empty())
         {
           return describeTemplateFace(psi, f) + ": " + fatal;
@@ -649,7 +740,7 @@ std::string attemptPatch(ModelComplex& model, const TemplateComplex& psi, Skelet
         }
         if (meshChanged)
         {
-          const std::string error = prepareRoom(model, psi, skeleton, f, loop, rule, region, forbidden);
+          const std::string error = prepareRoom(model, psi, skeleton, f, loop, rule, region, forbidden, profile);
           if (!error.empty())
           {
             return describeTemplateFace(psi, f) + ": " + error;
@@ -657,7 +748,9 @@ std::string attemptPatch(ModelComplex& model, const TemplateComplex& psi, Skelet
           region = region ? std::move(region) : std::make_unique<PatchRegion>(model.mesh);
         }
       }
+      Stopwatch growing;
       patch = constructPatch(model, loop, forbidden, options, *region);
+      profile.growSeconds += growing.seconds();
       for (Id e : patch.uncoveredLoopEdges)
       {
         patch.uncoveredEnds.push_back(model.mesh.edgeVertices(e));
@@ -671,6 +764,7 @@ std::string attemptPatch(ModelComplex& model, const TemplateComplex& psi, Skelet
       if (!patch.ok() && !contacts.empty() && rule != ObstacleRule::TouchesSkeleton && round < MaxContactRounds)
       {
         banned.insert(banned.end(), contacts.begin(), contacts.end());
+        const ProfiledRefinement tally(model.mesh, profile.tetsContactRoom, profile.refineSeconds);
         if (splitFreeEdgesAt(model, skeleton, contacts) > 0)
         {
           region.reset();
@@ -699,7 +793,7 @@ std::string attemptPatch(ModelComplex& model, const TemplateComplex& psi, Skelet
     model.patchFaces.push_back({ model.mesh.faceVertices(meshFace), f });
     addPatchFace(model.mesh, meshFace, f, skeleton);
   }
-  return keepSkeletonFull(model, psi, skeleton, region);
+  return {};
 }
 
 /// Curves of face f's loop with no built patch around them yet (f would be their first patch, so
@@ -772,7 +866,7 @@ constexpr Id MaxTetGrowth = 24;
 /// row, every success builds a face, at most MaxFailedGrowths growths fail, and a face gets
 /// closing refinements only the first time it is grown.
 std::string buildInteriorPatches(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton,
-  const ProgressCallback& progress, Id& patchesBuilt, Id& patchesCut, Id& patchesSpanned)
+  const ProgressCallback& progress, Id& patchesBuilt, Id& patchesCut, Id& patchesSpanned, ConstructionProfile& profile)
 {
   std::unique_ptr<PatchRegion> region;
   const Id missing = static_cast<Id>(std::count(skeleton.faceBuilt.begin(), skeleton.faceBuilt.end(), 0));
@@ -787,6 +881,12 @@ std::string buildInteriorPatches(ModelComplex& model, const TemplateComplex& psi
     if (c == InvalidId)
     {
       const bool done = std::all_of(skeleton.faceBuilt.begin(), skeleton.faceBuilt.end(), [](char b) { return b != 0; });
+      if (done && firstFailure.empty())
+      {
+        // Full everywhere at the end: the map (MVCWarp) needs no tet with all four points on the
+        // skeleton, which no untangling can move.
+        return keepSkeletonFull(model, psi, skeleton, region, profile);
+      }
       return !firstFailure.empty() ? firstFailure
         : done                     ? std::string()
                                    : "some template cells are not connected to the boundary through faces";
@@ -796,7 +896,7 @@ std::string buildInteriorPatches(ModelComplex& model, const TemplateComplex& psi
     // model and the larger sphere), so a face gets them once, and alternatives none.
     const bool grow = failedGrowthsLeft > 0;
     const int refinements = grow && failures == 0 && !grownBefore[g] ? MaxClosingRefinements : 0;
-    const std::string error = buildPatch(model, psi, skeleton, region, g, grow, refinements, patchesCut, patchesSpanned);
+    const std::string error = buildPatch(model, psi, skeleton, region, g, grow, refinements, patchesCut, patchesSpanned, profile);
     grownBefore[g] = grownBefore[g] || grow;
     if (!error.empty())
     {
@@ -888,7 +988,9 @@ VolumeDecompositionResult decomposeVolume(ModelComplex& model, const TemplateCom
   result.error = result.error.empty() ? collectCurvePaths(model, psi, skeleton) : result.error;
   if (result.error.empty())
   {
-    result.error = buildInteriorPatches(model, psi, skeleton, progress, result.patchesBuilt, result.patchesCut, result.patchesSpanned);
+    result.profile.tetsAtStart = model.mesh.numberOfTets();
+    result.error = buildInteriorPatches(
+      model, psi, skeleton, progress, result.patchesBuilt, result.patchesCut, result.patchesSpanned, result.profile);
   }
   result.patchSeconds = stopwatch.seconds();
   if (!result.error.empty())

@@ -21,8 +21,14 @@
 //   existing patch (the tracer's free-vertex rule), but tracing first keeps the tracer's mesh
 //   refinements away from the patches.
 // - Room is an invariant, not a repair (SkeletonRefinement.h): the skeleton is made full before
-//   tracing, after tracing and after every patch (no mesh edge or face joins skeleton vertices
-//   without being skeleton), so there is a layer of free vertices next to every curve and patch.
+//   tracing, after tracing, and before every patch within RoomRings (3) edge rings of its loop
+//   (no mesh edge or face there joins skeleton vertices without being skeleton), so there is a
+//   layer of free vertices next to the curves and patches the new patch passes. Everywhere only
+//   when a face fails (then it is tried again once) and when all patches are built (the map needs
+//   no tet with four points on the skeleton: untangling cannot move them): least-area patches press against each other
+//   over their whole area, and making the skeleton full everywhere after every patch split 1.6M
+//   tets into the hand's mesh (21 anchors; 93 % of the splits between two interior patches);
+//   near the loops it is 1.3M, the patch stage's time unchanged (measured, benchmark profile).
 // - Before a patch, its loop is made a tube (loopContactsToSplit): consecutive loop vertex stars
 //   meet exactly in their edge's ring and other stars not at all, which the growing's sweep needs
 //   (PatchGrowth.h). Spokes are split, never loop edges (that only moves a pinch along the loop).
@@ -56,6 +62,21 @@
 
 namespace crossvol
 {
+/// Where the patch construction spends its tets and its time (the benchmark prints it): tets
+/// added by each kind of refinement, and seconds per kind of work.
+struct ConstructionProfile
+{
+  Id tetsAtStart = 0;         ///< when the interior patches start (after the curves)
+  Id tetsFullSkeleton = 0;    ///< keeping the skeleton full after each patch (SkeletonRefinement.h)
+  Id tetsLoopTubes = 0;       ///< making each loop a tube (loopContactsToSplit)
+  Id tetsThinSectors = 0;     ///< thin sectors and patch wedges at loop vertices
+  Id tetsClosing = 0;         ///< stars of loop edges a growth could not close
+  Id tetsSpanRoom = 0;        ///< room where a span touched itself
+  Id tetsContactRoom = 0;     ///< room next to contacts of a grown patch
+  double cutSeconds = 0, spanSeconds = 0, growSeconds = 0;
+  double refineSeconds = 0;   ///< all of the above refinements, with the skeleton rebuilds after them
+};
+
 struct VolumeDecompositionResult
 {
   std::string error; ///< empty on success; else the template face / cell that failed and why
@@ -65,6 +86,7 @@ struct VolumeDecompositionResult
   Id patchesSpanned = 0; ///< of those, found as a least-area span (PatchSpan.h)
   Id newPoints = 0; ///< points created by the curve tracer's refinements
   double curveSeconds = 0, patchSeconds = 0, labelSeconds = 0;
+  ConstructionProfile profile;
 };
 
 /// Decomposes the interior of `model` after decomposeBoundary: interior curves and patches are

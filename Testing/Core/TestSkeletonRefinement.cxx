@@ -12,6 +12,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <set>
 
 using namespace crossvol;
@@ -38,9 +39,11 @@ ModelComplex decomposedCube(TemplateComplex& psi)
   return model;
 }
 
-/// Edges and faces joining skeleton vertices that are not skeleton: the invariant's violations.
-std::pair<Id, Id> nonFullCount(const ModelComplex& model)
+/// Edges and faces joining skeleton vertices that are not skeleton: the invariant's violations
+/// (with `near`: only those with a flagged vertex).
+std::pair<Id, Id> nonFullCount(const ModelComplex& model, const std::vector<char>& near = {})
 {
+  const auto counted = [&](Id v) { return near.empty() || (v < static_cast<Id>(near.size()) && near[v]); };
   std::set<std::pair<Id, Id>> skeletonEdges;
   std::set<Triangle> skeletonFaces;
   std::vector<char> onSkeleton(model.mesh.numberOfPoints(), 0);
@@ -68,12 +71,18 @@ std::pair<Id, Id> nonFullCount(const ModelComplex& model)
   for (Id e = 0; e < model.mesh.numberOfEdges(); ++e)
   {
     const EdgeVertices& v = model.mesh.edgeVertices(e);
-    edges += (onSkeleton[v[0]] && onSkeleton[v[1]] && !skeletonEdges.count(std::minmax(v[0], v[1]))) ? 1 : 0;
+    edges += (onSkeleton[v[0]] && onSkeleton[v[1]] && (counted(v[0]) || counted(v[1])) &&
+               !skeletonEdges.count(std::minmax(v[0], v[1])))
+      ? 1
+      : 0;
   }
   for (Id f = 0; f < model.mesh.numberOfFaces(); ++f)
   {
     const Triangle& v = model.mesh.faceVertices(f);
-    faces += (onSkeleton[v[0]] && onSkeleton[v[1]] && onSkeleton[v[2]] && !skeletonFaces.count(v)) ? 1 : 0;
+    faces += (onSkeleton[v[0]] && onSkeleton[v[1]] && onSkeleton[v[2]] && (counted(v[0]) || counted(v[1]) || counted(v[2])) &&
+               !skeletonFaces.count(v))
+      ? 1
+      : 0;
   }
   return { edges, faces };
 }
@@ -100,4 +109,35 @@ TEST(SkeletonRefinement, MakesTheBoundarySkeletonFullAndKeepsItValid)
   // Once full, it stays full: a second pass splits nothing.
   const SkeletonRefinementResult again = makeSkeletonFull(model);
   EXPECT_EQ(again.edgeSplits + again.faceSplits, 0);
+}
+
+TEST(SkeletonRefinement, NearSomePointsOnlyTheirEdgesAndFacesAreSplit)
+{
+  // The volume decomposition makes the skeleton full only near the next patch's loop: the
+  // points of the half x < 0.5 of the unit cube here.
+  TemplateComplex psi;
+  ModelComplex model = decomposedCube(psi);
+  double lowest = 1e300, highest = -1e300;
+  for (Id v = 0; v < model.mesh.numberOfPoints(); ++v)
+  {
+    lowest = std::min(lowest, model.mesh.point(v)[0]);
+    highest = std::max(highest, model.mesh.point(v)[0]);
+  }
+  std::vector<char> near(model.mesh.numberOfPoints(), 0);
+  for (Id v = 0; v < model.mesh.numberOfPoints(); ++v)
+  {
+    near[v] = model.mesh.point(v)[0] < 0.5 * (lowest + highest) ? 1 : 0;
+  }
+  const auto everywhere = nonFullCount(model);
+  const auto nearBefore = nonFullCount(model, near);
+  ASSERT_GT(nearBefore.first, 0);
+  ASSERT_GT(everywhere.first, nearBefore.first); // some violations lie away from the flagged half
+  const SkeletonRefinementResult refined = makeSkeletonFull(model, near);
+  EXPECT_EQ(refined.refused, 0);
+  EXPECT_EQ(nonFullCount(model, near), std::make_pair(Id(0), Id(0)));
+  // Those away from it are left: every one of them joins two unflagged points.
+  EXPECT_GT(nonFullCount(model).first, 0);
+  EXPECT_TRUE(model.mesh.checkConsistency().empty());
+  const auto violations = validateDecomposition(model, psi, ValidationScope::BoundaryOnly);
+  EXPECT_TRUE(violations.empty()) << formatViolations(violations);
 }
