@@ -28,7 +28,8 @@
 //   no tet with four points on the skeleton: untangling cannot move them): least-area patches press against each other
 //   over their whole area, and making the skeleton full everywhere after every patch split 1.6M
 //   tets into the hand's mesh (21 anchors; 93 % of the splits between two interior patches);
-//   near the loops it is 1.3M, the patch stage's time unchanged (measured, benchmark profile).
+//   near the loops it is 1.3M before the final pass (which adds 0.24M), and later patches are cut
+//   and spanned on the smaller mesh (measured, benchmark profile).
 // - Before a patch, its loop is made a tube (loopContactsToSplit): consecutive loop vertex stars
 //   meet exactly in their edge's ring and other stars not at all, which the growing's sweep needs
 //   (PatchGrowth.h). Spokes are split, never loop edges (that only moves a pinch along the loop).
