@@ -16,6 +16,11 @@
 //   (TetMesh::tryMovePoint), which also keeps curves and patches from crossing (paper).
 // - Sweeps alternate curves, patches and free vertices until the largest move of a sweep is below
 //   `tolerance` times the bounding-box diagonal, or `maxSweeps` sweeps: every loop is bounded.
+//
+// Measured (crossvol map, cube -> larger sphere, 8 corners + centre, 19.5k source tets): stretching
+// cuts the inversions the untangling repairs from 4,566 to 833 (source domain image 2,485 -> 750),
+// but after untangling the L2 stretch is worse with it: mean 1.092 / max 47k against 1.076 / 9.7
+// without. The paper's claim (stretching lowers the L2 stretch) does not hold there yet.
 #pragma once
 
 #include "CellComplex.h"
