@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <limits>
 
 namespace crossvol
@@ -98,6 +99,13 @@ bool MinimumCut::growTrees(Id& meetingArc)
 {
   while (ActiveHead < ActiveQueue.size())
   {
+    if (ActiveHead >= 4096 && 2 * ActiveHead >= ActiveQueue.size())
+    {
+      // Drop the processed front of the queue: nodes are activated again after every adoption,
+      // so without this the queue grows with the number of augmentations, not with the graph.
+      ActiveQueue.erase(ActiveQueue.begin(), ActiveQueue.begin() + static_cast<std::ptrdiff_t>(ActiveHead));
+      ActiveHead = 0;
+    }
     const Id p = ActiveQueue[ActiveHead];
     if (InTree[p] == Free)
     {
