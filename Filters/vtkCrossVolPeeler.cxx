@@ -27,6 +27,8 @@ std::string vtkCrossVolPeeler::RunStage(crossvol::ModelComplex& model, const cro
   this->CurveSeconds = result.curveSeconds;
   this->PatchSeconds = result.patchSeconds;
   this->LabelSeconds = result.labelSeconds;
+  this->CurvesTracedFirst = result.curveOrder == crossvol::CurveOrder::AllFirst;
+  this->FailedOrderSeconds = result.failedOrderSeconds;
   return result.error;
 }
 
@@ -38,6 +40,8 @@ void vtkCrossVolPeeler::AddFieldData(vtkFieldData* fieldData) const
   bridge::addFieldValue(fieldData, "CurveSeconds", this->CurveSeconds);
   bridge::addFieldValue(fieldData, "PatchSeconds", this->PatchSeconds);
   bridge::addFieldValue(fieldData, "LabelSeconds", this->LabelSeconds);
+  bridge::addFieldValue(fieldData, "CurvesTracedFirst", static_cast<vtkIdType>(this->CurvesTracedFirst));
+  bridge::addFieldValue(fieldData, "FailedOrderSeconds", this->FailedOrderSeconds);
 }
 
 void vtkCrossVolPeeler::PrintSelf(ostream& os, vtkIndent indent)
@@ -48,4 +52,6 @@ void vtkCrossVolPeeler::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "CurveSeconds: " << this->CurveSeconds << "\n";
   os << indent << "PatchSeconds: " << this->PatchSeconds << "\n";
   os << indent << "LabelSeconds: " << this->LabelSeconds << "\n";
+  os << indent << "CurvesTracedFirst: " << this->CurvesTracedFirst << "\n";
+  os << indent << "FailedOrderSeconds: " << this->FailedOrderSeconds << "\n";
 }

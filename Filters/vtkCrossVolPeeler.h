@@ -11,11 +11,16 @@
  * Output: the model grid with the interior curves (VTK_LINE, `DomainId` = template edge id) and
  * interior patches (VTK_TRIANGLE, `DomainId` = template face id) appended, and every tet's
  * `DomainId` set to its C-poly (template cell id). Each missing curve is traced as by
- * vtkCrossVolCurveTracer; each missing patch is grown around its loop and peeled (LMF); the
+ * vtkCrossVolCurveTracer, but cell by cell just before the cell's patches (so it cannot pass
+ * through patches built before); each missing patch is a least-area cut or span, or is grown
+ * around its loop and peeled (LMF); the
  * pieces between the patches become the C-polys. Refinements append points, so the input's
  * point ids stay valid. Field data: `NumberOfSplits` (points added), `NumberOfCurves`
  * (interior curves traced), `NumberOfPatches` (interior patches built), `CurveSeconds`,
- * `PatchSeconds`, `LabelSeconds` (wall-clock time of the three steps).
+ * `PatchSeconds`, `LabelSeconds` (wall-clock time of the three steps), `CurvesTracedFirst` (0
+ * when the missing curves were traced cell by cell before each cell's patches, the paper's
+ * order; 1 when that failed and the construction was redone with every curve traced first, see
+ * Filters/Core/VolumeDecomposition.h) and `FailedOrderSeconds` (the time of that failed try).
  *
  * Errors (a model whose boundary is not decomposed, a curve or patch that cannot be built, a
  * C-poly that encloses a foreign anchor) are reported with the core's message, which names the
@@ -42,6 +47,8 @@ public:
   vtkGetMacro(CurveSeconds, double);
   vtkGetMacro(PatchSeconds, double);
   vtkGetMacro(LabelSeconds, double);
+  vtkGetMacro(CurvesTracedFirst, bool);
+  vtkGetMacro(FailedOrderSeconds, double);
   ///@}
 
 protected:
@@ -56,6 +63,8 @@ protected:
   double CurveSeconds = 0;
   double PatchSeconds = 0;
   double LabelSeconds = 0;
+  bool CurvesTracedFirst = false;
+  double FailedOrderSeconds = 0;
 
 private:
   vtkCrossVolPeeler(const vtkCrossVolPeeler&) = delete;

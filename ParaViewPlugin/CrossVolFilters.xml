@@ -134,10 +134,11 @@
 
     <SourceProxy name="CrossVolPeeler" class="vtkCrossVolPeeler" label="CrossVol Peeler">
       <Documentation short_help="Interior curves, interior patches and C-polys: the volumetric decomposition.">
-        The advancing front from the boundary patches inward: traces every interior edge of the template that has
-        no curve yet, builds every interior patch by growing a region around its loop and peeling it (DomainId =
+        The advancing front from the boundary patches inward: cell by cell, traces the cell's interior edges that
+        have no curve yet, builds every interior patch by growing a region around its loop and peeling it (DomainId =
         template face id), and labels every tet with its C-poly (DomainId = template cell id). Field data:
-        NumberOfSplits (points added), NumberOfCurves, NumberOfPatches, CurveSeconds, PatchSeconds, LabelSeconds.
+        NumberOfSplits (points added), NumberOfCurves, NumberOfPatches, CurveSeconds, PatchSeconds, LabelSeconds,
+        CurvesTracedFirst (1 when the paper's cell-by-cell curve order failed and every curve was traced first), FailedOrderSeconds.
       </Documentation>
       <InputProperty name="Input" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>

@@ -144,16 +144,22 @@ bool runCase(const std::string& meshDir, const Case& c, bool boundaryOnly)
     allPassed = allPassed && verdict.empty();
     std::printf("%-28s %4s %4zu %8d %6.2f %6.2f %6s %6.2f %6.2f %6.2f %5d %4d %4d %7.0f  %s\n", c.name.c_str(), names[index++],
       c.anchors.size() + c.interiorAnchors.size(), model->mesh.numberOfTets(), tMesh, tLayout, convex ? "convex" : "-",
-      tBoundary, volume.curveSeconds, volume.patchSeconds + volume.labelSeconds, volume.patchesBuilt, volume.patchesCut, volume.patchesSpanned, peakMegabytes(),
+      tBoundary, volume.curveSeconds, volume.patchSeconds + volume.labelSeconds + volume.failedOrderSeconds, volume.patchesBuilt, volume.patchesCut, volume.patchesSpanned, peakMegabytes(),
       verdict.empty() ? "PASS" : ("FAIL " + verdict).c_str());
+    if (!volume.failedOrderError.empty())
+    {
+      // The patch column holds both constructions (decomposeVolume's fallback order).
+      std::printf("    curves traced cell by cell failed after %.2f s (%s); then traced all first\n",
+        volume.failedOrderSeconds, volume.failedOrderError.substr(0, 160).c_str());
+    }
     const ConstructionProfile& p = volume.profile;
     if (p.tetsAtStart > 0)
     {
       // The patch stage's profile: tets added by each refinement, then seconds per kind of work.
       std::printf("    patch profile: %d tets at start; added: full skeleton %d, loop tubes %d, thin sectors %d, "
-                  "closing %d, span room %d, contact room %d; seconds: cut %.2f, span %.2f, grow %.2f, refine %.2f\n",
+                  "closing %d, span room %d, contact room %d; seconds: trace %.2f, cut %.2f, span %.2f, grow %.2f, refine %.2f\n",
         p.tetsAtStart, p.tetsFullSkeleton, p.tetsLoopTubes, p.tetsThinSectors, p.tetsClosing, p.tetsSpanRoom,
-        p.tetsContactRoom, p.cutSeconds, p.spanSeconds, p.growSeconds, p.refineSeconds);
+        p.tetsContactRoom, p.traceSeconds, p.cutSeconds, p.spanSeconds, p.growSeconds, p.refineSeconds);
     }
     std::fflush(stdout);
   }
@@ -191,7 +197,7 @@ int main(int argc, char* argv[])
   const SurfaceMesh hand = surfaceOf("hand.off");
   cases.push_back({ "hand 125k / bent hand", "hand.off", farthestPointAnchors(hand, 21), {}, 125000, 0.6 });
   const SurfaceMesh eight = surfaceOf("eight.off");
-  cases.push_back({ "eight (genus 2) / bent", "eight.off", farthestPointAnchors(eight, 36), {}, 0, 2.0 });
+  cases.push_back({ "eight (genus 2) / bent", "eight.off", farthestPointAnchors(eight, 48), {}, 0, 2.0 });
   const SurfaceMesh cube = surfaceOf("cube.off");
   std::vector<Anchor> corners;
   for (size_t i = 0; i < cube.points.size(); ++i)

@@ -87,6 +87,11 @@ vtkSmartPointer<vtkUnstructuredGrid> runInteriorStage(const std::string& stage,
           << peeler->GetNumberOfPatches() << " patches built, " << peeler->GetNumberOfSplits()
           << " new points (curves " << peeler->GetCurveSeconds() << " s, patches "
           << peeler->GetPatchSeconds() << " s, C-polys " << peeler->GetLabelSeconds() << " s)";
+  if (peeler->GetCurvesTracedFirst())
+  {
+    figures << "; the curves traced cell by cell failed after " << peeler->GetFailedOrderSeconds()
+            << " s, so all were traced first";
+  }
   return peeler->GetOutput();
 }
 } // namespace

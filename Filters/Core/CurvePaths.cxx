@@ -44,7 +44,8 @@ Id vertexOfAnchor(const ModelComplex& model, Id anchor)
   return it == model.anchorOfPoint.end() ? InvalidId : static_cast<Id>(it - model.anchorOfPoint.begin());
 }
 
-std::string curvePathsOf(const ModelComplex& model, const TemplateComplex& psi, std::vector<std::vector<Id>>& paths)
+std::string curvePathsOf(
+  const ModelComplex& model, const TemplateComplex& psi, std::vector<std::vector<Id>>& paths, bool allowUntraced)
 {
   const Id edgeCount = static_cast<Id>(psi.edges.size());
   std::vector<std::multimap<Id, Id>> neighbours(edgeCount);
@@ -62,6 +63,10 @@ std::string curvePathsOf(const ModelComplex& model, const TemplateComplex& psi, 
   paths.assign(edgeCount, {});
   for (Id e = 0; e < edgeCount; ++e)
   {
+    if (allowUntraced && counts[e] == 0)
+    {
+      continue;
+    }
     paths[e] = walkCurve(model, psi, e, neighbours[e], counts[e]);
     if (paths[e].empty())
     {

@@ -16,6 +16,9 @@ Id vertexOfAnchor(const ModelComplex& model, Id anchor);
 
 /// paths[e] = the vertices of template edge e's curve from the vertex of anchor psi.edges[e][0] to
 /// that of psi.edges[e][1]. Returns an error naming the first template edge whose curve edges do
-/// not form one simple path between its anchors (or a curve edge with no template edge).
-std::string curvePathsOf(const ModelComplex& model, const TemplateComplex& psi, std::vector<std::vector<Id>>& paths);
+/// not form one simple path between its anchors (or a curve edge with no template edge). With
+/// `allowUntraced`, a template edge without any curve edge gets an empty path instead (the
+/// volumetric construction traces interior curves with the first patch that needs them).
+std::string curvePathsOf(const ModelComplex& model, const TemplateComplex& psi, std::vector<std::vector<Id>>& paths,
+  bool allowUntraced = false);
 } // namespace crossvol

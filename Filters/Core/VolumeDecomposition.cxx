@@ -69,7 +69,7 @@ private:
 /// Curve paths of every template edge into the skeleton (CurvePaths.h).
 std::string collectCurvePaths(const ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton)
 {
-  return curvePathsOf(model, psi, skeleton.curvePaths);
+  return curvePathsOf(model, psi, skeleton.curvePaths, true);
 }
 
 void addPatchFace(const TetMesh& mesh, Id meshFace, Id templateFace, Skeleton& skeleton)
@@ -856,10 +856,60 @@ constexpr int MaxAlternatives = 3;
 /// success, took the mesh from 28k to 493k tets and one attempt 639 s).
 constexpr int MaxFailedGrowths = 3;
 /// The patch construction stops when its refinements (room next to curves and patches, closing and
-/// pinch refinements) have multiplied the tets it started with by more than this. Measured: the
-/// hand with 21 anchors decomposes going from 125k input tets to 1.9M (3 minutes); a random
-/// 19-anchor set on the hand refined to 5M tets (2.2 GB) in 17 minutes and then failed anyway.
+/// pinch refinements, the curves' virtual-edge splits) have taken the mesh over MaxTetGrowth times
+/// the tets it started with, and over MinTetBound. Measured: the hand with 21 anchors decomposes
+/// going from 125k tets to 1.9M (3 minutes); a random 19-anchor set on the hand refined to 5M tets
+/// (2.2 GB) in 17 minutes and then failed anyway; the genus-2 eight with 48 anchors decomposes
+/// going from 12k tets to 0.7M (60 times: its curves and patches crowd a coarse mesh), hence the
+/// floor.
 constexpr Id MaxTetGrowth = 24;
+constexpr Id MinTetBound = 2000000;
+
+/// Traces the interior curves of cell c's faces that have none yet (InteriorCurveTracer.h),
+/// shortest first, as the paper does for a C-poly before its patches (section 3.2): after the
+/// patches built so far, which a curve cannot pass through (the tracer's free-vertex rule), so it
+/// stays on the side of the front where c is; the cell's curves together, so that long ones route
+/// around short ones as in traceMissingInteriorCurves.
+std::string traceCurvesOfCell(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton,
+  std::unique_ptr<PatchRegion>& region, Id c, ConstructionProfile& profile)
+{
+  std::vector<std::pair<double, Id>> untraced;
+  for (Id f : psi.cellFaces[c])
+  {
+    for (const auto& [e, backwards] : loopEdges(psi, f))
+    {
+      (void)backwards;
+      if (skeleton.curvePaths[e].empty())
+      {
+        const Id a = vertexOfAnchor(model, psi.edges[e][0]), b = vertexOfAnchor(model, psi.edges[e][1]);
+        untraced.push_back({ distance(model.mesh.point(a), model.mesh.point(b)), e });
+      }
+    }
+  }
+  if (untraced.empty())
+  {
+    return {};
+  }
+  std::sort(untraced.begin(), untraced.end());
+  untraced.erase(std::unique(untraced.begin(), untraced.end()), untraced.end());
+  Stopwatch tracing;
+  for (const auto& [length, e] : untraced)
+  {
+    (void)length;
+    const TraceResult traced = traceInteriorCurve(model, psi, e);
+    if (!traced.error.empty())
+    {
+      return describeCell(psi, c) + ": " + traced.error;
+    }
+    ++profile.curvesTraced;
+    profile.curvePoints += static_cast<Id>(traced.newPoints.size());
+  }
+  region.reset();
+  std::string rebuilt = buildSkeleton(model, psi, skeleton);
+  rebuilt = rebuilt.empty() ? collectCurvePaths(model, psi, skeleton) : rebuilt;
+  profile.traceSeconds += tracing.seconds();
+  return rebuilt.empty() ? rebuilt : describeCell(psi, c) + ": " + rebuilt;
+}
 
 /// Builds every missing interior patch, face by face from the front (nextFrontFace). Bounded: a
 /// face that fails is skipped until the next success, at most MaxAlternatives + 1 failures in a
@@ -895,6 +945,13 @@ std::string buildInteriorPatches(ModelComplex& model, const TemplateComplex& psi
     // several alternatives they made every later growth minutes long (measured on the genus-2
     // model and the larger sphere), so a face gets them once, and alternatives none.
     const bool grow = failedGrowthsLeft > 0;
+    {
+      const std::string untraced = traceCurvesOfCell(model, psi, skeleton, region, c, profile);
+      if (!untraced.empty())
+      {
+        return untraced;
+      }
+    }
     const int refinements = grow && failures == 0 && !grownBefore[g] ? MaxClosingRefinements : 0;
     const std::string error = buildPatch(model, psi, skeleton, region, g, grow, refinements, patchesCut, patchesSpanned, profile);
     grownBefore[g] = grownBefore[g] || grow;
@@ -910,16 +967,16 @@ std::string buildInteriorPatches(ModelComplex& model, const TemplateComplex& psi
       continue;
     }
     ++patchesBuilt;
-    if (model.mesh.numberOfTets() > MaxTetGrowth * startTets)
+    if (model.mesh.numberOfTets() > std::max(MaxTetGrowth * startTets, MinTetBound))
     {
       return describeCell(psi, c) + ", after " + describeTemplateFace(psi, g) + ": the refinement around the skeleton reached " +
              std::to_string(model.mesh.numberOfTets()) + " tets, over " + std::to_string(MaxTetGrowth) + " times the " +
-             std::to_string(startTets) + " it started with; add anchors where the curves crowd, or start from a finer mesh";
+             std::to_string(startTets) + " it started with (and over " + std::to_string(MinTetBound) + "); add anchors where the curves crowd, or start from a finer mesh";
     }
     std::fill(failed.begin(), failed.end(), 0);
     firstFailure.clear();
     failures = 0;
-    if (progress && !progress(0.5 + 0.4 * patchesBuilt / std::max<Id>(missing, 1)))
+    if (progress && !progress(0.9 * patchesBuilt / std::max<Id>(missing, 1)))
     {
       return "aborted";
     }
@@ -960,39 +1017,42 @@ std::string describeTemplateFace(const TemplateComplex& psi, Id f)
          std::to_string(a[2]) + ")";
 }
 
-VolumeDecompositionResult decomposeVolume(ModelComplex& model, const TemplateComplex& psi, const ProgressCallback& progress)
+namespace
+{
+/// One construction (VolumeDecomposition.h, steps 1-4) with the curves traced in `order`.
+VolumeDecompositionResult decomposeInOrder(
+  ModelComplex& model, const TemplateComplex& psi, CurveOrder order, const ProgressCallback& progress)
 {
   VolumeDecompositionResult result;
+  result.curveOrder = order;
   Skeleton skeleton;
   Stopwatch stopwatch;
-  result.error = buildSkeleton(model, psi, skeleton);
-  result.error = result.error.empty() ? checkBoundaryDecomposed(psi, skeleton) : result.error;
-  if (!result.error.empty())
-  {
-    return result;
-  }
   makeSkeletonFull(model); // room for the curves next to the boundary patches
-  const auto curveProgress = [&](double x) { return !progress || progress(0.5 * x); };
-  const CurveTracingResult curves = traceMissingInteriorCurves(model, psi, curveProgress);
-  result.curvesTraced = curves.curvesTraced;
-  result.newPoints = static_cast<Id>(curves.newPoints.size());
-  result.curveSeconds = stopwatch.seconds();
-  if (!curves.error.empty())
+  if (order == CurveOrder::AllFirst)
   {
+    const auto curveProgress = [&](double x) { return !progress || progress(0.5 * x); };
+    const CurveTracingResult curves = traceMissingInteriorCurves(model, psi, curveProgress);
+    result.profile.curvesTraced = curves.curvesTraced;
+    result.profile.curvePoints = static_cast<Id>(curves.newPoints.size());
+    result.profile.traceSeconds = stopwatch.seconds();
     result.error = curves.error;
-    return result;
+    makeSkeletonFull(model); // room for the patches next to the curves
   }
-  stopwatch.restart();
-  makeSkeletonFull(model); // room for the patches next to the curves
-  result.error = buildSkeleton(model, psi, skeleton); // tracing refined the mesh
+  result.error = result.error.empty() ? buildSkeleton(model, psi, skeleton) : result.error; // the mesh was refined
   result.error = result.error.empty() ? collectCurvePaths(model, psi, skeleton) : result.error;
   if (result.error.empty())
   {
+    const auto patchProgress = [&](double x) {
+      return !progress || progress(order == CurveOrder::AllFirst ? 0.5 + 0.5 * x : x);
+    };
     result.profile.tetsAtStart = model.mesh.numberOfTets();
     result.error = buildInteriorPatches(
-      model, psi, skeleton, progress, result.patchesBuilt, result.patchesCut, result.patchesSpanned, result.profile);
+      model, psi, skeleton, patchProgress, result.patchesBuilt, result.patchesCut, result.patchesSpanned, result.profile);
   }
-  result.patchSeconds = stopwatch.seconds();
+  result.curvesTraced = result.profile.curvesTraced;
+  result.newPoints = result.profile.curvePoints;
+  result.curveSeconds = result.profile.traceSeconds;
+  result.patchSeconds = stopwatch.seconds() - result.curveSeconds;
   if (!result.error.empty())
   {
     return result;
@@ -1001,6 +1061,47 @@ VolumeDecompositionResult decomposeVolume(ModelComplex& model, const TemplateCom
   result.error = labelCPolys(model, psi);
   result.error = result.error.empty() ? findBlockedAnchor(model, psi) : result.error;
   result.labelSeconds = stopwatch.seconds();
+  return result;
+}
+} // namespace
+
+VolumeDecompositionResult decomposeVolume(ModelComplex& model, const TemplateComplex& psi, const ProgressCallback& progress)
+{
+  VolumeDecompositionResult result;
+  Skeleton skeleton;
+  result.error = buildSkeleton(model, psi, skeleton);
+  result.error = result.error.empty() ? checkBoundaryDecomposed(psi, skeleton) : result.error;
+  result.error = result.error.empty() ? collectCurvePaths(model, psi, skeleton) : result.error;
+  if (!result.error.empty())
+  {
+    return result;
+  }
+  // The paper's order first; where it fails, the other order on the model as it came (a copy:
+  // the failed construction refined the mesh and added curves and patches). When every curve is
+  // traced already (the CurveTracer filter ran), the two orders are the same construction.
+  bool curvesMissing = false;
+  for (Id e = 0; e < static_cast<Id>(psi.edges.size()); ++e)
+  {
+    curvesMissing = curvesMissing || skeleton.curvePaths[e].empty();
+  }
+  ModelComplex input = curvesMissing ? model : ModelComplex{};
+  result = decomposeInOrder(model, psi, CurveOrder::WithTheirCells, progress);
+  if (curvesMissing && !result.error.empty() && result.error != "aborted")
+  {
+    ModelComplex retry = std::move(input);
+    VolumeDecompositionResult second = decomposeInOrder(retry, psi, CurveOrder::AllFirst, progress);
+    second.failedOrderSeconds = result.curveSeconds + result.patchSeconds + result.labelSeconds;
+    second.failedOrderError = result.error;
+    if (second.error.empty() || second.error == "aborted")
+    {
+      model = std::move(retry);
+      result = std::move(second);
+    }
+    else
+    {
+      result.error = "with the curves traced cell by cell: " + result.error + "; with all curves traced first: " + second.error;
+    }
+  }
   if (result.error.empty() && progress)
   {
     progress(1.0);

@@ -2,24 +2,39 @@
 // The Peeler (paper sections 2.2, 3.2, 3.3; DESIGN.md section 4): from a model whose boundary is
 // decomposed, the interior curves, the interior patches in advancing-front order and the C-polys.
 //
-//   1. trace every missing interior curve (traceMissingInteriorCurves);
-//   2. repeatedly take a missing face of the template cell adjacent to the front (a cell with a
+//   1. repeatedly take a missing face of the template cell adjacent to the front (a cell with a
 //      built face) that has the most faces built - the face with fewest curves without a patch
-//      first - and build it: where every curve of the loop has built patches around it, as the
-//      least-area cut between the sides of those patches towards the face (PatchCut.h,
-//      PatchCutSetup.h); otherwise, or when that cut is no disk bounded by the loop, with
-//      constructPatch (growing and peeling), forbidding the tets next to other curves or patches
-//      and the tets in wrong sectors around the loop's curves. A face that fails is skipped for
-//      up to MaxAlternatives other faces (another face first can give it patches around all its
-//      curves, so that it is cut); grown alternatives only while MaxFailedGrowths lasts (failed
-//      growing is the expensive part). The first failure is reported when none succeeds;
-//   3. label the pieces between the patches with their cells (labelCPolys);
-//   4. check non-blocking: no anchor strictly inside a C-poly it is not a corner of.
+//      first; trace the cell's interior curves that have none yet (traceCurvesOfCell), then build
+//      the face: where every curve of the loop has built patches around it, as the least-area
+//      cut between the sides of those patches towards the face (PatchCut.h, PatchCutSetup.h);
+//      otherwise, or when that cut is no disk bounded by the loop, as the least-area span
+//      (PatchSpan.h) or with constructPatch (growing and peeling), forbidding the tets next to
+//      other curves or patches and the tets in wrong sectors around the loop's curves. A face that
+//      fails is skipped for up to MaxAlternatives other faces (another face first can give it
+//      patches around all its curves, so that it is cut); grown alternatives only while
+//      MaxFailedGrowths lasts (failed growing is the expensive part). The first failure is
+//      reported when none succeeds;
+//   2. label the pieces between the patches with their cells (labelCPolys);
+//   3. check non-blocking: no anchor strictly inside a C-poly it is not a corner of.
+// A model that came through the CurveTracer filter has all its curves already; step 1 then
+// traces none.
 //
 // Decisions:
-// - All curves are traced before any interior patch. A curve traced later could not cross an
-//   existing patch (the tracer's free-vertex rule), but tracing first keeps the tracer's mesh
-//   refinements away from the patches.
+// - Curves are traced cell by cell, after the patches built so far, as the paper does (section
+//   3.2): a curve cannot pass through a built patch (the tracer's free-vertex rule), so it stays
+//   in the part of the solid that the front has not closed yet. Tracing every curve first (this
+//   stage's order until 2026-12, and the CurveTracer filter's) routes curves through places that
+//   later patches need: on the genus-2 eight with 48 anchors it failed on the base model (a span
+//   with a handle, Euler -1: the loop bounds no disk that avoids the other curves) and with 60
+//   anchors on both models, where tracing cell by cell passes all four; on the hand (21 anchors)
+//   the base model took 61 s instead of 152 s and 1.2M tets instead of 1.9M (benchmark).
+// - Where the cell-by-cell order fails, the construction is redone from the input model with all
+//   curves traced first (decomposeVolume keeps a copy; the result says which order it used and
+//   how long the failed one took). Each order fails where the other passes: the bent hand fails
+//   cell by cell at its face 38 (its last patch of cell 16 is a cut and a span with a handle:
+//   the three patches built around the cell leave no disk) and passes with all curves first.
+//   Both are valid constructions of the same template (the oracle judges the result), so the
+//   second try costs time, never correctness.
 // - Room is an invariant, not a repair (SkeletonRefinement.h): the skeleton is made full before
 //   tracing, after tracing, and before every patch within RoomRings (3) edge rings of its loop
 //   (no mesh edge or face there joins skeleton vertices without being skeleton), so there is a
@@ -75,12 +90,25 @@ struct ConstructionProfile
   Id tetsSpanRoom = 0;        ///< room where a span touched itself
   Id tetsContactRoom = 0;     ///< room next to contacts of a grown patch
   double cutSeconds = 0, spanSeconds = 0, growSeconds = 0;
+  Id curvesTraced = 0;        ///< interior curves traced with their first face
+  Id curvePoints = 0;         ///< points made by their virtual-edge splits
+  double traceSeconds = 0;    ///< their tracing, with the skeleton rebuilds after it
   double refineSeconds = 0;   ///< all of the above refinements, with the skeleton rebuilds after them
+};
+
+/// When the interior curves are traced (VolumeDecomposition.h).
+enum class CurveOrder
+{
+  WithTheirCells, ///< a cell's missing curves just before its first patch (the paper's order)
+  AllFirst        ///< every missing curve before any interior patch (the CurveTracer filter's)
 };
 
 struct VolumeDecompositionResult
 {
   std::string error; ///< empty on success; else the template face / cell that failed and why
+  CurveOrder curveOrder = CurveOrder::WithTheirCells; ///< the order of the construction that gave the result
+  std::string failedOrderError; ///< when the first order failed and the second was used: why the first failed
+  double failedOrderSeconds = 0; ///< and how long it took (not in the stage times below)
   Id curvesTraced = 0;
   Id patchesBuilt = 0;
   Id patchesCut = 0; ///< of those, found as a least-area cut (PatchCut.h) rather than grown

@@ -164,6 +164,22 @@ TEST(VolumeDecomposition, FourAnchorsAndTheCentreOnASphere)
   EXPECT_EQ(result.patchesSpanned, 3);
 }
 
+// Issue 4's genus-2 case: 48 farthest-point anchors on eight.off (36, 40 and 44 give no straight
+// template or no decomposition; the paper notes that higher genus needs more anchors). Its curves
+// are traced cell by cell after the patches around them: traced all first, this model failed at
+// a span with a handle (VolumeDecomposition.h).
+TEST(VolumeDecomposition, GenusTwoEightWithFortyEightAnchors)
+{
+  const SurfaceMesh eight = test::loadSurface("eight.off");
+  const ModelComplex model = test::meshedModel(eight, farthestPointAnchors(eight, 48), MeshingOptions{});
+  const TemplateBuildResult built = buildTemplate(model);
+  ASSERT_EQ(built.error, "");
+  VolumeDecompositionResult result;
+  expectFullyDecomposed(model, built.psi, "eight, 48 anchors", &result);
+  EXPECT_EQ(result.curvesTraced, interiorCount(built.psi, false));
+  EXPECT_EQ(result.patchesBuilt, interiorCount(built.psi, true));
+}
+
 TEST(VolumeDecomposition, AnUndecomposedBoundaryIsReported)
 {
   const SurfaceMesh sphere = test::loadSurface("sphere.off");

@@ -67,7 +67,9 @@ void expectOneCPoly(vtkAlgorithmOutput* input, vtkAlgorithmOutput* psi)
          "NumberOfPatches",
          "CurveSeconds",
          "PatchSeconds",
-         "LabelSeconds" })
+         "LabelSeconds",
+         "CurvesTracedFirst",
+         "FailedOrderSeconds" })
   {
     EXPECT_NE(output->GetFieldData()->GetArray(name), nullptr) << name;
   }

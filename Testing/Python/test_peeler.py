@@ -9,7 +9,7 @@ from test_template import farthest_points, mesh, run_filter
 from vtkmodules.vtkCommonDataModel import VTK_TETRA
 
 FIGURES = ("NumberOfSplits", "NumberOfCurves", "NumberOfPatches", "CurveSeconds", "PatchSeconds",
-           "LabelSeconds")
+           "LabelSeconds", "CurvesTracedFirst", "FailedOrderSeconds")
 
 
 @pytest.fixture
