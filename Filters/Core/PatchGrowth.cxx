@@ -573,11 +573,30 @@ std::vector<char> slabAround(const TetMesh& mesh, const PatchLoop& loop, const s
   const Vec3& centre, double slab)
 {
   std::vector<char> outside(mesh.numberOfTets(), 1);
+  // A centroid farther than the slab from the fan's box is farther from the fan: skipped without
+  // measuring it against every fan triangle (that was 22 % of the hand's run in perf).
+  std::vector<Vec3> fanPoints{ centre };
+  for (Id v : loop.vertices)
+  {
+    fanPoints.push_back(mesh.point(v));
+  }
+  const BoundingBox fanBox = boundingBox(fanPoints);
+  const auto nearFanBox = [&](const Vec3& p) {
+    for (int k = 0; k < 3; ++k)
+    {
+      if (p[k] < fanBox.min[k] - slab || p[k] > fanBox.max[k] + slab)
+      {
+        return false;
+      }
+    }
+    return true;
+  };
   for (Id t = 0; t < mesh.numberOfTets(); ++t)
   {
-    if (!isForbidden(forbidden, t))
+    const Vec3 centroid = tetCentroid(mesh, t);
+    if (!isForbidden(forbidden, t) && nearFanBox(centroid))
     {
-      const auto [d2, inside] = fanPosition(mesh, loop, centre, tetCentroid(mesh, t));
+      const auto [d2, inside] = fanPosition(mesh, loop, centre, centroid);
       outside[t] = (inside && d2 <= slab * slab) ? 0 : 1;
     }
   }
