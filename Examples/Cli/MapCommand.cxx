@@ -8,7 +8,6 @@
 #include "MapReport.h"
 #include "PeakMemory.h"
 
-#include "vtkCrossVolCurveTracer.h"
 #include "vtkCrossVolMVCWarp.h"
 #include "vtkCrossVolPatchDecomposition.h"
 #include "vtkCrossVolPeeler.h"
@@ -141,12 +140,11 @@ void requireCorrespondingAnchors(vtkUnstructuredGrid* source, vtkUnstructuredGri
   }
 }
 
-/// One model's pipeline against the template: boundary, interior curves, C-polys, stretching.
+/// One model's pipeline against the template: boundary, interior curves and C-polys, stretching.
 struct Decomposition
 {
   std::string Role;
   vtkNew<vtkCrossVolPatchDecomposition> Boundary;
-  vtkNew<vtkCrossVolCurveTracer> Curves;
   vtkNew<vtkCrossVolPeeler> CPolys;
   vtkNew<vtkCrossVolStretcher> Stretch;
 
@@ -154,12 +152,12 @@ struct Decomposition
     : Role(std::move(role))
   {
     this->Boundary->SetInputData(model);
-    // The Peeler traces only the curves still missing, so after the tracer it builds patches
-    // and C-polys alone: each stage gets its own time and its own failure.
-    this->Curves->SetInputConnection(this->Boundary->GetOutputPort());
-    this->CPolys->SetInputConnection(this->Curves->GetOutputPort());
+    // No CurveTracer before the Peeler: the Peeler traces each cell's curves just before the
+    // cell's patches (the paper's order, which decomposes more models: VolumeDecomposition.h)
+    // and reports their time, which becomes the "curves" stage.
+    this->CPolys->SetInputConnection(this->Boundary->GetOutputPort());
     this->Stretch->SetInputConnection(this->CPolys->GetOutputPort());
-    vtkAlgorithm* const stages[] = { this->Boundary, this->Curves, this->CPolys, this->Stretch };
+    vtkAlgorithm* const stages[] = { this->Boundary, this->CPolys, this->Stretch };
     for (vtkAlgorithm* stage : stages)
     {
       stage->SetInputConnection(1, psi->GetOutputPort());
@@ -230,8 +228,29 @@ void runMap(const Arguments& arguments, long long sourceTets, long long targetTe
     }
   };
   stage("boundary", &Decomposition::Boundary, "boundary curves and patches");
-  stage("curves", &Decomposition::Curves, "interior curves");
-  stage("cpolys", &Decomposition::CPolys, "interior patches and C-polys");
+  {
+    // The Peeler's run split into its curve tracing ("curves") and the rest ("cpolys").
+    const crossvol::Stopwatch peeling;
+    const auto splitTimes = [&]() {
+      const double curves = source.CPolys->GetCurveSeconds() + target.CPolys->GetCurveSeconds();
+      report.addStageSeconds("curves", curves);
+      report.addStageSeconds("cpolys", std::max(0.0, peeling.seconds() - curves));
+    };
+    try
+    {
+      for (Decomposition* model : { &source, &target })
+      {
+        updateOrThrow(model->CPolys.GetPointer(), "cannot decompose the " + model->Role + " (interior curves, patches and C-polys)");
+      }
+    }
+    catch (...)
+    {
+      splitTimes();
+      report.FailedStage = report.FailedStage.empty() ? "cpolys" : report.FailedStage;
+      throw;
+    }
+    splitTimes();
+  }
   if (report.Stretch)
   {
     stage("stretch", &Decomposition::Stretch, "stretching");

@@ -418,6 +418,15 @@ Id TetMesh::findFace(Id a, Id b, Id c) const
   {
     return InvalidId;
   }
+  // Through the smallest star of the three (anchors and loop vertices have thousands of tets).
+  if (VertexTets[b].size() < VertexTets[a].size())
+  {
+    std::swap(a, b);
+  }
+  if (VertexTets[c].size() < VertexTets[a].size())
+  {
+    std::swap(a, c);
+  }
   for (Id t : VertexTets[a])
   {
     if (localIndex(t, b) >= 0 && localIndex(t, c) >= 0)
@@ -431,7 +440,11 @@ Id TetMesh::findFace(Id a, Id b, Id c) const
 
 bool TetMesh::isBoundaryEdge(Id e) const
 {
-  const Id a = Edges[e][0], b = Edges[e][1];
+  Id a = Edges[e][0], b = Edges[e][1];
+  if (VertexTets[b].size() < VertexTets[a].size())
+  {
+    std::swap(a, b); // through the smaller star
+  }
   for (Id t : VertexTets[a])
   {
     const int ib = localIndex(t, b);
