@@ -24,6 +24,19 @@ double dihedralAngleDegrees(const Vec3& a, const Vec3& b, const Vec3& c, const V
   return std::acos(std::clamp(cosine, -1.0, 1.0)) * 180.0 / M_PI;
 }
 
+double shapeQuality(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
+{
+  const Vec3 edges[6] = { b - a, c - a, d - a, c - b, d - b, d - c };
+  double sum = 0;
+  for (const Vec3& e : edges)
+  {
+    sum += dot(e, e);
+  }
+  const double rms = std::sqrt(sum / 6.0);
+  const double volume = dot(cross(b - a, c - a), d - a) / 6.0;
+  return rms > 0 ? 6.0 * std::sqrt(2.0) * volume / (rms * rms * rms) : 0.0;
+}
+
 MeshQualityReport measureQuality(const TetMesh& mesh)
 {
   MeshQualityReport report;

@@ -19,4 +19,9 @@ struct MeshQualityReport
 double dihedralAngleDegrees(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 
 MeshQualityReport measureQuality(const TetMesh& mesh);
+
+/// Scale-free shape of tet (a, b, c, d): 6 sqrt(2) V / l^3 for its signed volume V and the root
+/// mean square l of its six edge lengths; 1 for the regular tet, 0 for a flat one, negative when
+/// inverted.
+double shapeQuality(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
 } // namespace crossvol

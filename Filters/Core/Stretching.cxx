@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "Stretching.h"
 
+#include "MeshQuality.h"
+
 #include <algorithm>
 #include <map>
 #include <set>
@@ -30,6 +32,40 @@ double boundingDiagonal(const TetMesh& mesh)
     }
   }
   return distance(low, high);
+}
+
+/// Shape of tet t (MeshQuality.h).
+double shapeOf(const TetMesh& mesh, Id t)
+{
+  const Tet& v = mesh.tet(t);
+  return shapeQuality(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3]));
+}
+
+/// Moves v to `to` unless a tet around it would become non-positive (TetMesh::tryMovePoint) or
+/// would end below min(its shape before the move, floor): a move may flatten no tet into a sliver,
+/// nor make a sliver worse. `before` is scratch space.
+bool tryShapeKeepingMove(TetMesh& mesh, Id v, const Vec3& to, double floor, std::vector<double>& before)
+{
+  const std::vector<Id>& star = mesh.vertexTets(v);
+  before.clear();
+  for (Id t : star)
+  {
+    before.push_back(shapeOf(mesh, t));
+  }
+  const Vec3 from = mesh.point(v);
+  if (!mesh.tryMovePoint(v, to))
+  {
+    return false;
+  }
+  for (std::size_t i = 0; i < star.size(); ++i)
+  {
+    if (shapeOf(mesh, star[i]) < std::min(before[i], floor))
+    {
+      mesh.tryMovePoint(v, from); // back to where every tet was positive
+      return false;
+    }
+  }
+  return true;
 }
 } // namespace
 
@@ -107,6 +143,7 @@ StretchingResult stretchSkeleton(ModelComplex& model, const StretchingOptions& o
     return (1.0 / double(neighbours.size())) * sum;
   };
   std::vector<Id> edgeNeighbours;
+  std::vector<double> shapes;
   for (result.sweeps = 0; result.sweeps < options.maxSweeps; ++result.sweeps)
   {
     double largest = 0;
@@ -138,7 +175,7 @@ StretchingResult stretchSkeleton(ModelComplex& model, const StretchingOptions& o
         }
         const Vec3 from = mesh.point(v);
         const Vec3 to = from + options.lambda * (target - from);
-        if (mesh.tryMovePoint(v, to))
+        if (tryShapeKeepingMove(mesh, v, to, options.shapeFloor, shapes))
         {
           ++result.moves;
           largest = std::max(largest, distance(from, to));

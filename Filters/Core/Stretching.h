@@ -33,13 +33,16 @@ struct StretchingOptions
   int rings = 3;          ///< free vertices within this many rings of the skeleton move too
   int maxSweeps = 200;
   double tolerance = 1e-5; ///< of the bounding-box diagonal
+  /// A move may not leave a tet around the vertex with a shape (MeshQuality.h: 1 regular, 0
+  /// flat) below min(its shape before, shapeFloor).
+  double shapeFloor = 0.1;
 };
 
 struct StretchingResult
 {
   int sweeps = 0;
   Id moves = 0;      ///< accepted moves
-  Id refused = 0;    ///< moves refused by the orientation guard
+  Id refused = 0;    ///< moves refused by the orientation or the shape guard
   double lastMove = 0; ///< largest move of the last sweep, over the diagonal
 };
 

@@ -69,6 +69,56 @@ TEST(Stretching, StraightensCurvesAndSmoothsPatchesOfTheCentredSphere)
   EXPECT_TRUE(violations.empty()) << formatViolations(violations);
 }
 
+namespace
+{
+std::vector<double> shapes(const TetMesh& mesh)
+{
+  std::vector<double> q;
+  for (Id t = 0; t < mesh.numberOfTets(); ++t)
+  {
+    const Tet& v = mesh.tet(t);
+    q.push_back(shapeQuality(mesh.point(v[0]), mesh.point(v[1]), mesh.point(v[2]), mesh.point(v[3])));
+  }
+  return q;
+}
+
+/// Tets whose shape ends below min(its shape before stretching, floor).
+Id flattenedTets(const std::vector<double>& before, const std::vector<double>& after, double floor)
+{
+  Id count = 0;
+  for (std::size_t t = 0; t < before.size(); ++t)
+  {
+    count += after[t] < std::min(before[t], floor) ? 1 : 0;
+  }
+  return count;
+}
+} // namespace
+
+// The shape guard (Stretching.h): each accepted move keeps every tet around the vertex at
+// min(its shape before, floor) or better, so after all sweeps every tet is at min(its shape
+// before stretching, floor) or better. Without the guard (floor 0) the same stretching leaves
+// tets below that: the slivers behind the L2 stretch spikes of the cube -> sphere map.
+TEST(Stretching, NoTetIsFlattenedBelowTheShapeFloor)
+{
+  TemplateBuildResult built;
+  const ModelComplex decomposed = test::decomposedCentredSphere(built.psi);
+  ASSERT_FALSE(::testing::Test::HasFailure());
+  const std::vector<double> before = shapes(decomposed.mesh);
+  const double floor = StretchingOptions{}.shapeFloor;
+
+  ModelComplex guarded = decomposed;
+  stretchSkeleton(guarded);
+  EXPECT_EQ(flattenedTets(before, shapes(guarded.mesh), floor), 0);
+
+  ModelComplex unguarded = decomposed;
+  StretchingOptions options;
+  options.shapeFloor = 0;
+  stretchSkeleton(unguarded, options);
+  const Id flattened = flattenedTets(before, shapes(unguarded.mesh), floor);
+  std::printf("tets below min(shape before, %.2f): %d without the guard (floor 0)\n", floor, flattened);
+  EXPECT_GT(flattened, 0);
+}
+
 TEST(Stretching, AModelWithoutSkeletonStaysPut)
 {
   const SurfaceMesh sphere = test::loadSurface("sphere.off");
