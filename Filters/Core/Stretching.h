@@ -16,11 +16,17 @@
 //   (TetMesh::tryMovePoint), which also keeps curves and patches from crossing (paper).
 // - Sweeps alternate curves, patches and free vertices until the largest move of a sweep is below
 //   `tolerance` times the bounding-box diagonal, or `maxSweeps` sweeps: every loop is bounded.
+// - A move is also refused when it leaves a tet around the vertex with a shape below min(its
+//   shape before the move, shapeFloor = 0.1) (MeshQuality.h: 6 sqrt(2) V / l_rms^3). Without it
+//   the stretching flattened tets into slivers (source volumes 1e-13 where tets are 6e-5): they
+//   were the L2 stretch spikes of the map (max 38k-47k).
 //
-// Measured (crossvol map, cube -> larger sphere, 8 corners + centre, 19.5k source tets): stretching
-// cuts the inversions the untangling repairs from 4,566 to 833 (source domain image 2,485 -> 750),
-// but after untangling the L2 stretch is worse with it: mean 1.092 / max 47k against 1.076 / 9.7
-// without. The paper's claim (stretching lowers the L2 stretch) does not hold there yet.
+// Measured (crossvol map, cube -> larger sphere, 8 corners + centre, 19.5k source tets, 94k after
+// the decomposition): with the guard, stretching halves the inversions the untangling repairs
+// (2,024 -> 1,091 in the warp, 1,160 -> 903 in the source domain image) and lowers the L2
+// stretch max from 3.82 to 3.54; the mean is 1.0788 against 1.0765 without stretching (0.2 %
+// higher). Without the guard the max was 38,197. The paper's claim (stretching lowers the L2
+// stretch) holds for the max there, not for the mean.
 #pragma once
 
 #include "CellComplex.h"
