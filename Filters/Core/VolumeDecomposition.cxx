@@ -1036,7 +1036,10 @@ VolumeDecompositionResult decomposeInOrder(
     result.profile.curvePoints = static_cast<Id>(curves.newPoints.size());
     result.profile.traceSeconds = stopwatch.seconds();
     result.error = curves.error;
-    makeSkeletonFull(model); // room for the patches next to the curves
+    if (result.error.empty())
+    {
+      makeSkeletonFull(model); // room for the patches next to the curves
+    }
   }
   result.error = result.error.empty() ? buildSkeleton(model, psi, skeleton) : result.error; // the mesh was refined
   result.error = result.error.empty() ? collectCurvePaths(model, psi, skeleton) : result.error;
