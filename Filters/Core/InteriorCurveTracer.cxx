@@ -374,11 +374,11 @@ TraceResult traceInteriorCurve(ModelComplex& model, const TemplateComplex& psi, 
   return result;
 }
 
-CurveTracingResult traceMissingInteriorCurves(
-  ModelComplex& model, const TemplateComplex& psi, const ProgressCallback& progress)
+CurveTracingResult traceInteriorCurves(
+  ModelComplex& model, const TemplateComplex& psi, const std::vector<Id>& templateEdges, const ProgressCallback& progress)
 {
   std::vector<std::pair<double, Id>> pending;
-  for (Id e = 0; e < static_cast<Id>(psi.edges.size()); ++e)
+  for (Id e : templateEdges)
   {
     if (!psi.isBoundaryEdge(e) && !hasCurve(model, e))
     {
@@ -390,6 +390,7 @@ CurveTracingResult traceMissingInteriorCurves(
     }
   }
   std::sort(pending.begin(), pending.end());
+  pending.erase(std::unique(pending.begin(), pending.end()), pending.end());
   CurveTracingResult result;
   for (const auto& [length, e] : pending)
   {
@@ -412,5 +413,16 @@ CurveTracingResult traceMissingInteriorCurves(
     progress(1.0);
   }
   return result;
+}
+
+CurveTracingResult traceMissingInteriorCurves(
+  ModelComplex& model, const TemplateComplex& psi, const ProgressCallback& progress)
+{
+  std::vector<Id> all(psi.edges.size());
+  for (Id e = 0; e < static_cast<Id>(all.size()); ++e)
+  {
+    all[e] = e;
+  }
+  return traceInteriorCurves(model, psi, all, progress);
 }
 } // namespace crossvol

@@ -56,9 +56,13 @@ struct CurveTracingResult
   std::vector<Id> newPoints; ///< all points created by virtual-edge splits
 };
 
-/// Traces every template edge that is not a boundary edge and has no curve in the model yet,
-/// shortest (anchor to anchor distance) first, so long curves route around short ones rather than
-/// blocking them. Stops at the first edge that cannot be traced.
+/// Traces those of `templateEdges` that are not boundary edges and have no curve in the model
+/// yet, shortest (anchor to anchor distance) first, so long curves route around short ones rather
+/// than blocking them. Stops at the first edge that cannot be traced.
+CurveTracingResult traceInteriorCurves(ModelComplex& model, const TemplateComplex& psi,
+  const std::vector<Id>& templateEdges, const ProgressCallback& progress = {});
+
+/// traceInteriorCurves over every template edge.
 CurveTracingResult traceMissingInteriorCurves(
   ModelComplex& model, const TemplateComplex& psi, const ProgressCallback& progress = {});
 

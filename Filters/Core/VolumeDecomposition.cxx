@@ -865,15 +865,14 @@ constexpr int MaxFailedGrowths = 3;
 constexpr Id MaxTetGrowth = 24;
 constexpr Id MinTetBound = 2000000;
 
-/// Traces the interior curves of cell c's faces that have none yet (InteriorCurveTracer.h),
-/// shortest first, as the paper does for a C-poly before its patches (section 3.2): after the
-/// patches built so far, which a curve cannot pass through (the tracer's free-vertex rule), so it
-/// stays on the side of the front where c is; the cell's curves together, so that long ones route
-/// around short ones as in traceMissingInteriorCurves.
+/// Traces the interior curves of cell c's faces that have none yet (traceInteriorCurves:
+/// shortest first, so that long ones route around short ones), as the paper does for a C-poly
+/// before its patches (section 3.2): after the patches built so far, which a curve cannot pass
+/// through (the tracer's free-vertex rule), so it stays on the side of the front where c is.
 std::string traceCurvesOfCell(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton,
   std::unique_ptr<PatchRegion>& region, Id c, ConstructionProfile& profile)
 {
-  std::vector<std::pair<double, Id>> untraced;
+  std::vector<Id> untraced;
   for (Id f : psi.cellFaces[c])
   {
     for (const auto& [e, backwards] : loopEdges(psi, f))
@@ -881,8 +880,7 @@ std::string traceCurvesOfCell(ModelComplex& model, const TemplateComplex& psi, S
       (void)backwards;
       if (skeleton.curvePaths[e].empty())
       {
-        const Id a = vertexOfAnchor(model, psi.edges[e][0]), b = vertexOfAnchor(model, psi.edges[e][1]);
-        untraced.push_back({ distance(model.mesh.point(a), model.mesh.point(b)), e });
+        untraced.push_back(e);
       }
     }
   }
@@ -890,25 +888,16 @@ std::string traceCurvesOfCell(ModelComplex& model, const TemplateComplex& psi, S
   {
     return {};
   }
-  std::sort(untraced.begin(), untraced.end());
-  untraced.erase(std::unique(untraced.begin(), untraced.end()), untraced.end());
   Stopwatch tracing;
-  for (const auto& [length, e] : untraced)
-  {
-    (void)length;
-    const TraceResult traced = traceInteriorCurve(model, psi, e);
-    if (!traced.error.empty())
-    {
-      return describeCell(psi, c) + ": " + traced.error;
-    }
-    ++profile.curvesTraced;
-    profile.curvePoints += static_cast<Id>(traced.newPoints.size());
-  }
+  const CurveTracingResult traced = traceInteriorCurves(model, psi, untraced);
+  profile.curvesTraced += traced.curvesTraced;
+  profile.curvePoints += static_cast<Id>(traced.newPoints.size());
+  std::string error = traced.error;
   region.reset();
-  std::string rebuilt = buildSkeleton(model, psi, skeleton);
-  rebuilt = rebuilt.empty() ? collectCurvePaths(model, psi, skeleton) : rebuilt;
+  error = error.empty() ? buildSkeleton(model, psi, skeleton) : error;
+  error = error.empty() ? collectCurvePaths(model, psi, skeleton) : error;
   profile.traceSeconds += tracing.seconds();
-  return rebuilt.empty() ? rebuilt : describeCell(psi, c) + ": " + rebuilt;
+  return error.empty() ? error : describeCell(psi, c) + ": " + error;
 }
 
 /// Builds every missing interior patch, face by face from the front (nextFrontFace). Bounded: a
