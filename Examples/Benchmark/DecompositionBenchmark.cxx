@@ -157,9 +157,9 @@ bool runCase(const std::string& meshDir, const Case& c, bool boundaryOnly)
     {
       // The patch stage's profile: tets added by each refinement, then seconds per kind of work.
       std::printf("    patch profile: %d tets at start; added: full skeleton %d, loop tubes %d, thin sectors %d, "
-                  "closing %d, span room %d, contact room %d; seconds: trace %.2f, cut %.2f, span %.2f, grow %.2f, refine %.2f\n",
+                  "closing %d, span room %d, contact room %d; seconds: cut %.2f, span %.2f, grow %.2f, refine %.2f\n",
         p.tetsAtStart, p.tetsFullSkeleton, p.tetsLoopTubes, p.tetsThinSectors, p.tetsClosing, p.tetsSpanRoom,
-        p.tetsContactRoom, p.traceSeconds, p.cutSeconds, p.spanSeconds, p.growSeconds, p.refineSeconds);
+        p.tetsContactRoom, p.cutSeconds, p.spanSeconds, p.growSeconds, p.refineSeconds);
     }
     std::fflush(stdout);
   }

@@ -870,7 +870,7 @@ constexpr Id MinTetBound = 2000000;
 /// before its patches (section 3.2): after the patches built so far, which a curve cannot pass
 /// through (the tracer's free-vertex rule), so it stays on the side of the front where c is.
 std::string traceCurvesOfCell(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton,
-  std::unique_ptr<PatchRegion>& region, Id c, ConstructionProfile& profile)
+  std::unique_ptr<PatchRegion>& region, Id c, VolumeDecompositionResult& result)
 {
   std::vector<Id> untraced;
   for (Id f : psi.cellFaces[c])
@@ -890,13 +890,13 @@ std::string traceCurvesOfCell(ModelComplex& model, const TemplateComplex& psi, S
   }
   Stopwatch tracing;
   const CurveTracingResult traced = traceInteriorCurves(model, psi, untraced);
-  profile.curvesTraced += traced.curvesTraced;
-  profile.curvePoints += static_cast<Id>(traced.newPoints.size());
+  result.curvesTraced += traced.curvesTraced;
+  result.newPoints += static_cast<Id>(traced.newPoints.size());
   std::string error = traced.error;
   region.reset();
   error = error.empty() ? buildSkeleton(model, psi, skeleton) : error;
   error = error.empty() ? collectCurvePaths(model, psi, skeleton) : error;
-  profile.traceSeconds += tracing.seconds();
+  result.curveSeconds += tracing.seconds();
   return error.empty() ? error : describeCell(psi, c) + ": " + error;
 }
 
@@ -905,8 +905,9 @@ std::string traceCurvesOfCell(ModelComplex& model, const TemplateComplex& psi, S
 /// row, every success builds a face, at most MaxFailedGrowths growths fail, and a face gets
 /// closing refinements only the first time it is grown.
 std::string buildInteriorPatches(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton,
-  const ProgressCallback& progress, Id& patchesBuilt, Id& patchesCut, Id& patchesSpanned, ConstructionProfile& profile)
+  const ProgressCallback& progress, VolumeDecompositionResult& result)
 {
+  ConstructionProfile& profile = result.profile;
   std::unique_ptr<PatchRegion> region;
   const Id missing = static_cast<Id>(std::count(skeleton.faceBuilt.begin(), skeleton.faceBuilt.end(), 0));
   const Id startTets = model.mesh.numberOfTets();
@@ -935,14 +936,14 @@ std::string buildInteriorPatches(ModelComplex& model, const TemplateComplex& psi
     // model and the larger sphere), so a face gets them once, and alternatives none.
     const bool grow = failedGrowthsLeft > 0;
     {
-      const std::string untraced = traceCurvesOfCell(model, psi, skeleton, region, c, profile);
+      const std::string untraced = traceCurvesOfCell(model, psi, skeleton, region, c, result);
       if (!untraced.empty())
       {
         return untraced;
       }
     }
     const int refinements = grow && failures == 0 && !grownBefore[g] ? MaxClosingRefinements : 0;
-    const std::string error = buildPatch(model, psi, skeleton, region, g, grow, refinements, patchesCut, patchesSpanned, profile);
+    const std::string error = buildPatch(model, psi, skeleton, region, g, grow, refinements, result.patchesCut, result.patchesSpanned, profile);
     grownBefore[g] = grownBefore[g] || grow;
     if (!error.empty())
     {
@@ -955,7 +956,7 @@ std::string buildInteriorPatches(ModelComplex& model, const TemplateComplex& psi
       }
       continue;
     }
-    ++patchesBuilt;
+    ++result.patchesBuilt;
     if (model.mesh.numberOfTets() > std::max(MaxTetGrowth * startTets, MinTetBound))
     {
       return describeCell(psi, c) + ", after " + describeTemplateFace(psi, g) + ": the refinement around the skeleton reached " +
@@ -965,7 +966,7 @@ std::string buildInteriorPatches(ModelComplex& model, const TemplateComplex& psi
     std::fill(failed.begin(), failed.end(), 0);
     firstFailure.clear();
     failures = 0;
-    if (progress && !progress(0.9 * patchesBuilt / std::max<Id>(missing, 1)))
+    if (progress && !progress(0.9 * result.patchesBuilt / std::max<Id>(missing, 1)))
     {
       return "aborted";
     }
@@ -1021,9 +1022,9 @@ VolumeDecompositionResult decomposeInOrder(
   {
     const auto curveProgress = [&](double x) { return !progress || progress(0.5 * x); };
     const CurveTracingResult curves = traceMissingInteriorCurves(model, psi, curveProgress);
-    result.profile.curvesTraced = curves.curvesTraced;
-    result.profile.curvePoints = static_cast<Id>(curves.newPoints.size());
-    result.profile.traceSeconds = stopwatch.seconds();
+    result.curvesTraced = curves.curvesTraced;
+    result.newPoints = static_cast<Id>(curves.newPoints.size());
+    result.curveSeconds = stopwatch.seconds();
     result.error = curves.error;
     if (result.error.empty())
     {
@@ -1038,12 +1039,8 @@ VolumeDecompositionResult decomposeInOrder(
       return !progress || progress(order == CurveOrder::AllFirst ? 0.5 + 0.5 * x : x);
     };
     result.profile.tetsAtStart = model.mesh.numberOfTets();
-    result.error = buildInteriorPatches(
-      model, psi, skeleton, patchProgress, result.patchesBuilt, result.patchesCut, result.patchesSpanned, result.profile);
+    result.error = buildInteriorPatches(model, psi, skeleton, patchProgress, result);
   }
-  result.curvesTraced = result.profile.curvesTraced;
-  result.newPoints = result.profile.curvePoints;
-  result.curveSeconds = result.profile.traceSeconds;
   result.patchSeconds = stopwatch.seconds() - result.curveSeconds;
   if (!result.error.empty())
   {

@@ -90,9 +90,6 @@ struct ConstructionProfile
   Id tetsSpanRoom = 0;        ///< room where a span touched itself
   Id tetsContactRoom = 0;     ///< room next to contacts of a grown patch
   double cutSeconds = 0, spanSeconds = 0, growSeconds = 0;
-  Id curvesTraced = 0;        ///< interior curves traced with their first face
-  Id curvePoints = 0;         ///< points made by their virtual-edge splits
-  double traceSeconds = 0;    ///< their tracing, with the skeleton rebuilds after it
   double refineSeconds = 0;   ///< all of the above refinements, with the skeleton rebuilds after them
 };
 
