@@ -536,24 +536,40 @@ std::string refineAroundLoop(ModelComplex& model, const TemplateComplex& psi, Sk
   return {};
 }
 
+/// Which ways of building a patch one attempt tries, in this order: the least-area cut, the
+/// least-area span, growing and peeling.
+enum class PatchMethods
+{
+  CutOrSpan,
+  CutSpanOrGrow,
+  GrowOnly ///< the cut and span already failed on this very mesh
+};
+
 std::string attemptPatch(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton,
-  std::unique_ptr<PatchRegion>& region, Id f, bool allowGrowth, PatchResult& patch, ConstructionProfile& profile);
+  std::unique_ptr<PatchRegion>& region, Id f, PatchMethods methods, PatchResult& patch, ConstructionProfile& profile);
 
 /// How often the stars at loop edges that could not be closed are refined before f is given up.
 constexpr int MaxClosingRefinements = 2;
 
-/// Builds the patch of template face f (attemptPatch). When the grown region could not close
-/// some loop edges, the tets of their end vertices' stars are split at their centroids, which
-/// subdivides those vertices' links (the room a closing needs there), and f is tried again.
+/// Builds the patch of template face f (attemptPatch): cut or span first; where both fail, the
+/// skeleton is made full everywhere and f is tried again, now also grown (when allowGrowth). When
+/// the grown region could not close some loop edges, the tets of their end vertices' stars are
+/// split at their centroids, which subdivides those vertices' links (the room a closing needs
+/// there), and f is tried again.
+/// Growing comes only after the full skeleton because it is the slow way and, measured, the one
+/// that is not needed: on the hand (21 anchors) nine faces failed their first cut and span, each
+/// grew in vain for seconds (13 s in all), and each was then spanned or cut on the full skeleton;
+/// no benchmark case has a grown patch.
 std::string buildPatch(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton,
   std::unique_ptr<PatchRegion>& region, Id f, bool allowGrowth, int closingRefinements, Id& patchesCut,
   Id& patchesSpanned, ConstructionProfile& profile)
 {
   bool everywhere = false;
+  PatchMethods methods = PatchMethods::CutOrSpan;
   for (int round = 0;; ++round)
   {
     PatchResult patch;
-    const std::string error = attemptPatch(model, psi, skeleton, region, f, allowGrowth, patch, profile);
+    const std::string error = attemptPatch(model, psi, skeleton, region, f, methods, patch, profile);
     if (error.empty() && patch.stats.growthStrategy == CutStrategy)
     {
       ++patchesCut;
@@ -567,11 +583,22 @@ std::string buildPatch(ModelComplex& model, const TemplateComplex& psi, Skeleton
       // The skeleton is full only near the loops built so far; a patch that found no room may
       // need it elsewhere (between two patches far from its loop): once everywhere, then again.
       everywhere = true;
+      const Id before = model.mesh.numberOfTets();
       const std::string fatal = keepSkeletonFull(model, psi, skeleton, region, profile);
       if (!fatal.empty())
       {
         return describeTemplateFace(psi, f) + ": " + fatal;
       }
+      // makeSkeletonFull only splits, so an unchanged tet count is an unchanged mesh, where the
+      // same cut and span would fail again.
+      const bool meshChanged = model.mesh.numberOfTets() != before;
+      if (!meshChanged && !allowGrowth)
+      {
+        return error;
+      }
+      methods = !allowGrowth ? PatchMethods::CutOrSpan
+        : meshChanged        ? PatchMethods::CutSpanOrGrow
+                             : PatchMethods::GrowOnly;
       --round;
       continue;
     }
@@ -595,6 +622,7 @@ std::string buildPatch(ModelComplex& model, const TemplateComplex& psi, Skeleton
       return error;
     }
     region.reset();
+    methods = PatchMethods::CutSpanOrGrow; // a new mesh near the loop
     const std::string rebuilt = buildSkeleton(model, psi, skeleton);
     if (!rebuilt.empty())
     {
@@ -668,7 +696,7 @@ std::string spanWithRoom(ModelComplex& model, const TemplateComplex& psi, Skelet
 }
 
 std::string attemptPatch(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton,
-  std::unique_ptr<PatchRegion>& region, Id f, bool allowGrowth, PatchResult& patch, ConstructionProfile& profile)
+  std::unique_ptr<PatchRegion>& region, Id f, PatchMethods methods, PatchResult& patch, ConstructionProfile& profile)
 {
   {
     const std::string error = keepSkeletonFull(model, psi, skeleton, region, profile, pointsNearLoop(model.mesh, faceLoop(psi, skeleton, f)));
@@ -710,7 +738,7 @@ std::string attemptPatch(ModelComplex& model, const TemplateComplex& psi, Skelet
       PatchOptions options;
       options.leastSurfaceWhenBothSides = true; // its surface vertices are contacts, banned next round
       patch = PatchResult{};
-      if (rule == ObstacleRule::TouchesSkeleton && round == 0)
+      if (rule == ObstacleRule::TouchesSkeleton && round == 0 && methods != PatchMethods::GrowOnly)
       {
         // Where both sides of every loop edge are known, the least-area cut first (PatchCut.h).
         PatchCutInput input;
@@ -734,7 +762,7 @@ std::string attemptPatch(ModelComplex& model, const TemplateComplex& psi, Skelet
         {
           break;
         }
-        if (!allowGrowth)
+        if (methods == PatchMethods::CutOrSpan)
         {
           return describeTemplateFace(psi, f) + ": " + patch.error;
         }

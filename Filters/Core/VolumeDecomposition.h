@@ -8,7 +8,8 @@
 //      the face: where every curve of the loop has built patches around it, as the least-area
 //      cut between the sides of those patches towards the face (PatchCut.h, PatchCutSetup.h);
 //      otherwise, or when that cut is no disk bounded by the loop, as the least-area span
-//      (PatchSpan.h) or with constructPatch (growing and peeling), forbidding the tets next to
+//      (PatchSpan.h) or with constructPatch (growing and peeling; only once the cut and span
+//      failed on a skeleton made full everywhere, see buildPatch), forbidding the tets next to
 //      other curves or patches and the tets in wrong sectors around the loop's curves. A face that
 //      fails is skipped for up to MaxAlternatives other faces (another face first can give it
 //      patches around all its curves, so that it is cut); grown alternatives only while
