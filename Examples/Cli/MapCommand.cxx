@@ -250,6 +250,8 @@ void runMap(const Arguments& arguments, long long sourceTets, long long targetTe
       throw;
     }
     splitTimes();
+    std::cout << "stages curves and cpolys done in " << peeling.seconds() << " s (peak memory "
+              << crossvol::peakMegabytes() << " MB)" << std::endl;
   }
   if (report.Stretch)
   {

@@ -11,6 +11,7 @@
 
 #include <exception>
 #include <fstream>
+#include <iostream>
 
 namespace crossvol::cli
 {
@@ -87,10 +88,17 @@ StageTimer::StageTimer(MapReport& report, std::string stage)
 
 StageTimer::~StageTimer()
 {
-  this->Report.addStageSeconds(this->Stage, this->Watch.seconds());
+  const double seconds = this->Watch.seconds();
+  this->Report.addStageSeconds(this->Stage, seconds);
   if (std::uncaught_exceptions() > this->Exceptions && this->Report.FailedStage.empty())
   {
     this->Report.FailedStage = this->Stage;
+  }
+  else
+  {
+    // A line per finished stage: a map of large meshes runs for minutes, and this says where it is.
+    std::cout << "stage " << this->Stage << " done in " << seconds << " s (peak memory " << crossvol::peakMegabytes()
+              << " MB)" << std::endl;
   }
 }
 

@@ -19,5 +19,9 @@ struct Skeleton
   std::vector<Id> curveOfEdge;             ///< per mesh edge: template edge or InvalidId
   std::vector<std::vector<Id>> curvePaths; ///< per template edge: anchor edges[e][0] -> edges[e][1]
   std::vector<char> faceBuilt;             ///< per template face
+  /// Per model.patchFaces / model.curveEdges entry: its mesh face / edge when last built. Only a
+  /// guess for the next build (checked against the vertices): refinements keep most ids, and
+  /// looking every face up again was 9 % of the hand's patch stage (perf).
+  std::vector<Id> meshFaceOfPatchFace, meshEdgeOfCurveEdge;
 };
 } // namespace crossvol

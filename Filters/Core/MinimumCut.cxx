@@ -23,6 +23,12 @@ void MinimumCut::addArcPair(Id a, Id b, double forward, double backward)
   Arcs.push_back({ a, backward });
 }
 
+void MinimumCut::reserveEdges(std::size_t edges)
+{
+  this->Tails.reserve(2 * edges);
+  this->Arcs.reserve(2 * edges);
+}
+
 void MinimumCut::addEdge(Id a, Id b, double capacity)
 {
   if (a != b && capacity > 0)

@@ -36,6 +36,8 @@ public:
   /// A graph of `nodes` ordinary nodes (0 .. nodes - 1) plus the source and the sink.
   explicit MinimumCut(Id nodes);
 
+  /// Room for `edges` calls of addEdge (saves the arrays' regrowth on large graphs).
+  void reserveEdges(std::size_t edges);
   /// An undirected edge a - b of the given capacity (>= 0).
   void addEdge(Id a, Id b, double capacity);
   /// Ties node a to the source / the sink with infinite capacity.

@@ -68,34 +68,56 @@ std::vector<Id> pieceAtLoop(const TetMesh& mesh, const std::vector<Id>& cutFaces
   return piece;
 }
 
-/// The cut within `region` (tets outside it are left out of the graph).
+/// The cut within `region` (tets outside it are left out of the graph). The graph's nodes are
+/// the region's tets only, numbered in tet order, and its arcs come in face order: the same cut
+/// as on the whole mesh's numbering, without the mesh-sized arrays per node (a cut near one loop
+/// of the hand's 1M-tet mesh allocated and cleared ~40 MB).
 PatchResult cutInRegion(const TetMesh& mesh, const std::vector<Id>& loopEdges, const PatchCutInput& input,
   const std::vector<char>& region)
 {
   PatchResult result;
   result.stats.growthStrategy = CutStrategy;
   Stopwatch stopwatch;
-  MinimumCut cut(mesh.numberOfTets());
-  bool anySource = false, anySink = false;
+  std::vector<Id> regionTets, nodeOfTet(mesh.numberOfTets(), InvalidId);
+  for (Id t = 0; t < mesh.numberOfTets(); ++t)
+  {
+    if (region[t])
+    {
+      nodeOfTet[t] = static_cast<Id>(regionTets.size());
+      regionTets.push_back(t);
+    }
+  }
+  std::vector<Id> innerFaces; // faces between two region tets, ascending (a scan: sorting was slower)
   for (Id f = 0; f < mesh.numberOfFaces(); ++f)
   {
     const std::array<Id, 2>& tets = mesh.faceTets(f);
-    if (tets[1] == InvalidId || input.faces[f] == CutFace::Seam || !region[tets[0]] || !region[tets[1]])
+    if (tets[1] != InvalidId && region[tets[0]] && region[tets[1]])
     {
-      continue;
+      innerFaces.push_back(f);
     }
-    cut.addEdge(tets[0], tets[1], input.faces[f] == CutFace::Never ? MinimumCut::Infinity : faceArea(mesh, f));
   }
-  for (Id t = 0; t < mesh.numberOfTets(); ++t)
+  MinimumCut cut(static_cast<Id>(regionTets.size()));
+  cut.reserveEdges(innerFaces.size());
+  bool anySource = false, anySink = false;
+  for (Id f : innerFaces)
   {
-    if (region[t] && input.tets[t] == CutSide::Source)
+    const std::array<Id, 2>& tets = mesh.faceTets(f);
+    if (input.faces[f] != CutFace::Seam)
     {
-      cut.addSourceSeed(t);
+      cut.addEdge(nodeOfTet[tets[0]], nodeOfTet[tets[1]],
+        input.faces[f] == CutFace::Never ? MinimumCut::Infinity : faceArea(mesh, f));
+    }
+  }
+  for (Id t : regionTets)
+  {
+    if (input.tets[t] == CutSide::Source)
+    {
+      cut.addSourceSeed(nodeOfTet[t]);
       anySource = true;
     }
-    else if (region[t] && input.tets[t] == CutSide::Sink)
+    else if (input.tets[t] == CutSide::Sink)
     {
-      cut.addSinkSeed(t);
+      cut.addSinkSeed(nodeOfTet[t]);
       anySink = true;
     }
   }
@@ -106,7 +128,7 @@ PatchResult cutInRegion(const TetMesh& mesh, const std::vector<Id>& loopEdges, c
   }
   const double value = cut.solve();
   result.stats.growSeconds = stopwatch.seconds();
-  result.stats.regionTets = static_cast<Id>(std::count(region.begin(), region.end(), 1));
+  result.stats.regionTets = static_cast<Id>(regionTets.size());
   if (!cut.converged())
   {
     result.error = "the minimum cut did not converge within its augmentation bound";
@@ -118,11 +140,10 @@ PatchResult cutInRegion(const TetMesh& mesh, const std::vector<Id>& loopEdges, c
     return result;
   }
   std::vector<Id> cutFaces;
-  for (Id f = 0; f < mesh.numberOfFaces(); ++f)
+  for (Id f : innerFaces)
   {
     const std::array<Id, 2>& tets = mesh.faceTets(f);
-    if (tets[1] != InvalidId && input.faces[f] == CutFace::Cuttable && region[tets[0]] && region[tets[1]] &&
-        cut.onSourceSide(tets[0]) != cut.onSourceSide(tets[1]))
+    if (input.faces[f] == CutFace::Cuttable && cut.onSourceSide(nodeOfTet[tets[0]]) != cut.onSourceSide(nodeOfTet[tets[1]]))
     {
       cutFaces.push_back(f);
     }

@@ -254,11 +254,26 @@ PatchResult spanInRegion(const TetMesh& mesh, const std::vector<Id>& loop, const
   }
   // Step 3: faces that may not be used tie their tets' potentials. Nodes tied together form a
   // group with one shift; the outside's group never moves.
-  std::vector<std::vector<std::pair<Id, std::size_t>>> ties(outside + 1);
-  for (std::size_t k = 0; k < hard.size(); ++k)
+  // The ties as one array by node (CSR), in term order: a vector per node was 2 % of the hand's
+  // patch stage in reallocations alone.
+  std::vector<std::size_t> firstTie(outside + 2, 0);
+  for (const FaceTerm& term : hard)
   {
-    ties[hard[k].node[0]].push_back({ hard[k].node[1], k });
-    ties[hard[k].node[1]].push_back({ hard[k].node[0], k });
+    ++firstTie[term.node[0] + 1];
+    ++firstTie[term.node[1] + 1];
+  }
+  for (Id u = 0; u <= outside; ++u)
+  {
+    firstTie[u + 1] += firstTie[u];
+  }
+  std::vector<std::pair<Id, std::size_t>> tieList(firstTie.back());
+  {
+    std::vector<std::size_t> next(firstTie.begin(), firstTie.end() - 1);
+    for (std::size_t k = 0; k < hard.size(); ++k)
+    {
+      tieList[next[hard[k].node[0]]++] = { hard[k].node[1], k };
+      tieList[next[hard[k].node[1]]++] = { hard[k].node[0], k };
+    }
   }
   std::vector<Id> group(outside + 1, InvalidId);
   std::vector<long> potential(outside + 1, 0);
@@ -275,8 +290,9 @@ PatchResult spanInRegion(const TetMesh& mesh, const std::vector<Id>& loop, const
     {
       const Id u = stack.back();
       stack.pop_back();
-      for (const auto& [w, k] : ties[u])
+      for (std::size_t i = firstTie[u]; i < firstTie[u + 1]; ++i)
       {
+        const auto& [w, k] = tieList[i];
         const FaceTerm& term = hard[k];
         const int su = term.node[0] == u ? term.sign[0] : term.sign[1];
         const int sw = term.node[0] == u ? term.sign[1] : term.sign[0];
@@ -332,6 +348,7 @@ PatchResult spanInRegion(const TetMesh& mesh, const std::vector<Id>& loop, const
     for (int direction : { 1, -1 })
     {
       MinimumCut cut(groups);
+      cut.reserveEdges(soft.size());
       std::fill(unary.begin(), unary.end(), 0.0);
       for (const FaceTerm& term : soft)
       {

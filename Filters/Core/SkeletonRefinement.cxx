@@ -1,36 +1,26 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "SkeletonRefinement.h"
 
+#include "FaceSetTopology.h"
+
 #include <algorithm>
-#include <cstdint>
-#include <unordered_set>
 
 namespace crossvol
 {
 namespace
 {
-std::uint64_t edgeKey(Id a, Id b)
-{
-  if (a > b)
-  {
-    std::swap(a, b);
-  }
-  return (std::uint64_t(std::uint32_t(a)) << 32) | std::uint32_t(b);
-}
-
-/// The skeleton as vertex flags and edge keys; faces are looked up on the mesh.
+/// The skeleton as flags on mesh vertices, edges and faces.
 struct SkeletonSets
 {
-  std::vector<char> vertex;
-  std::unordered_set<std::uint64_t> edges;
-  std::vector<char> face; // per mesh face
+  std::vector<char> vertex, edge, face;
 };
 
-SkeletonSets collect(const ModelComplex& model)
+SkeletonSets collect(const ModelComplex& model, const std::vector<Id>& faceGuesses)
 {
   const TetMesh& mesh = model.mesh;
   SkeletonSets sets;
   sets.vertex.assign(mesh.numberOfPoints(), 0);
+  sets.edge.assign(mesh.numberOfEdges(), 0);
   sets.face.assign(mesh.numberOfFaces(), 0);
   for (Id v = 0; v < mesh.numberOfPoints(); ++v)
   {
@@ -39,20 +29,36 @@ SkeletonSets collect(const ModelComplex& model)
   for (const LabeledEdge& c : model.curveEdges)
   {
     sets.vertex[c.vertices[0]] = sets.vertex[c.vertices[1]] = 1;
-    sets.edges.insert(edgeKey(c.vertices[0], c.vertices[1]));
+    const Id e = mesh.findEdge(c.vertices[0], c.vertices[1]);
+    if (e != InvalidId)
+    {
+      sets.edge[e] = 1;
+    }
   }
-  for (const LabeledFace& p : model.patchFaces)
+  for (std::size_t k = 0; k < model.patchFaces.size(); ++k)
   {
-    const Triangle& t = p.vertices;
+    const Triangle& t = model.patchFaces[k].vertices;
+    const Id f = mesh.findFace(t, k < faceGuesses.size() ? faceGuesses[k] : InvalidId);
     for (int i = 0; i < 3; ++i)
     {
       sets.vertex[t[i]] = 1;
-      sets.edges.insert(edgeKey(t[i], t[(i + 1) % 3]));
     }
-    const Id f = mesh.findFace(t[0], t[1], t[2]);
-    if (f != InvalidId)
+    if (f == InvalidId)
     {
-      sets.face[f] = 1;
+      for (int i = 0; i < 3; ++i) // no mesh face (a broken model): its edges still count
+      {
+        const Id e = mesh.findEdge(t[i], t[(i + 1) % 3]);
+        if (e != InvalidId)
+        {
+          sets.edge[e] = 1;
+        }
+      }
+      continue;
+    }
+    sets.face[f] = 1;
+    for (Id e : faceEdges(mesh, f))
+    {
+      sets.edge[e] = 1;
     }
   }
   return sets;
@@ -69,14 +75,15 @@ void followMesh(ModelComplex& model, const SplitResult& split)
 }
 } // namespace
 
-SkeletonRefinementResult makeSkeletonFull(ModelComplex& model, const std::vector<char>& near)
+SkeletonRefinementResult makeSkeletonFull(
+  ModelComplex& model, const std::vector<char>& near, const std::vector<Id>& faceGuesses)
 {
   // New points are never flagged: the splits of this pass never need splitting again.
   const auto isNear = [&](Id v) { return near.empty() || (v < static_cast<Id>(near.size()) && near[v]); };
   TetMesh& mesh = model.mesh;
   model.anchorOfPoint.resize(mesh.numberOfPoints(), InvalidId);
   model.tetDomain.resize(mesh.numberOfTets(), InvalidId);
-  SkeletonSets sets = collect(model);
+  SkeletonSets sets = collect(model, faceGuesses);
   SkeletonRefinementResult result;
   // Carries the model's arrays over a split; the new point is free. Returns 1 when it split.
   const auto record = [&](const SplitResult& split) {
@@ -85,6 +92,7 @@ SkeletonRefinementResult makeSkeletonFull(ModelComplex& model, const std::vector
     {
       followMesh(model, split);
       sets.vertex.push_back(0);
+      sets.edge.resize(mesh.numberOfEdges(), 0);
       sets.face.resize(mesh.numberOfFaces(), 0);
     }
     return split.ok ? Id(1) : Id(0);
@@ -94,8 +102,7 @@ SkeletonRefinementResult makeSkeletonFull(ModelComplex& model, const std::vector
   for (Id e = 0; e < edgeCount; ++e)
   {
     const EdgeVertices ends = mesh.edgeVertices(e);
-    if (!sets.vertex[ends[0]] || !sets.vertex[ends[1]] || (!isNear(ends[0]) && !isNear(ends[1])) ||
-        sets.edges.count(edgeKey(ends[0], ends[1])))
+    if (sets.edge[e] || !sets.vertex[ends[0]] || !sets.vertex[ends[1]] || (!isNear(ends[0]) && !isNear(ends[1])))
     {
       continue;
     }

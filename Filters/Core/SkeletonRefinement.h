@@ -33,7 +33,10 @@ struct SkeletonRefinementResult
 
 /// Makes the skeleton of `model` full (see above). anchorOfPoint and tetDomain follow the mesh
 /// (new points are no anchors, new tets take their parent's domain). With `near` (per point), only
-/// the edges and faces with a flagged vertex are split: the skeleton is full there.
-SkeletonRefinementResult makeSkeletonFull(ModelComplex& model, const std::vector<char>& near = {});
+/// the edges and faces with a flagged vertex are split: the skeleton is full there. `faceGuesses`
+/// (per model.patchFaces entry, optional) are mesh face ids to try before searching
+/// (TetMesh::findFace with a guess).
+SkeletonRefinementResult makeSkeletonFull(
+  ModelComplex& model, const std::vector<char>& near = {}, const std::vector<Id>& faceGuesses = {});
 
 } // namespace crossvol

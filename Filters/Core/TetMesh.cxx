@@ -412,6 +412,17 @@ Id TetMesh::findEdge(Id a, Id b) const
   return InvalidId;
 }
 
+Id TetMesh::findFace(const Triangle& vertices, Id guess) const
+{
+  Triangle sorted = vertices;
+  std::sort(sorted.begin(), sorted.end());
+  if (guess >= 0 && guess < this->numberOfFaces() && this->Faces[guess] == sorted)
+  {
+    return guess;
+  }
+  return this->findFace(vertices[0], vertices[1], vertices[2]);
+}
+
 Id TetMesh::findFace(Id a, Id b, Id c) const
 {
   if (!isValidPoint(a) || !isValidPoint(b) || !isValidPoint(c) || a == b || b == c || a == c)

@@ -102,6 +102,9 @@ public:
   /// InvalidId when absent.
   Id findEdge(Id a, Id b) const;
   Id findFace(Id a, Id b, Id c) const;
+  /// The face of these vertices (any order): `guess` when it is that face (a check of its
+  /// vertices: callers that keep face ids over refinements, which keep most of them), else findFace.
+  Id findFace(const Triangle& vertices, Id guess) const;
   /// Local index (0..3) of vertex v in tet t, -1 when absent.
   int localIndex(Id t, Id v) const;
 

@@ -89,23 +89,34 @@ std::string buildSkeleton(const ModelComplex& model, const TemplateComplex& psi,
   skeleton.vertexOnSkeleton.assign(mesh.numberOfPoints(), 0);
   skeleton.curveOfEdge.assign(mesh.numberOfEdges(), InvalidId);
   skeleton.faceBuilt.assign(psi.faces.size(), 0);
-  for (const LabeledFace& f : model.patchFaces)
+  std::vector<Id>& faceGuess = skeleton.meshFaceOfPatchFace;
+  faceGuess.resize(model.patchFaces.size(), InvalidId);
+  for (std::size_t k = 0; k < model.patchFaces.size(); ++k)
   {
-    const Id meshFace = mesh.findFace(f.vertices[0], f.vertices[1], f.vertices[2]);
+    const LabeledFace& f = model.patchFaces[k];
+    const Id meshFace = mesh.findFace(f.vertices, faceGuess[k]);
     if (meshFace == InvalidId || f.domain < 0 || f.domain >= static_cast<Id>(psi.faces.size()))
     {
       return "a patch face is no mesh face or has no template face (DomainId " + std::to_string(f.domain) + ")";
     }
+    faceGuess[k] = meshFace;
     addPatchFace(mesh, meshFace, f.domain, skeleton);
   }
-  for (const LabeledEdge& c : model.curveEdges)
+  std::vector<Id>& edgeGuess = skeleton.meshEdgeOfCurveEdge;
+  edgeGuess.resize(model.curveEdges.size(), InvalidId);
+  for (std::size_t k = 0; k < model.curveEdges.size(); ++k)
   {
+    const LabeledEdge& c = model.curveEdges[k];
     skeleton.vertexOnSkeleton[c.vertices[0]] = skeleton.vertexOnSkeleton[c.vertices[1]] = 1;
-    const Id meshEdge = mesh.findEdge(c.vertices[0], c.vertices[1]);
+    const EdgeVertices sorted{ std::min(c.vertices[0], c.vertices[1]), std::max(c.vertices[0], c.vertices[1]) };
+    const Id guess = edgeGuess[k];
+    const bool guessed = guess >= 0 && guess < mesh.numberOfEdges() && mesh.edgeVertices(guess) == sorted;
+    const Id meshEdge = guessed ? guess : mesh.findEdge(c.vertices[0], c.vertices[1]);
     if (meshEdge == InvalidId)
     {
       return "curve edge " + std::to_string(c.vertices[0]) + "-" + std::to_string(c.vertices[1]) + " is no mesh edge";
     }
+    edgeGuess[k] = meshEdge;
     skeleton.curveOfEdge[meshEdge] = c.domain;
   }
   return {};
@@ -285,7 +296,7 @@ std::string keepSkeletonFull(ModelComplex& model, const TemplateComplex& psi, Sk
   std::unique_ptr<PatchRegion>& region, ConstructionProfile& profile, const std::vector<char>& near = {})
 {
   const ProfiledRefinement tally(model.mesh, profile.tetsFullSkeleton, profile.refineSeconds);
-  const SkeletonRefinementResult refined = makeSkeletonFull(model, near);
+  const SkeletonRefinementResult refined = makeSkeletonFull(model, near, skeleton.meshFaceOfPatchFace);
   if (refined.edgeSplits + refined.faceSplits == 0)
   {
     return {};
@@ -819,6 +830,10 @@ std::string attemptPatch(ModelComplex& model, const TemplateComplex& psi, Skelet
   for (Id meshFace : patch.faces)
   {
     model.patchFaces.push_back({ model.mesh.faceVertices(meshFace), f });
+    if (skeleton.meshFaceOfPatchFace.size() + 1 == model.patchFaces.size())
+    {
+      skeleton.meshFaceOfPatchFace.push_back(meshFace);
+    }
     addPatchFace(model.mesh, meshFace, f, skeleton);
   }
   return {};
