@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 namespace crossvol
 {
@@ -153,6 +154,97 @@ Region freeRegion(const std::vector<Tet>& tets,
   return region;
 }
 
+/// The free vertices (still[v] == 0) in groups that share no tet, each ascending. No tet's energy
+/// depends on two groups, so each group is untangled on its own (see the header).
+std::vector<std::vector<Id>> freeGroups(const std::vector<Tet>& tets, const VertexTets& star, const std::vector<char>& still)
+{
+  std::vector<std::vector<Id>> groups;
+  std::vector<char> seen(still.size(), 0);
+  for (std::size_t seed = 0; seed < still.size(); ++seed)
+  {
+    if (still[seed] || seen[seed])
+    {
+      continue;
+    }
+    std::vector<Id> group{ static_cast<Id>(seed) };
+    seen[seed] = 1;
+    for (std::size_t k = 0; k < group.size(); ++k)
+    {
+      const Id v = group[k];
+      for (Id i = star.Offsets[v]; i < star.Offsets[v + 1]; ++i)
+      {
+        for (Id u : tets[star.Tets[i]])
+        {
+          if (!still[u] && !seen[u])
+          {
+            seen[u] = 1;
+            group.push_back(u);
+          }
+        }
+      }
+    }
+    std::sort(group.begin(), group.end());
+    groups.push_back(std::move(group));
+  }
+  return groups;
+}
+
+/// A group's part of the map on local point ids: the tets with a vertex of the group and their
+/// points, the group's points free and the others fixed.
+struct MapPart
+{
+  std::vector<Id> points; ///< local -> global
+  std::vector<Tet> tets;
+  std::vector<Vec3> reference, positions;
+  std::vector<char> fixed;
+};
+
+/// `localOf` (per global point, -1) and `taken` (per tet, 0) are scratch, restored on return.
+MapPart partOf(const std::vector<Id>& group, const std::vector<Tet>& tets, const VertexTets& star,
+  const std::vector<Vec3>& reference, const std::vector<Vec3>& positions, const std::vector<char>& still,
+  std::vector<Id>& localOf, std::vector<char>& taken)
+{
+  MapPart part;
+  std::vector<Id> partTets;
+  for (Id v : group)
+  {
+    for (Id i = star.Offsets[v]; i < star.Offsets[v + 1]; ++i)
+    {
+      const Id t = star.Tets[i];
+      if (!taken[t])
+      {
+        taken[t] = 1;
+        partTets.push_back(t);
+      }
+    }
+  }
+  std::sort(partTets.begin(), partTets.end()); // the whole map's tet order
+  for (Id t : partTets)
+  {
+    Tet local{};
+    for (int k = 0; k < 4; ++k)
+    {
+      const Id v = tets[t][k];
+      if (localOf[v] < 0)
+      {
+        localOf[v] = static_cast<Id>(part.points.size());
+        part.points.push_back(v);
+        part.reference.push_back(reference[v]);
+        part.positions.push_back(positions[v]);
+        part.fixed.push_back(still[v]);
+      }
+      local[k] = localOf[v];
+    }
+    part.tets.push_back(local);
+    taken[t] = 0;
+  }
+  for (Id v : part.points)
+  {
+    localOf[v] = -1;
+  }
+  return part;
+}
+
 struct Schedule
 {
   int iterations = 0;
@@ -241,32 +333,66 @@ UntanglingReport untangle(const std::vector<Tet>& tets,
       region.free = static_cast<Id>(std::count(fixed.begin(), fixed.end(), 0));
       region.whole = true;
     }
-    UntanglingEnergy energy(tets, reference, positions, still, options.lambda);
-    if (!energy.hasFreeVertices())
+    const std::vector<std::vector<Id>> groups = freeGroups(tets, star, still);
+    if (groups.empty())
     {
       break;
     }
-    // Stage s reports over [1 - 2^-s, 1 - 2^-(s+1)]: monotone whatever the number of stages.
-    const ProgressCallback stageProgress = [&](double fraction) {
-      return !progress || progress(1.0 - std::ldexp(1.0, -stage) + std::ldexp(fraction, -(stage + 1)));
-    };
-    Eigen::VectorXd x = energy.coordinates();
-    const Schedule run = runSchedule(energy, x, options, stageProgress);
+    const double scale = referenceScale(tets, reference, positions);
+    std::vector<Vec3> result = positions;
+    std::vector<Id> localOf(positions.size(), -1);
+    std::vector<char> taken(tets.size(), 0);
+    Id done = 0; // free vertices of the groups before this one, for the progress
+    report.finalEps = 0;
+    report.minDeterminant = std::numeric_limits<double>::infinity();
+    report.groups = 0;
+    for (const std::vector<Id>& group : groups)
+    {
+      const MapPart part = partOf(group, tets, star, reference, positions, still, localOf, taken);
+      const Id invertedInPart = countInverted(part.tets, part.positions);
+      UntanglingEnergy energy(part.tets, part.reference, part.positions, part.fixed, options.lambda, scale);
+      if (invertedInPart == 0 || !energy.hasFreeVertices())
+      {
+        done += static_cast<Id>(group.size()); // nothing to untangle here: kept as it is
+        continue;
+      }
+      ++report.groups;
+      // Stage s reports over [1 - 2^-s, 1 - 2^-(s+1)]: monotone whatever the number of stages;
+      // within it, the groups in proportion to their free vertices.
+      const ProgressCallback groupProgress = [&](double fraction) {
+        const double inStage = (done + fraction * static_cast<double>(group.size())) / region.free;
+        return !progress || progress(1.0 - std::ldexp(1.0, -stage) + std::ldexp(inStage, -(stage + 1)));
+      };
+      Eigen::VectorXd x = energy.coordinates();
+      const Schedule run = runSchedule(energy, x, options, groupProgress);
+      done += static_cast<Id>(group.size());
+      report.iterations += run.iterations;
+      report.innerIterations += run.innerIterations;
+      report.finalEps = std::max(report.finalEps, run.eps);
+      report.minDeterminant = std::min(report.minDeterminant, run.minDeterminant);
+      if (run.aborted)
+      {
+        report.error = "aborted";
+        break;
+      }
+      // A group's result is kept only when it has fewer inverted tets (never worse than before).
+      std::vector<Vec3> moved = part.positions;
+      energy.scatter(x, moved);
+      if (countInverted(part.tets, moved) < invertedInPart)
+      {
+        for (std::size_t v = 0; v < part.points.size(); ++v)
+        {
+          result[part.points[v]] = moved[v];
+        }
+      }
+    }
     ++report.regions;
-    report.iterations += run.iterations;
-    report.innerIterations += run.innerIterations;
-    report.finalEps = run.eps;
-    report.minDeterminant = run.minDeterminant;
     report.movedVertices = region.free;
     report.rings = region.whole ? 0 : rings;
-    if (run.aborted)
+    if (!report.error.empty())
     {
-      report.error = "aborted";
       break;
     }
-    // Keep the stage's result only when it has fewer inverted tets (never worse than the input).
-    std::vector<Vec3> result = positions;
-    energy.scatter(x, result);
     const Id after = countInverted(tets, result);
     if (after < report.invertedAfter)
     {
@@ -279,6 +405,7 @@ UntanglingReport untangle(const std::vector<Tet>& tets,
     }
     rings *= 2;
   }
+  report.minDeterminant = std::isfinite(report.minDeterminant) ? report.minDeterminant : 0.0;
   report.seconds = watch.seconds();
   return report;
 }

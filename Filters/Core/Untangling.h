@@ -32,8 +32,17 @@
 //   all of it. The free vertices within `rings` vertex rings of the inverted tets move, the
 //   others are held; if inverted tets remain, the region grows to twice the rings around the
 //   remaining ones, and so on until it holds every free vertex (the last, global, stage).
+// - Groups: within a region, the free vertices fall into groups that share no tet (separate
+//   folds); no tet's energy depends on two groups, so each is untangled on its own, with its own
+//   eps schedule and stopping, on its own part of the map (the reference scale stays the whole
+//   map's). One schedule for all made every small fold wait for the hardest one. Groups without
+//   an inverted tet are left as they are. Measured on cube -> larger sphere (stretched, 2 rings):
+//   the two domain images have 24 and 15 groups (the largest 1,258 of 9,650 and 641 of 4,240
+//   free vertices) and untangle in 24 s instead of 96 s (same load); the composed warp's 4-ring
+//   region is one group of 16,100, no gain there. Each group's result is kept only when it has
+//   fewer inverted tets than before it.
 // - Stopping: D_min > 0 and |E_prev - E| / E < `energyTolerance` (the paper's 1e-5), or
-//   `maxOuterIterations` eps updates per region; each L-BFGS run (Lbfgs.h) is bounded by
+//   `maxOuterIterations` eps updates per group; each L-BFGS run (Lbfgs.h) is bounded by
 //   `maxInnerIterations` (short runs: the eps schedule, not the inner convergence, is what
 //   untangles; measured on the centred sphere, 50 x 200 takes a third of the time of 300 x 60).
 //   Unless `polish` is set, a region also stops as soon as D_min > 0 with eps at its floor
@@ -78,6 +87,7 @@ struct UntanglingReport
   double finalEps = 0;
   double minDeterminant = 0;  ///< smallest det J after (over the last region's tets)
   Id movedVertices = 0;       ///< free vertices of the last region
+  Id groups = 0;              ///< groups of the last region untangled on their own (see above)
   int rings = 0;              ///< rings of the last region (0: all free vertices connected to the inverted tets)
   double seconds = 0;
 };

@@ -16,11 +16,25 @@ double chi(double d, double eps)
   return 0.5 * (d + std::sqrt(eps * eps + d * d));
 }
 
+double referenceScale(const std::vector<Tet>& tets, const std::vector<Vec3>& reference, const std::vector<Vec3>& positions)
+{
+  double referenceVolume = 0, currentVolume = 0;
+  for (const Tet& t : tets)
+  {
+    referenceVolume += signedVolume(reference[t[0]], reference[t[1]], reference[t[2]], reference[t[3]]);
+    currentVolume += signedVolume(positions[t[0]], positions[t[1]], positions[t[2]], positions[t[3]]);
+  }
+  // The reference solid at the current solid's volume (see Untangling.h).
+  const double scale = std::cbrt(std::abs(currentVolume) / referenceVolume);
+  return scale > 0 && std::isfinite(scale) ? scale : 1.0;
+}
+
 UntanglingEnergy::UntanglingEnergy(const std::vector<Tet>& tets,
   const std::vector<Vec3>& reference,
   const std::vector<Vec3>& positions,
   const std::vector<char>& fixed,
-  double lambda)
+  double lambda,
+  double scale)
   : Positions(positions)
   , Lambda(lambda)
 {
@@ -33,18 +47,7 @@ UntanglingEnergy::UntanglingEnergy(const std::vector<Tet>& tets,
       this->FreeVertices.push_back(static_cast<Id>(v));
     }
   }
-  double referenceVolume = 0, currentVolume = 0;
-  for (const Tet& t : tets)
-  {
-    referenceVolume += signedVolume(reference[t[0]], reference[t[1]], reference[t[2]], reference[t[3]]);
-    currentVolume += signedVolume(positions[t[0]], positions[t[1]], positions[t[2]], positions[t[3]]);
-  }
-  // The reference solid at the current solid's volume (see Untangling.h).
-  double scale = std::cbrt(std::abs(currentVolume) / referenceVolume);
-  if (!(scale > 0) || !std::isfinite(scale))
-  {
-    scale = 1.0;
-  }
+  scale = scale > 0 ? scale : referenceScale(tets, reference, positions);
   double weightSum = 0;
   for (const Tet& t : tets)
   {

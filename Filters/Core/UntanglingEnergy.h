@@ -15,9 +15,14 @@ namespace crossvol
 /// chi(D, eps) = (D + sqrt(eps^2 + D^2)) / 2: positive for every D once eps > 0.
 double chi(double d, double eps);
 
+/// The factor that scales the reference solid `tets` on `reference` to the volume of the current
+/// one on `positions` (Untangling.h); 1 when that is no positive finite number.
+double referenceScale(const std::vector<Tet>& tets, const std::vector<Vec3>& reference, const std::vector<Vec3>& positions);
+
 /// The untangling energy of the tets with a free vertex, as a function of the free vertices'
-/// coordinates (x = 3 per free vertex, in the order of their ids). Reference tets are scaled to
-/// the current solid's volume (see Untangling.h).
+/// coordinates (x = 3 per free vertex, in the order of their ids). Reference tets are scaled by
+/// `scale`, by default referenceScale of these tets (see Untangling.h); a part of a map passes its
+/// whole map's.
 class UntanglingEnergy
 {
 public:
@@ -25,7 +30,8 @@ public:
     const std::vector<Vec3>& reference,
     const std::vector<Vec3>& positions,
     const std::vector<char>& fixed,
-    double lambda);
+    double lambda,
+    double scale = 0);
 
   bool hasFreeVertices() const { return !this->FreeVertices.empty() && !this->Tets.empty(); }
   /// The free vertices' current coordinates.

@@ -98,7 +98,8 @@ TEST(Untangling, PullsPushedInteriorVerticesBackWithTheBoundaryFixed)
   EXPECT_EQ(countNonPositive(mesh.tets(), points), 0);
   EXPECT_GT(report.minDeterminant, 0.0);
   EXPECT_GE(report.regions, 1);
-  EXPECT_LE(report.iterations, report.regions * options.maxOuterIterations);
+  EXPECT_GE(report.groups, 1);
+  EXPECT_GE(report.iterations, report.groups);
   EXPECT_GT(report.movedVertices, 0);
   EXPECT_GE(report.seconds, 0.0);
   for (Id v = 0; v < mesh.numberOfPoints(); ++v)
@@ -115,6 +116,42 @@ TEST(Untangling, PullsPushedInteriorVerticesBackWithTheBoundaryFixed)
   {
     EXPECT_LT(distance(points[v], smooth[v]), 0.5 * distance(before[v], smooth[v])) << "vertex " << v;
   }
+}
+
+TEST(Untangling, FoldsFarApartAreUntangledAsSeparateGroups)
+{
+  // One pushed vertex at each end of the ball's interior vertices: two folds whose 1-ring regions
+  // share no tet (the coarse ball's interior is a few rings across, so the default 2 rings meet).
+  const TetMesh mesh = ball();
+  std::vector<Vec3> points = deformed(mesh);
+  Id low = InvalidId, high = InvalidId;
+  for (Id v = 0; v < mesh.numberOfPoints(); v += 3) // the vertices pushThroughStars tries
+  {
+    if (mesh.isBoundaryVertex(v) || mesh.vertexTets(v).empty())
+    {
+      continue;
+    }
+    low = low == InvalidId || mesh.point(v)[0] < mesh.point(low)[0] ? v : low;
+    high = high == InvalidId || mesh.point(v)[0] > mesh.point(high)[0] ? v : high;
+  }
+  ASSERT_NE(low, InvalidId);
+  std::vector<char> movable(static_cast<std::size_t>(mesh.numberOfPoints()), 0);
+  movable[low] = movable[high] = 1;
+  const std::vector<Id> pushed = test::pushThroughStars(mesh, movable, 2, points);
+  ASSERT_EQ(pushed.size(), 2u);
+  const std::vector<char> fixed = boundaryFlags(mesh);
+  const Id invertedBefore = countNonPositive(mesh.tets(), points);
+  ASSERT_GE(invertedBefore, 2);
+
+  UntanglingOptions options;
+  options.rings = 1;
+  const UntanglingReport report = untangle(mesh, points, fixed, options);
+  EXPECT_EQ(report.error, "");
+  EXPECT_EQ(report.invertedAfter, 0);
+  EXPECT_EQ(countNonPositive(mesh.tets(), points), 0);
+  EXPECT_EQ(report.regions, 1);
+  EXPECT_EQ(report.groups, 2) << "two separate folds, each with its own schedule";
+  EXPECT_GE(report.iterations, 2) << "at least one eps update per group";
 }
 
 TEST(Untangling, ReportsMonotoneProgressAndStopsWhenAsked)
@@ -185,7 +222,8 @@ TEST(Untangling, AMirroredFixedBoundaryCannotBeUntangled)
   EXPECT_EQ(report.invertedAfter, countNonPositive(mesh.tets(), points));
   // Regions of 2, 4, 8, ... rings up to the whole ball: a few, each bounded.
   EXPECT_LE(report.regions, 12);
-  EXPECT_LE(report.iterations, report.regions * options.maxOuterIterations);
+  EXPECT_GE(report.groups, 1);
+  EXPECT_GE(report.iterations, report.groups);
   EXPECT_LE(report.innerIterations, report.iterations * options.maxInnerIterations);
   for (Id v = 0; v < mesh.numberOfPoints(); ++v)
   {
