@@ -1117,11 +1117,17 @@ VolumeDecompositionResult decomposeVolume(ModelComplex& model, const TemplateCom
     curvesMissing = curvesMissing || skeleton.curvePaths[e].empty();
   }
   ModelComplex input = curvesMissing ? model : ModelComplex{};
-  result = decomposeInOrder(model, psi, CurveOrder::WithTheirCells, progress);
+  double reached = 0; // the first order's progress; a second order goes on from there
+  const ProgressCallback firstProgress = [&](double x) {
+    reached = std::max(reached, x);
+    return !progress || progress(x);
+  };
+  result = decomposeInOrder(model, psi, CurveOrder::WithTheirCells, firstProgress);
   if (curvesMissing && !result.error.empty() && result.error != "aborted")
   {
     ModelComplex retry = std::move(input);
-    VolumeDecompositionResult second = decomposeInOrder(retry, psi, CurveOrder::AllFirst, progress);
+    const ProgressCallback secondProgress = [&](double x) { return !progress || progress(reached + (1.0 - reached) * x); };
+    VolumeDecompositionResult second = decomposeInOrder(retry, psi, CurveOrder::AllFirst, secondProgress);
     second.failedOrderSeconds = result.curveSeconds + result.patchSeconds + result.labelSeconds;
     second.failedOrderError = result.error;
     if (second.error.empty() || second.error == "aborted")

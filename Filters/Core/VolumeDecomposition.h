@@ -31,7 +31,8 @@
 //   the base model took 61 s instead of 152 s and 1.2M tets instead of 1.9M (benchmark).
 // - Where the cell-by-cell order fails, the construction is redone from the input model with all
 //   curves traced first (decomposeVolume keeps a copy; the result says which order it used and
-//   how long the failed one took). Each order fails where the other passes: the bent hand fails
+//   how long the failed one took; the progress goes on from where the failed order stopped, so it
+//   never runs backwards). Each order fails where the other passes: the bent hand fails
 //   cell by cell at its face 38 (its last patch of cell 16 is a cut and a span with a handle:
 //   the three patches built around the cell leave no disk) and passes with all curves first.
 //   Both are valid constructions of the same template (the oracle judges the result), so the
