@@ -382,7 +382,10 @@ UntanglingReport untangle(const std::vector<Tet>& tets,
       {
         for (std::size_t v = 0; v < part.points.size(); ++v)
         {
-          result[part.points[v]] = moved[v];
+          if (!part.fixed[v])
+          {
+            result[part.points[v]] = moved[v];
+          }
         }
       }
     }
