@@ -901,11 +901,12 @@ constexpr int MaxFailedGrowths = 3;
 /// The patch construction stops when its refinements (room next to curves and patches, closing and
 /// pinch refinements, the curves' virtual-edge splits) have taken the mesh over MaxTetGrowth times
 /// the tets it started with, and over MinTetBound. Measured: every construction that succeeded
-/// ended below 1.45M tets (the bent hand 1.41M, 15.6 times its 90k; the homer random sets up to
-/// 1.30M, 4.6 times; the genus-2 eight with 48 anchors 0.70M, 60 times its 12k: its curves and
-/// patches crowd a coarse mesh, hence the floor); the ones that failed on the bound went on far
-/// beyond that first (homer's seed 8: 5.5M tets, 2.1 GB and 26 minutes with 24 times its 182k
-/// start, then failed anyway; a random 19-anchor set on the hand: 5M tets in 17 minutes).
+/// ended below 1.5M tets (the hand's random seed 3, bent copy, 1.49M; the bent hand 1.41M, 15.6
+/// times its 90k; the homer random sets up to 1.30M, 4.6 times; the genus-2 eight with 48 anchors
+/// 0.70M, 60 times its 12k: its curves and patches crowd a coarse mesh, hence the floor); the
+/// ones that failed on the bound went on far beyond that first (homer's seed 8: 5.5M tets, 2.1 GB
+/// and 26 minutes with 24 times its 182k start, then failed anyway; a random 19-anchor set on the
+/// hand: 5M tets in 17 minutes).
 constexpr Id MaxTetGrowth = 8;
 constexpr Id MinTetBound = 2000000;
 
