@@ -49,7 +49,8 @@ add_library(CrossVol::Core ALIAS CrossVolCore)
 target_include_directories(CrossVolCore PUBLIC
   "$<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>"
   "$<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/crossvol>")
-target_link_libraries(CrossVolCore PUBLIC Eigen3::Eigen PRIVATE CrossVolTetGen)
+find_package(Threads REQUIRED) # the untangling energy's blocks (UntanglingEnergy.cxx)
+target_link_libraries(CrossVolCore PUBLIC Eigen3::Eigen PRIVATE CrossVolTetGen Threads::Threads)
 target_compile_options(CrossVolCore PRIVATE -Wall -Wextra)
 set_target_properties(CrossVolCore PROPERTIES POSITION_INDEPENDENT_CODE ON)
 install(TARGETS CrossVolCore EXPORT CrossVol

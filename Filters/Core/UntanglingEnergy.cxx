@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <thread>
 
 namespace crossvol
 {
@@ -106,42 +107,95 @@ double UntanglingEnergy::minDeterminant(const Eigen::VectorXd& x) const
   return smallest;
 }
 
+double UntanglingEnergy::tetTerm(std::size_t k, const Eigen::VectorXd& x, Eigen::Matrix<double, 3, 4>& perVertex) const
+{
+  const Eigen::Matrix3d j = this->jacobian(k, x);
+  const double d = j.determinant();
+  // Cofactor matrix = d(det J)/dJ, column i = J.col(i+1) x J.col(i+2); valid at d = 0 too.
+  Eigen::Matrix3d cofactor;
+  for (int i = 0; i < 3; ++i)
+  {
+    cofactor.col(i) = j.col((i + 1) % 3).cross(j.col((i + 2) % 3));
+  }
+  const double c = chi(d, this->Eps);
+  const double dc = c / std::sqrt(this->Eps * this->Eps + d * d); // chi'(d)
+  const double frobenius = j.squaredNorm();
+  const double c23 = std::cbrt(c * c);
+  const double shape = frobenius / c23;
+  const double volume = (d * d + 1.0) / c;
+  const Eigen::Matrix3d dj = (2.0 / c23) * j +
+    (-(2.0 / 3.0) * shape * dc / c + this->Lambda * (2.0 * d - volume * dc) / c) * cofactor;
+  // dE/dp_v = dj N_v for each vertex v of the tet.
+  perVertex = this->Weights[k] * dj * this->Shapes[k].transpose();
+  return this->Weights[k] * (shape + this->Lambda * volume);
+}
+
 double UntanglingEnergy::operator()(const Eigen::VectorXd& x, Eigen::VectorXd& gradient) const
 {
-  gradient.setZero();
-  double energy = 0;
-  for (std::size_t k = 0; k < this->Tets.size(); ++k)
-  {
-    const Eigen::Matrix3d j = this->jacobian(k, x);
-    const double d = j.determinant();
-    // Cofactor matrix = d(det J)/dJ, column i = J.col(i+1) x J.col(i+2); valid at d = 0 too.
-    Eigen::Matrix3d cofactor;
-    for (int i = 0; i < 3; ++i)
+  // The tets in fixed blocks: each block's energy and per-tet gradients are computed on any
+  // thread, then summed in block and tet order, so the result does not depend on the number of
+  // threads (bit for bit). The per-tet terms are where the time goes (a cube root per tet).
+  const std::size_t tets = this->Tets.size();
+  const std::size_t blocks = (tets + EnergyBlock - 1) / EnergyBlock;
+  std::vector<double> blockEnergy(blocks, 0.0);
+  this->TetGradients.resize(tets);
+  const auto runBlocks = [&](std::size_t first, std::size_t step) {
+    for (std::size_t b = first; b < blocks; b += step)
     {
-      cofactor.col(i) = j.col((i + 1) % 3).cross(j.col((i + 2) % 3));
+      double sum = 0;
+      for (std::size_t k = b * EnergyBlock; k < std::min(tets, (b + 1) * EnergyBlock); ++k)
+      {
+        sum += this->tetTerm(k, x, this->TetGradients[k]);
+      }
+      blockEnergy[b] = sum;
     }
-    const double c = chi(d, this->Eps);
-    const double dc = c / std::sqrt(this->Eps * this->Eps + d * d); // chi'(d)
-    const double frobenius = j.squaredNorm();
-    const double c23 = std::cbrt(c * c);
-    const double shape = frobenius / c23;
-    const double volume = (d * d + 1.0) / c;
-    energy += this->Weights[k] * (shape + this->Lambda * volume);
-    const Eigen::Matrix3d dj = (2.0 / c23) * j +
-      (-(2.0 / 3.0) * shape * dc / c + this->Lambda * (2.0 * d - volume * dc) / c) * cofactor;
-    // dE/dp_v = dj N_v for each vertex v of the tet.
-    const Eigen::Matrix<double, 3, 4> perVertex = this->Weights[k] * dj * this->Shapes[k].transpose();
+  };
+  const std::size_t threads = std::min(blocks, this->threadCount());
+  if (threads > 1)
+  {
+    std::vector<std::thread> workers;
+    for (std::size_t i = 1; i < threads; ++i)
+    {
+      workers.emplace_back(runBlocks, i, threads);
+    }
+    runBlocks(0, threads);
+    for (std::thread& worker : workers)
+    {
+      worker.join();
+    }
+  }
+  else
+  {
+    runBlocks(0, 1);
+  }
+  double energy = 0;
+  for (double e : blockEnergy)
+  {
+    energy += e;
+  }
+  gradient.setZero();
+  for (std::size_t k = 0; k < tets; ++k)
+  {
     const Tet& t = this->Tets[k];
     for (int v = 0; v < 4; ++v)
     {
       const Id i = this->FreeIndex[t[v]];
       if (i >= 0)
       {
-        gradient.segment<3>(3 * i) += perVertex.col(v);
+        gradient.segment<3>(3 * i) += this->TetGradients[k].col(v);
       }
     }
   }
   return energy;
+}
+
+std::size_t UntanglingEnergy::threadCount() const
+{
+  if (this->Threads > 0)
+  {
+    return static_cast<std::size_t>(this->Threads);
+  }
+  return std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
 }
 
 Eigen::Matrix3d UntanglingEnergy::jacobian(std::size_t k, const Eigen::VectorXd& x) const

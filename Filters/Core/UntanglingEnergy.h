@@ -44,9 +44,15 @@ public:
   double operator()(const Eigen::VectorXd& x, Eigen::VectorXd& gradient) const;
 
   double Eps = 0;
+  /// Threads for operator() (0: the machine's, at most 8). The result is the same for any count.
+  int Threads = 0;
 
 private:
+  static constexpr std::size_t EnergyBlock = 4096; ///< tets per block of operator()
   Eigen::Matrix3d jacobian(std::size_t k, const Eigen::VectorXd& x) const;
+  /// Tet k's weighted energy, and its gradient per vertex into perVertex.
+  double tetTerm(std::size_t k, const Eigen::VectorXd& x, Eigen::Matrix<double, 3, 4>& perVertex) const;
+  std::size_t threadCount() const;
 
   const std::vector<Vec3>& Positions; ///< the fixed vertices' positions are read from here
   const double Lambda;
@@ -55,6 +61,7 @@ private:
   std::vector<Tet> Tets;     ///< the tets with a free vertex
   std::vector<Eigen::Matrix<double, 4, 3>> Shapes; ///< J = sum_k p_k Shapes.row(k)
   std::vector<double> Weights; ///< reference volumes, summing to 1
+  mutable std::vector<Eigen::Matrix<double, 3, 4>> TetGradients; ///< operator()'s scratch, per tet
 };
 
 /// The energy at (eps, lambda) for the map `positions`, and into `gradient` (when given) its

@@ -264,6 +264,27 @@ TEST(Untangling, OneFreeVertexOfAnInvertedTetGoesBackToItsSide)
   EXPECT_EQ(points[0], tet.point(0));
 }
 
+TEST(Untangling, TheEnergyIsTheSameOnAnyNumberOfThreads)
+{
+  // Several blocks of tets (UntanglingEnergy.h): the sums are taken in block and tet order, so
+  // one thread and three give the same bits.
+  const TetMesh mesh = test::meshedModel(test::loadSurface("sphere.off"), {}, 20000).mesh;
+  ASSERT_GT(mesh.numberOfTets(), 3 * 4096) << "the test needs several blocks";
+  std::vector<Id> pushed;
+  std::vector<Vec3> points = tangled(mesh, 30, pushed);
+  UntanglingEnergy energy(mesh.tets(), mesh.points(), points, boundaryFlags(mesh), 1.0);
+  energy.Eps = 0.05;
+  const Eigen::VectorXd x = energy.coordinates();
+  Eigen::VectorXd one(x.size()), three(x.size());
+  energy.Threads = 1;
+  const double e1 = energy(x, one);
+  energy.Threads = 3;
+  const double e3 = energy(x, three);
+  EXPECT_EQ(e1, e3);
+  EXPECT_TRUE(one == three) << "largest difference " << (one - three).cwiseAbs().maxCoeff();
+  EXPECT_GT(one.cwiseAbs().maxCoeff(), 0.0);
+}
+
 TEST(Untangling, TheGradientIsTheEnergysDerivative)
 {
   // Central differences on a tangled ball, at a large and a small eps (smaller ones make the
