@@ -900,15 +900,15 @@ constexpr int MaxAlternatives = 3;
 constexpr int MaxFailedGrowths = 3;
 /// The patch construction stops when its refinements (room next to curves and patches, closing and
 /// pinch refinements, the curves' virtual-edge splits) have taken the mesh over MaxTetGrowth times
-/// the tets it started with, and over MinTetBound. Measured: every construction that succeeded
-/// ended below 1.5M tets (the hand's random seed 3, bent copy, 1.49M; the bent hand 1.41M, 15.6
-/// times its 90k; the homer random sets up to 1.30M, 4.6 times; the genus-2 eight with 48 anchors
-/// 0.70M, 60 times its 12k: its curves and patches crowd a coarse mesh, hence the floor); the
-/// ones that failed on the bound went on far beyond that first (homer's seed 8: 5.5M tets, 2.1 GB
-/// and 26 minutes with 24 times its 182k start, then failed anyway; a random 19-anchor set on the
-/// hand: 5M tets in 17 minutes).
+/// the tets it started with, and over MinTetBound. Measured (with the bound at 24 times, 2M): the
+/// largest constructions that succeeded ended at 2.08M tets (the hand's random seed 8, bent copy,
+/// after the last full-skeleton pass), 1.49M (seed 3, bent copy) and 1.41M (the bent hand, 15.6
+/// times its 90k start); the homer random sets up to 1.30M, 4.6 times; the genus-2 eight with 48
+/// anchors 0.70M, 60 times its 12k (its curves and patches crowd a coarse mesh: hence a floor, not
+/// a factor alone). The ones that failed on the bound went far beyond that first: homer's seed 8
+/// refined to 5.5M tets (2.1 GB, 26 minutes, 24 times its 182k start) and then failed anyway.
 constexpr Id MaxTetGrowth = 8;
-constexpr Id MinTetBound = 2000000;
+constexpr Id MinTetBound = 3000000;
 
 /// Traces the interior curves of cell c's faces that have none yet (traceInteriorCurves:
 /// shortest first, so that long ones route around short ones), as the paper does for a C-poly
