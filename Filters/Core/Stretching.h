@@ -22,11 +22,11 @@
 //   were the L2 stretch spikes of the map (max 38k-47k).
 //
 // Measured (crossvol map, cube -> larger sphere, 8 corners + centre, 19.5k source tets, 94k after
-// the decomposition): with the guard, stretching halves the inversions the untangling repairs
-// (2,024 -> 1,091 in the warp, 1,160 -> 903 in the source domain image) and lowers the L2
-// stretch max from 3.82 to 3.54; the mean is 1.0788 against 1.0765 without stretching (0.2 %
-// higher). Without the guard the max was 38,197. The paper's claim (stretching lowers the L2
-// stretch) holds for the max there, not for the mean.
+// the decomposition; 2026-12-21, untangling by groups): with the guard, stretching halves the
+// inversions the untangling repairs (2,036 -> 1,094 in the warp, 1,160 -> 903 in the source
+// domain image) and lowers the L2 stretch max from 3.83 to 3.56; the mean is 1.0784 against
+// 1.0765 without stretching (0.2 % higher). Without the guard the max was 38,197. The paper's
+// claim (stretching lowers the L2 stretch) holds for the max there, not for the mean.
 #pragma once
 
 #include "CellComplex.h"
