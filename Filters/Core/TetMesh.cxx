@@ -423,6 +423,16 @@ Id TetMesh::findFace(const Triangle& vertices, Id guess) const
   return this->findFace(vertices[0], vertices[1], vertices[2]);
 }
 
+Id TetMesh::findEdge(const EdgeVertices& vertices, Id guess) const
+{
+  const EdgeVertices sorted{ std::min(vertices[0], vertices[1]), std::max(vertices[0], vertices[1]) };
+  if (guess >= 0 && guess < this->numberOfEdges() && this->Edges[guess] == sorted)
+  {
+    return guess;
+  }
+  return this->findEdge(vertices[0], vertices[1]);
+}
+
 Id TetMesh::findFace(Id a, Id b, Id c) const
 {
   if (!isValidPoint(a) || !isValidPoint(b) || !isValidPoint(c) || a == b || b == c || a == c)

@@ -105,6 +105,8 @@ public:
   /// The face of these vertices (any order): `guess` when it is that face (a check of its
   /// vertices: callers that keep face ids over refinements, which keep most of them), else findFace.
   Id findFace(const Triangle& vertices, Id guess) const;
+  /// The same for an edge: `guess` when it joins these two vertices, else findEdge.
+  Id findEdge(const EdgeVertices& vertices, Id guess) const;
   /// Local index (0..3) of vertex v in tet t, -1 when absent.
   int localIndex(Id t, Id v) const;
 

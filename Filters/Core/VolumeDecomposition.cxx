@@ -108,10 +108,7 @@ std::string buildSkeleton(const ModelComplex& model, const TemplateComplex& psi,
   {
     const LabeledEdge& c = model.curveEdges[k];
     skeleton.vertexOnSkeleton[c.vertices[0]] = skeleton.vertexOnSkeleton[c.vertices[1]] = 1;
-    const EdgeVertices sorted{ std::min(c.vertices[0], c.vertices[1]), std::max(c.vertices[0], c.vertices[1]) };
-    const Id guess = edgeGuess[k];
-    const bool guessed = guess >= 0 && guess < mesh.numberOfEdges() && mesh.edgeVertices(guess) == sorted;
-    const Id meshEdge = guessed ? guess : mesh.findEdge(c.vertices[0], c.vertices[1]);
+    const Id meshEdge = mesh.findEdge(c.vertices, edgeGuess[k]);
     if (meshEdge == InvalidId)
     {
       return "curve edge " + std::to_string(c.vertices[0]) + "-" + std::to_string(c.vertices[1]) + " is no mesh edge";

@@ -273,6 +273,31 @@ TEST(TetMesh, Queries)
   }
 }
 
+TEST(TetMesh, LookupsWithAGuessCheckIt)
+{
+  // A right guess is taken, a wrong or out-of-range one falls back to the search; the vertex
+  // order does not matter.
+  const TetMesh mesh = test::cubeFiveTetMesh();
+  for (Id f = 0; f < mesh.numberOfFaces(); ++f)
+  {
+    const Triangle v = mesh.faceVertices(f);
+    const Triangle shuffled{ v[2], v[0], v[1] };
+    EXPECT_EQ(mesh.findFace(shuffled, f), f);
+    EXPECT_EQ(mesh.findFace(shuffled, (f + 1) % mesh.numberOfFaces()), f);
+    EXPECT_EQ(mesh.findFace(shuffled, InvalidId), f);
+    EXPECT_EQ(mesh.findFace(shuffled, mesh.numberOfFaces()), f);
+  }
+  for (Id e = 0; e < mesh.numberOfEdges(); ++e)
+  {
+    const EdgeVertices v = mesh.edgeVertices(e);
+    const EdgeVertices reversed{ v[1], v[0] };
+    EXPECT_EQ(mesh.findEdge(reversed, e), e);
+    EXPECT_EQ(mesh.findEdge(reversed, (e + 1) % mesh.numberOfEdges()), e);
+    EXPECT_EQ(mesh.findEdge(reversed, mesh.numberOfEdges() + 5), e);
+  }
+  EXPECT_EQ(mesh.findFace(Triangle{ 0, 1, 2 }, 0) == InvalidId, mesh.findFace(0, 1, 2) == InvalidId);
+}
+
 TEST(TetMesh, IdsAreCanonical)
 {
   const TetMesh mesh = test::cubeFiveTetMesh();
