@@ -90,11 +90,12 @@ StageTimer::~StageTimer()
 {
   const double seconds = this->Watch.seconds();
   this->Report.addStageSeconds(this->Stage, seconds);
-  if (std::uncaught_exceptions() > this->Exceptions && this->Report.FailedStage.empty())
+  const bool failed = std::uncaught_exceptions() > this->Exceptions;
+  if (failed && this->Report.FailedStage.empty())
   {
     this->Report.FailedStage = this->Stage;
   }
-  else
+  if (!failed)
   {
     // A line per finished stage: a map of large meshes runs for minutes, and this says where it is.
     std::cout << "stage " << this->Stage << " done in " << seconds << " s (peak memory " << crossvol::peakMegabytes()
