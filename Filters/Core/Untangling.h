@@ -41,6 +41,13 @@
 //   free vertices) and untangle in 24 s instead of 96 s (same load); the composed warp's 4-ring
 //   region is one group of 16,100, no gain there. Each group's result is kept only when it has
 //   fewer inverted tets than before it.
+// - Known limit (measured 2026-12-21, not solved): the domain images of the large benchmark
+//   decompositions are far more tangled than the cube's (the eight with 48 anchors: 26,397 of
+//   703k tets inverted, 79 groups; the hand with 21 anchors: 18,830 of 1.09M, 50 groups), and
+//   some groups never untangle (two of the eight's, 4.7k and 3.5k free vertices, ended at min
+//   det -9.3 and -28.9 after the full 200 x 50 iterations, 60-125 s each); every such group pays
+//   the whole bound, and again after the region doubles. An early stop for a group whose min det
+//   stalls, and the reason its fixed skeleton image folds, are the next things to look at.
 // - Stopping: D_min > 0 and |E_prev - E| / E < `energyTolerance` (the paper's 1e-5), or
 //   `maxOuterIterations` eps updates per group; each L-BFGS run (Lbfgs.h) is bounded by
 //   `maxInnerIterations` (short runs: the eps schedule, not the inner convergence, is what
