@@ -250,8 +250,7 @@ void runMap(const Arguments& arguments, long long sourceTets, long long targetTe
       throw;
     }
     splitTimes();
-    std::cout << "stages curves and cpolys done in " << peeling.seconds() << " s (peak memory "
-              << crossvol::peakMegabytes() << " MB)" << std::endl;
+    printFinishedStage("curves and cpolys", peeling.seconds());
   }
   if (report.Stretch)
   {

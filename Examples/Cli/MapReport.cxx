@@ -97,10 +97,15 @@ StageTimer::~StageTimer()
   }
   if (!failed)
   {
-    // A line per finished stage: a map of large meshes runs for minutes, and this says where it is.
-    std::cout << "stage " << this->Stage << " done in " << seconds << " s (peak memory " << crossvol::peakMegabytes()
-              << " MB)" << std::endl;
+    printFinishedStage(this->Stage, seconds);
   }
+}
+
+void printFinishedStage(const std::string& stage, double seconds)
+{
+  // A line per finished stage: a map of large meshes runs for minutes, and this says where it is.
+  std::cout << "stage " << stage << " done in " << seconds << " s (peak memory " << crossvol::peakMegabytes()
+            << " MB)" << std::endl;
 }
 
 JsonObject fieldDataJson(vtkFieldData* fieldData)

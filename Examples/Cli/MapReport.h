@@ -37,6 +37,9 @@ private:
   std::vector<std::pair<std::string, double>> StageSeconds;
 };
 
+/// The line `crossvol map` prints as a stage finishes: "stage NAME done in S s (peak memory M MB)".
+void printFinishedStage(const std::string& stage, double seconds);
+
 /// Times one stage into the report; a stage left by an exception is recorded as the failing one.
 class StageTimer
 {
