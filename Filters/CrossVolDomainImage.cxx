@@ -184,6 +184,51 @@ std::string mapInteriors(const ModelComplex& model,
   return {};
 }
 
+Vec3 cross(const Vec3& a, const Vec3& b)
+{
+  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
+}
+
+/// How each point may move while its domain image is untangled: points off the skeleton are
+/// free; curve points slide along their template edge, patch points in their template face's
+/// plane (Untangling.h retries with them sliding); anchors and points of no tet are fixed.
+std::vector<PointFreedom> untanglingFreedom(const ModelComplex& model, const TemplateComplex& psi, const DomainImage& image)
+{
+  std::vector<PointFreedom> freedom(image.domain.size());
+  for (size_t v = 0; v < freedom.size(); ++v)
+  {
+    freedom[v].kind = image.mapped[v] && !image.skeleton[v] ? PointFreedom::Free : PointFreedom::Fixed;
+  }
+  for (const LabeledFace& face : model.patchFaces)
+  {
+    const Triangle& corners = psi.faces[face.domain];
+    const Vec3 normal = cross(psi.anchorPosition(corners[1]) - psi.anchorPosition(corners[0]),
+      psi.anchorPosition(corners[2]) - psi.anchorPosition(corners[0]));
+    for (Id v : face.vertices)
+    {
+      freedom[v] = { PointFreedom::Plane, normal };
+    }
+  }
+  // After the patches: a curve point is on several patches, and the edge is what they share.
+  for (const LabeledEdge& edge : model.curveEdges)
+  {
+    const EdgeVertices& ends = psi.edges[edge.domain];
+    const Vec3 direction = psi.anchorPosition(ends[1]) - psi.anchorPosition(ends[0]);
+    for (Id v : edge.vertices)
+    {
+      freedom[v] = { PointFreedom::Line, direction };
+    }
+  }
+  for (size_t v = 0; v < freedom.size(); ++v)
+  {
+    if (model.anchorOfPoint[v] != InvalidId)
+    {
+      freedom[v].kind = PointFreedom::Fixed;
+    }
+  }
+  return freedom;
+}
+
 vtkIdType countInverted(const TetMesh& mesh, const std::vector<Vec3>& domain)
 {
   vtkIdType inverted = 0;
@@ -241,13 +286,8 @@ std::string mapOntoTemplate(const ModelComplex& model,
   image.inverted = image.invertedBefore;
   if (untangle && image.invertedBefore > 0)
   {
-    // Points of no tet have no template position; fixing them keeps them out of the optimization.
-    std::vector<char> fixed(image.skeleton);
-    for (size_t v = 0; v < fixed.size(); ++v)
-    {
-      fixed[v] = fixed[v] || !image.mapped[v];
-    }
-    image.untangling = crossvol::untangle(mesh, image.domain, fixed, {}, progressOf(algorithm, middle, end));
+    image.untangling = crossvol::untangle(mesh.tets(), mesh.points(), image.domain,
+      untanglingFreedom(model, psi, image), {}, progressOf(algorithm, middle, end));
     if (!image.untangling.error.empty())
     {
       return image.untangling.error == "aborted" ? "aborted" : "cannot untangle: " + image.untangling.error;

@@ -5,11 +5,14 @@
 // (vtkMeanValueCoordinatesInterpolator) of c's boundary mesh - the patch faces of c's template
 // faces, in the model's own coordinates, outward from c - applied to those boundary points'
 // template positions. MVC maps are not injective on curved C-polys, so the image may then be
-// untangled (crossvol::untangle, Filters/Core/Untangling.h) with every skeleton point fixed: each
-// C-poly's boundary stays where the skeleton maps put it, the reference shapes are the model's
-// own tets. Measured on the sphere with 4 anchors into its bent copy: the target image's 3
-// inverted tets go to 0 (173 points moved, 0.2 s), and the warp's L2 stretch mean goes from
-// 1.008 to 1.024 - the untangled region no longer matches the source's MVC image exactly.
+// untangled (crossvol::untangle, Filters/Core/Untangling.h) with the skeleton held: each C-poly's
+// boundary stays where the skeleton maps put it, the reference shapes are the model's own tets.
+// A group of free points that stays tangled is retried (Untangling.h) with the curve and patch
+// points next to it sliding along their template edge or in their template face's plane, so the
+// skeleton image stays on the template's edges and faces (the anchors never move). Measured on
+// the sphere with 4 anchors into its bent copy: the target image's 3 inverted tets go to 0 (173
+// points moved, 0.2 s), and the warp's L2 stretch mean goes from 1.008 to 1.024 - the untangled
+// region no longer matches the source's MVC image exactly.
 #pragma once
 
 #include "CellComplex.h"
@@ -28,7 +31,7 @@ struct DomainImage
 {
   std::vector<Vec3> domain;   ///< per point: its template position
   std::vector<char> mapped;   ///< per point: `domain` is set (false only for points of no tet)
-  std::vector<char> skeleton; ///< per point: on the skeleton (fixed while untangling)
+  std::vector<char> skeleton; ///< per point: on the skeleton (held while untangling, see above)
   vtkIdType invertedBefore = 0; ///< tets whose MVC image is not positive (exact orientation)
   vtkIdType inverted = 0;       ///< the same after untangling (= invertedBefore without it)
   UntanglingReport untangling;  ///< empty when not untangled

@@ -29,13 +29,22 @@ Id countInverted(const std::vector<Tet>& tets, const std::vector<Vec3>& position
 std::string checkInput(const std::vector<Tet>& tets,
   const std::vector<Vec3>& reference,
   const std::vector<Vec3>& positions,
-  const std::vector<char>& fixed)
+  const std::vector<PointFreedom>& freedom)
 {
   const std::size_t n = positions.size();
-  if (reference.size() != n || fixed.size() != n)
+  if (reference.size() != n || freedom.size() != n)
   {
     return "the reference positions (" + std::to_string(reference.size()) + "), current positions (" +
-           std::to_string(n) + ") and fixed flags (" + std::to_string(fixed.size()) + ") differ in size";
+           std::to_string(n) + ") and fixed flags (" + std::to_string(freedom.size()) + ") differ in size";
+  }
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    const Vec3& a = freedom[v].axis;
+    const bool slides = freedom[v].kind == PointFreedom::Line || freedom[v].kind == PointFreedom::Plane;
+    if (slides && !(a[0] * a[0] + a[1] * a[1] + a[2] * a[2] > 0))
+    {
+      return "point " + std::to_string(v) + " slides along a zero axis";
+    }
   }
   for (std::size_t k = 0; k < tets.size(); ++k)
   {
@@ -196,13 +205,13 @@ struct MapPart
   std::vector<Id> points; ///< local -> global
   std::vector<Tet> tets;
   std::vector<Vec3> reference, positions;
-  std::vector<char> fixed;
+  std::vector<PointFreedom> freedom; ///< the group's points' own, Fixed for the others
 };
 
 /// `localOf` (per global point, -1) and `taken` (per tet, 0) are scratch, restored on return.
 MapPart partOf(const std::vector<Id>& group, const std::vector<Tet>& tets, const VertexTets& star,
-  const std::vector<Vec3>& reference, const std::vector<Vec3>& positions, const std::vector<char>& still,
-  std::vector<Id>& localOf, std::vector<char>& taken)
+  const std::vector<Vec3>& reference, const std::vector<Vec3>& positions, const std::vector<PointFreedom>& freedom,
+  const std::vector<char>& still, std::vector<Id>& localOf, std::vector<char>& taken)
 {
   MapPart part;
   std::vector<Id> partTets;
@@ -231,7 +240,7 @@ MapPart partOf(const std::vector<Id>& group, const std::vector<Tet>& tets, const
         part.points.push_back(v);
         part.reference.push_back(reference[v]);
         part.positions.push_back(positions[v]);
-        part.fixed.push_back(still[v]);
+        part.freedom.push_back(still[v] ? PointFreedom{ PointFreedom::Fixed, { 0, 0, 0 } } : freedom[v]);
       }
       local[k] = localOf[v];
     }
@@ -252,6 +261,7 @@ struct Schedule
   double eps = 0;
   double minDeterminant = 0;
   bool aborted = false;
+  bool stalled = false;
 };
 
 /// The paper's algorithm on `energy` from x: L-BFGS runs under the eps schedule (see the header).
@@ -265,6 +275,9 @@ Schedule runSchedule(UntanglingEnergy& energy, Eigen::VectorXd& x, const Untangl
   const EnergyAndGradient evaluate = [&energy](const Eigen::VectorXd& y, Eigen::VectorXd& g) { return energy(y, g); };
   LbfgsOptions lbfgs;
   lbfgs.maxIterations = options.maxInnerIterations;
+  Id bestFolded = energy.countNonPositive(x);
+  double bestMinimum = run.minDeterminant;
+  int lastProgress = 0;
   while (run.iterations < options.maxOuterIterations)
   {
     ++run.iterations;
@@ -282,6 +295,24 @@ Schedule runSchedule(UntanglingEnergy& energy, Eigen::VectorXd& x, const Untangl
       run.aborted = true;
       break;
     }
+    // Stalled: for stallIterations runs neither has the count of folded tets gone below its best
+    // nor has D_min risen clearly above its best (while eps is large, the count stays flat and
+    // D_min rises; a group that cannot untangle has both flat).
+    const Id folded = energy.countNonPositive(x);
+    const bool fewerFolded = folded < bestFolded;
+    const bool higherMinimum = run.minDeterminant > bestMinimum + 0.01 * std::max(std::abs(bestMinimum), 1e-4);
+    bestFolded = std::min(bestFolded, folded);
+    bestMinimum = std::max(bestMinimum, run.minDeterminant);
+    if (fewerFolded || higherMinimum)
+    {
+      lastProgress = run.iterations;
+    }
+    else if (options.stallIterations > 0 && run.minDeterminant <= 0 &&
+      run.iterations - lastProgress >= options.stallIterations)
+    {
+      run.stalled = true;
+      break;
+    }
     const bool converged = std::abs(previous - e) / e < options.energyTolerance;
     // Without polishing, a foldover-free map in the barrier regime (eps at its floor) is done.
     if (run.minDeterminant > 0 && (converged || (!options.polish && energy.Eps <= 1e-10)))
@@ -292,6 +323,78 @@ Schedule runSchedule(UntanglingEnergy& energy, Eigen::VectorXd& x, const Untangl
   run.eps = energy.Eps;
   return run;
 }
+
+bool isSliding(const PointFreedom& freedom)
+{
+  return freedom.kind == PointFreedom::Line || freedom.kind == PointFreedom::Plane;
+}
+
+bool hasFreeVertices(const MapPart& part)
+{
+  return std::any_of(part.freedom.begin(), part.freedom.end(),
+    [](const PointFreedom& f) { return f.kind != PointFreedom::Fixed; });
+}
+
+/// One untangling of a part: its moved positions (local ids) and their inverted tets.
+struct Attempt
+{
+  std::vector<Vec3> moved;
+  Id inverted = 0;
+  double minDeterminant = 0;
+  bool aborted = false;
+};
+
+Attempt attempt(const MapPart& part, const UntanglingOptions& options, double scale, ReferenceShapes shapes,
+  const ProgressCallback& progress, UntanglingReport& report)
+{
+  UntanglingEnergy energy(part.tets, part.reference, part.positions, part.freedom, options.lambda, scale, shapes);
+  Eigen::VectorXd x = energy.coordinates();
+  const Schedule run = runSchedule(energy, x, options, progress);
+  report.iterations += run.iterations;
+  report.innerIterations += run.innerIterations;
+  report.finalEps = std::max(report.finalEps, run.eps);
+  report.stalled += run.stalled ? 1 : 0;
+  Attempt result;
+  result.moved = part.positions;
+  energy.scatter(x, result.moved);
+  result.inverted = countInverted(part.tets, result.moved);
+  result.minDeterminant = run.minDeterminant;
+  result.aborted = run.aborted;
+  return result;
+}
+
+/// The group and the sliding points (not yet claimed by another group's retry) on its tets, each
+/// of those released from `still` (restoreStill puts them back).
+std::vector<Id> withSlidingNeighbours(const std::vector<Id>& group, const std::vector<Tet>& tets,
+  const VertexTets& star, const std::vector<PointFreedom>& freedom, const std::vector<char>& claimed,
+  std::vector<char>& still)
+{
+  std::vector<Id> wider = group;
+  for (Id v : group)
+  {
+    for (Id i = star.Offsets[v]; i < star.Offsets[v + 1]; ++i)
+    {
+      for (Id u : tets[star.Tets[i]])
+      {
+        if (still[u] && isSliding(freedom[u]) && !claimed[u])
+        {
+          still[u] = 0;
+          wider.push_back(u);
+        }
+      }
+    }
+  }
+  std::sort(wider.begin(), wider.end());
+  return wider;
+}
+
+void restoreStill(const std::vector<Id>& wider, const std::vector<PointFreedom>& freedom, std::vector<char>& still)
+{
+  for (Id v : wider)
+  {
+    still[v] = still[v] || isSliding(freedom[v]);
+  }
+}
 } // namespace
 
 UntanglingReport untangle(const std::vector<Tet>& tets,
@@ -301,12 +404,39 @@ UntanglingReport untangle(const std::vector<Tet>& tets,
   const UntanglingOptions& options,
   const ProgressCallback& progress)
 {
+  if (fixed.size() != positions.size())
+  {
+    UntanglingReport report;
+    report.error = checkInput(tets, reference, positions, std::vector<PointFreedom>(fixed.size()));
+    return report;
+  }
+  std::vector<PointFreedom> freedom(fixed.size());
+  for (std::size_t v = 0; v < fixed.size(); ++v)
+  {
+    freedom[v].kind = fixed[v] ? PointFreedom::Fixed : PointFreedom::Free;
+  }
+  return untangle(tets, reference, positions, freedom, options, progress);
+}
+
+UntanglingReport untangle(const std::vector<Tet>& tets,
+  const std::vector<Vec3>& reference,
+  std::vector<Vec3>& positions,
+  const std::vector<PointFreedom>& freedom,
+  const UntanglingOptions& options,
+  const ProgressCallback& progress)
+{
   const Stopwatch watch;
   UntanglingReport report;
-  report.error = checkInput(tets, reference, positions, fixed);
+  report.error = checkInput(tets, reference, positions, freedom);
   if (!report.error.empty())
   {
     return report;
+  }
+  // Held: fixed or sliding. Sliding points move only in a group's retry (see the header).
+  std::vector<char> fixed(freedom.size(), 0);
+  for (std::size_t v = 0; v < freedom.size(); ++v)
+  {
+    fixed[v] = freedom[v].kind != PointFreedom::Free;
   }
   for (const Tet& t : tets)
   {
@@ -342,16 +472,16 @@ UntanglingReport untangle(const std::vector<Tet>& tets,
     std::vector<Vec3> result = positions;
     std::vector<Id> localOf(positions.size(), -1);
     std::vector<char> taken(tets.size(), 0);
+    std::vector<char> claimed(positions.size(), 0); // sliding points a retry of this region moved
     Id done = 0; // free vertices of the groups before this one, for the progress
     report.finalEps = 0;
     report.minDeterminant = std::numeric_limits<double>::infinity();
     report.groups = 0;
     for (const std::vector<Id>& group : groups)
     {
-      const MapPart part = partOf(group, tets, star, reference, positions, still, localOf, taken);
+      MapPart part = partOf(group, tets, star, reference, result, freedom, still, localOf, taken);
       const Id invertedInPart = countInverted(part.tets, part.positions);
-      UntanglingEnergy energy(part.tets, part.reference, part.positions, part.fixed, options.lambda, scale);
-      if (invertedInPart == 0 || !energy.hasFreeVertices())
+      if (invertedInPart == 0 || !hasFreeVertices(part))
       {
         done += static_cast<Id>(group.size()); // nothing to untangle here: kept as it is
         continue;
@@ -363,28 +493,62 @@ UntanglingReport untangle(const std::vector<Tet>& tets,
         const double inStage = (done + fraction * static_cast<double>(group.size())) / region.free;
         return !progress || progress(1.0 - std::ldexp(1.0, -stage) + std::ldexp(inStage, -(stage + 1)));
       };
-      Eigen::VectorXd x = energy.coordinates();
-      const Schedule run = runSchedule(energy, x, options, groupProgress);
+      Attempt first = attempt(part, options, scale, ReferenceShapes::Model, groupProgress, report);
+      if (!first.aborted && first.inverted > 0 && options.retry)
+      {
+        // The retry (see the header): regular reference shapes, and the sliding points next to
+        // the group free to slide. Its part holds the first's, so both are counted on it.
+        std::vector<Id> wider = withSlidingNeighbours(group, tets, star, freedom, claimed, still);
+        MapPart widerPart = partOf(wider, tets, star, reference, result, freedom, still, localOf, taken);
+        restoreStill(wider, freedom, still);
+        const ProgressCallback hold = [&](double) { return groupProgress(1.0); };
+        Attempt second = attempt(widerPart, options, scale, ReferenceShapes::Regular, hold, report);
+        ++report.retries;
+        first.aborted = second.aborted;
+        // The first attempt's result seen on the wider part (it moved only the group's points).
+        for (std::size_t v = 0; v < part.points.size(); ++v)
+        {
+          localOf[part.points[v]] = static_cast<Id>(v);
+        }
+        std::vector<Vec3> firstOnWider = widerPart.positions;
+        for (std::size_t v = 0; v < widerPart.points.size(); ++v)
+        {
+          const Id local = localOf[widerPart.points[v]];
+          firstOnWider[v] = local >= 0 ? first.moved[local] : widerPart.positions[v];
+        }
+        for (Id v : part.points)
+        {
+          localOf[v] = -1;
+        }
+        const Id firstInverted = countInverted(widerPart.tets, firstOnWider);
+        if (second.inverted < firstInverted)
+        {
+          ++report.retriesKept;
+          for (std::size_t v = 0; v < widerPart.points.size(); ++v)
+          {
+            claimed[widerPart.points[v]] = claimed[widerPart.points[v]] || isSliding(widerPart.freedom[v]);
+          }
+          part = std::move(widerPart);
+          first.moved = std::move(second.moved);
+          first.inverted = second.inverted;
+          first.minDeterminant = second.minDeterminant;
+        }
+      }
       done += static_cast<Id>(group.size());
-      report.iterations += run.iterations;
-      report.innerIterations += run.innerIterations;
-      report.finalEps = std::max(report.finalEps, run.eps);
-      report.minDeterminant = std::min(report.minDeterminant, run.minDeterminant);
-      if (run.aborted)
+      report.minDeterminant = std::min(report.minDeterminant, first.minDeterminant);
+      if (first.aborted)
       {
         report.error = "aborted";
         break;
       }
       // A group's result is kept only when it has fewer inverted tets (never worse than before).
-      std::vector<Vec3> moved = part.positions;
-      energy.scatter(x, moved);
-      if (countInverted(part.tets, moved) < invertedInPart)
+      if (first.inverted < countInverted(part.tets, part.positions))
       {
         for (std::size_t v = 0; v < part.points.size(); ++v)
         {
-          if (!part.fixed[v])
+          if (part.freedom[v].kind != PointFreedom::Fixed)
           {
-            result[part.points[v]] = moved[v];
+            result[part.points[v]] = first.moved[v];
           }
         }
       }

@@ -14,7 +14,7 @@
 // The energy itself, with its gradient, is in UntanglingEnergy.h.
 //
 // Decisions:
-// - Reference shape: each tet's own shape in `reference` (for a domain image: the model's own
+// - Reference shape (first attempt): each tet's own shape in `reference` (for a domain image: the model's own
 //   geometry), scaled uniformly so that the reference solid has the volume of the current one
 //   (|total signed volume| of `positions`): then D = 1 is reachable on average, and the volume
 //   term asks for the model's volume distribution rather than a uniform one.
@@ -41,13 +41,29 @@
 //   free vertices) and untangle in 24 s instead of 96 s (same load); the composed warp's 4-ring
 //   region is one group of 16,100, no gain there. Each group's result is kept only when it has
 //   fewer inverted tets than before it.
-// - Known limit (measured 2026-12-21, not solved): the domain images of the large benchmark
-//   decompositions are far more tangled than the cube's (the eight with 48 anchors: 26,397 of
-//   703k tets inverted, 79 groups; the hand with 21 anchors: 18,830 of 1.09M, 50 groups), and
-//   some groups never untangle (two of the eight's, 4.7k and 3.5k free vertices, ended at min
-//   det -9.3 and -28.9 after the full 200 x 50 iterations, 60-125 s each); every such group pays
-//   the whole bound, and again after the region doubles. An early stop for a group whose min det
-//   stalls, and the reason its fixed skeleton image folds, are the next things to look at.
+// - Stall rule: a group's eps schedule stops when for `stallIterations` (30) eps updates neither
+//   has its count of folded tets (det J <= 0, floating point) gone below its best nor has D_min
+//   risen by more than 1% above its best. While eps is large the count stays flat and D_min rises,
+//   so both are watched. Measured on the eight with 48 anchors (source domain image, no
+//   stretching, 703k tets, 26,397 inverted): some groups never untangle, and before this rule each
+//   paid the whole 200 x 50 bound (60-125 s) and paid it again after the region doubled.
+// - Retry: a group still tangled after its schedule is untangled once more from where it started,
+//   with two changes, and the result with fewer inverted tets on the wider part is kept.
+//   - Regular reference shapes (ReferenceShapes::Regular in UntanglingEnergy.h: a regular tet of
+//     the part's mean reference volume, equal weights). The model's own shapes make slivers of
+//     the model mesh dominate: on the eight's largest C-poly (83k tets) the MVC image starts at
+//     min det -326 on reference tets of quality ~1e-3, and its group never untangles.
+//   - Its sliding points are free to slide (PointFreedom): for a domain image, the curve and
+//     patch points next to the group, along their template edge or in their template face. The
+//     fixed skeleton image can leave a group no room (free vertices squeezed flat against it,
+//     min det -1e-11 for hundreds of updates).
+//   Measured on four of the eight's C-polys untangled alone (6.5k-17k tets, 430-539 inverted):
+//   model shapes with the skeleton fixed untangle two (35, 37) and leave 49 and 12 in the others
+//   (5, 3) after 600 updates; regular shapes with sliding untangle 5 and 3 in 74 and 61 updates
+//   but leave 54 in 37. Neither alone does all four; the retry does (145-292 updates each).
+//   Sliding points taken by one group's retry are held by the later groups of the region, and
+//   each group starts from the positions the earlier groups left, so two groups never move the
+//   same point.
 // - Stopping: D_min > 0 and |E_prev - E| / E < `energyTolerance` (the paper's 1e-5), or
 //   `maxOuterIterations` eps updates per group; each L-BFGS run (Lbfgs.h) is bounded by
 //   `maxInnerIterations` (short runs: the eps schedule, not the inner convergence, is what
@@ -72,6 +88,21 @@
 
 namespace crossvol
 {
+/// How a point may move while untangling. Sliding points stay on the line or plane through their
+/// input position: skeleton points of a domain image on their template edge or face.
+struct PointFreedom
+{
+  enum Kind : char
+  {
+    Fixed,
+    Free,
+    Line, ///< along `axis`
+    Plane ///< perpendicular to `axis`
+  };
+  Kind kind = Free;
+  Vec3 axis{ 0, 0, 0 }; ///< Line: the direction, Plane: the normal (any length > 0)
+};
+
 struct UntanglingOptions
 {
   double lambda = 1.0;
@@ -80,6 +111,10 @@ struct UntanglingOptions
   double energyTolerance = 1e-5;
   bool polish = false; ///< go on to the paper's energy criterion once untangled
   int rings = 2; ///< first region: free vertices within this many rings of inverted tets; <= 0: all
+  /// Stop a group's eps schedule when its count of folded tets has not gone below its best for
+  /// this many eps updates (<= 0: never).
+  int stallIterations = 30;
+  bool retry = true; ///< retry a group left tangled with regular shapes and its sliding points free
 };
 
 struct UntanglingReport
@@ -96,6 +131,9 @@ struct UntanglingReport
   Id movedVertices = 0;       ///< free vertices of the last region
   Id groups = 0;              ///< groups of the last region untangled on their own (see above)
   int rings = 0;              ///< rings of the last region (0: all free vertices connected to the inverted tets)
+  Id stalled = 0;             ///< eps schedules stopped because they stalled (all regions)
+  Id retries = 0;             ///< groups retried (all regions)
+  Id retriesKept = 0;         ///< retries whose result was kept
   double seconds = 0;
 };
 
@@ -106,6 +144,16 @@ UntanglingReport untangle(const std::vector<Tet>& tets,
   const std::vector<Vec3>& reference,
   std::vector<Vec3>& positions,
   const std::vector<char>& fixed,
+  const UntanglingOptions& options = {},
+  const ProgressCallback& progress = {});
+
+/// The same with each point's freedom: fixed, free, or sliding on a line or in a plane (see
+/// PointFreedom). A sliding point's gradient is projected onto its line or plane, and its new
+/// position is projected onto it too, so rounding does not make it drift off.
+UntanglingReport untangle(const std::vector<Tet>& tets,
+  const std::vector<Vec3>& reference,
+  std::vector<Vec3>& positions,
+  const std::vector<PointFreedom>& freedom,
   const UntanglingOptions& options = {},
   const ProgressCallback& progress = {});
 

@@ -30,26 +30,77 @@ double referenceScale(const std::vector<Tet>& tets, const std::vector<Vec3>& ref
   return scale > 0 && std::isfinite(scale) ? scale : 1.0;
 }
 
+namespace
+{
+std::vector<PointFreedom> freedomOf(const std::vector<char>& fixed)
+{
+  std::vector<PointFreedom> freedom(fixed.size());
+  for (std::size_t v = 0; v < fixed.size(); ++v)
+  {
+    freedom[v].kind = fixed[v] ? PointFreedom::Fixed : PointFreedom::Free;
+  }
+  return freedom;
+}
+
+/// A regular tet's edges from its first vertex (columns), positively oriented, of unit volume.
+Eigen::Matrix3d regularEdges()
+{
+  Eigen::Matrix3d edges;
+  edges.col(0) = Eigen::Vector3d(1, 0, 0);
+  edges.col(1) = Eigen::Vector3d(0.5, std::sqrt(3.0) / 2, 0);
+  edges.col(2) = Eigen::Vector3d(0.5, std::sqrt(3.0) / 6, std::sqrt(2.0 / 3.0));
+  return edges / std::cbrt(edges.determinant() / 6.0);
+}
+
+/// The orthogonal projector onto a sliding point's line or plane.
+Eigen::Matrix3d projectorOf(const PointFreedom& freedom)
+{
+  const Eigen::Vector3d a(freedom.axis[0], freedom.axis[1], freedom.axis[2]);
+  const Eigen::Matrix3d along = a * a.transpose() / a.squaredNorm();
+  return freedom.kind == PointFreedom::Line ? along : Eigen::Matrix3d(Eigen::Matrix3d::Identity() - along);
+}
+} // namespace
+
 UntanglingEnergy::UntanglingEnergy(const std::vector<Tet>& tets,
   const std::vector<Vec3>& reference,
   const std::vector<Vec3>& positions,
   const std::vector<char>& fixed,
   double lambda,
-  double scale)
+  double scale,
+  ReferenceShapes shapes)
+  : UntanglingEnergy(tets, reference, positions, freedomOf(fixed), lambda, scale, shapes)
+{
+}
+
+UntanglingEnergy::UntanglingEnergy(const std::vector<Tet>& tets,
+  const std::vector<Vec3>& reference,
+  const std::vector<Vec3>& positions,
+  const std::vector<PointFreedom>& freedom,
+  double lambda,
+  double scale,
+  ReferenceShapes shapes)
   : Positions(positions)
   , Lambda(lambda)
 {
   this->FreeIndex.assign(positions.size(), -1);
+  std::vector<char> fixed(positions.size(), 0);
   for (std::size_t v = 0; v < positions.size(); ++v)
   {
+    fixed[v] = freedom[v].kind == PointFreedom::Fixed;
     if (!fixed[v])
     {
-      this->FreeIndex[v] = static_cast<Id>(this->FreeVertices.size());
+      const Id index = static_cast<Id>(this->FreeVertices.size());
+      this->FreeIndex[v] = index;
       this->FreeVertices.push_back(static_cast<Id>(v));
+      if (freedom[v].kind != PointFreedom::Free)
+      {
+        this->Projectors.emplace_back(index, projectorOf(freedom[v]));
+      }
     }
   }
   scale = scale > 0 ? scale : referenceScale(tets, reference, positions);
   double weightSum = 0;
+  double meanVolume = 0;
   for (const Tet& t : tets)
   {
     if (fixed[t[0]] && fixed[t[1]] && fixed[t[2]] && fixed[t[3]])
@@ -62,6 +113,11 @@ UntanglingEnergy::UntanglingEnergy(const std::vector<Tet>& tets,
       const Vec3 e = scale * (reference[t[i + 1]] - reference[t[0]]);
       edges.col(i) = Eigen::Vector3d(e[0], e[1], e[2]);
     }
+    const double ownVolume = edges.determinant() / 6.0;
+    if (shapes == ReferenceShapes::Regular)
+    {
+      edges = regularEdges(); // unit volume: scaled to the mean volume below
+    }
     // J = sum_k p_k N_k^T: rows 1..3 of N are the rows of edges^-1, row 0 minus their sum.
     const Eigen::Matrix3d inverse = edges.inverse();
     Eigen::Matrix<double, 4, 3> shape;
@@ -69,8 +125,18 @@ UntanglingEnergy::UntanglingEnergy(const std::vector<Tet>& tets,
     shape.bottomRows<3>() = inverse;
     this->Tets.push_back(t);
     this->Shapes.push_back(shape);
-    this->Weights.push_back(edges.determinant() / 6.0);
+    this->Weights.push_back(shapes == ReferenceShapes::Regular ? 1.0 : ownVolume);
     weightSum += this->Weights.back();
+    meanVolume += ownVolume;
+  }
+  if (shapes == ReferenceShapes::Regular && !this->Shapes.empty())
+  {
+    // Regular tets of the mean (scaled) reference volume: J scales as 1 / edge length.
+    meanVolume /= static_cast<double>(this->Shapes.size());
+    for (auto& shape : this->Shapes)
+    {
+      shape /= std::cbrt(meanVolume);
+    }
   }
   for (double& w : this->Weights)
   {
@@ -95,6 +161,15 @@ void UntanglingEnergy::scatter(const Eigen::VectorXd& x, std::vector<Vec3>& posi
   {
     positions[this->FreeVertices[i]] = { x[3 * i], x[3 * i + 1], x[3 * i + 2] };
   }
+  // Back onto the line or plane through the start (the optimizer's steps lie in it, up to
+  // rounding).
+  for (const auto& [i, projector] : this->Projectors)
+  {
+    const Vec3& start = this->Positions[this->FreeVertices[i]];
+    const Eigen::Vector3d p0(start[0], start[1], start[2]);
+    const Eigen::Vector3d p = p0 + projector * (x.segment<3>(3 * i) - p0);
+    positions[this->FreeVertices[i]] = { p[0], p[1], p[2] };
+  }
 }
 
 double UntanglingEnergy::minDeterminant(const Eigen::VectorXd& x) const
@@ -105,6 +180,16 @@ double UntanglingEnergy::minDeterminant(const Eigen::VectorXd& x) const
     smallest = std::min(smallest, this->jacobian(k, x).determinant());
   }
   return smallest;
+}
+
+Id UntanglingEnergy::countNonPositive(const Eigen::VectorXd& x) const
+{
+  Id count = 0;
+  for (std::size_t k = 0; k < this->Tets.size(); ++k)
+  {
+    count += this->jacobian(k, x).determinant() <= 0 ? 1 : 0;
+  }
+  return count;
 }
 
 double UntanglingEnergy::tetTerm(std::size_t k, const Eigen::VectorXd& x, Eigen::Matrix<double, 3, 4>& perVertex) const
@@ -185,6 +270,12 @@ double UntanglingEnergy::operator()(const Eigen::VectorXd& x, Eigen::VectorXd& g
         gradient.segment<3>(3 * i) += this->TetGradients[k].col(v);
       }
     }
+  }
+  // A sliding vertex moves only along its line or plane: L-BFGS directions are combinations of
+  // gradients and steps, so they stay there too.
+  for (const auto& [i, projector] : this->Projectors)
+  {
+    gradient.segment<3>(3 * i) = projector * gradient.segment<3>(3 * i);
   }
   return energy;
 }

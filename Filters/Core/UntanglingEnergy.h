@@ -5,9 +5,11 @@
 #pragma once
 
 #include "Types.h"
+#include "Untangling.h"
 
 #include <Eigen/Core>
 
+#include <utility>
 #include <vector>
 
 namespace crossvol
@@ -18,6 +20,15 @@ double chi(double d, double eps);
 /// The factor that scales the reference solid `tets` on `reference` to the volume of the current
 /// one on `positions` (Untangling.h); 1 when that is no positive finite number.
 double referenceScale(const std::vector<Tet>& tets, const std::vector<Vec3>& reference, const std::vector<Vec3>& positions);
+
+/// Each tet's reference shape: its own in the reference positions (scaled by `scale`, weighted by
+/// its volume), or a regular tet of the mean such volume (equal weights), which ignores the
+/// reference mesh's slivers (see Untangling.h).
+enum class ReferenceShapes
+{
+  Model,
+  Regular
+};
 
 /// The untangling energy of the tets with a free vertex, as a function of the free vertices'
 /// coordinates (x = 3 per free vertex, in the order of their ids). Reference tets are scaled by
@@ -31,15 +42,28 @@ public:
     const std::vector<Vec3>& positions,
     const std::vector<char>& fixed,
     double lambda,
-    double scale = 0);
+    double scale = 0,
+    ReferenceShapes shapes = ReferenceShapes::Model);
+  /// The same with each point's freedom (Untangling.h): sliding points are free vertices whose
+  /// gradient is projected onto their line or plane.
+  UntanglingEnergy(const std::vector<Tet>& tets,
+    const std::vector<Vec3>& reference,
+    const std::vector<Vec3>& positions,
+    const std::vector<PointFreedom>& freedom,
+    double lambda,
+    double scale = 0,
+    ReferenceShapes shapes = ReferenceShapes::Model);
 
   bool hasFreeVertices() const { return !this->FreeVertices.empty() && !this->Tets.empty(); }
   /// The free vertices' current coordinates.
   Eigen::VectorXd coordinates() const;
-  /// Writes x into the free vertices of `positions`.
+  /// Writes x into the free vertices of `positions`, each sliding one projected onto its line or
+  /// plane through its position at construction.
   void scatter(const Eigen::VectorXd& x, std::vector<Vec3>& positions) const;
   /// Smallest det J at x over the tets with a free vertex.
   double minDeterminant(const Eigen::VectorXd& x) const;
+  /// Tets with a free vertex whose det J at x is <= 0 (floating point).
+  Id countNonPositive(const Eigen::VectorXd& x) const;
   /// The energy at x for Eps, its gradient into `gradient` (sized like x).
   double operator()(const Eigen::VectorXd& x, Eigen::VectorXd& gradient) const;
 
@@ -58,6 +82,9 @@ private:
   const double Lambda;
   std::vector<Id> FreeIndex; ///< per point: its index among the free vertices, -1 when fixed
   std::vector<Id> FreeVertices;
+  /// The sliding free vertices: index among the free vertices, and the projector onto their
+  /// line or plane.
+  std::vector<std::pair<Id, Eigen::Matrix3d>> Projectors;
   std::vector<Tet> Tets;     ///< the tets with a free vertex
   std::vector<Eigen::Matrix<double, 4, 3>> Shapes; ///< J = sum_k p_k Shapes.row(k)
   std::vector<double> Weights; ///< reference volumes, summing to 1

@@ -48,6 +48,21 @@ TetMesh ball()
   return test::meshedModel(test::loadSurface("sphere.off"), {}, 4000).mesh;
 }
 
+/// The mesh's points with the fixed ones mirrored in x, the others left: the fixed boundary then
+/// encloses negative volume, so some tet stays inverted wherever the interior goes.
+std::vector<Vec3> mirroredBoundary(const TetMesh& mesh, const std::vector<char>& fixed)
+{
+  std::vector<Vec3> points = mesh.points();
+  for (Id v = 0; v < mesh.numberOfPoints(); ++v)
+  {
+    if (fixed[v])
+    {
+      points[v][0] = -points[v][0];
+    }
+  }
+  return points;
+}
+
 /// A smooth injective deformation of the ball's points.
 std::vector<Vec3> deformed(const TetMesh& mesh)
 {
@@ -195,17 +210,8 @@ TEST(Untangling, AValidMapIsReturnedUnchanged)
 TEST(Untangling, AMirroredFixedBoundaryCannotBeUntangled)
 {
   const TetMesh mesh = ball();
-  std::vector<Vec3> points = mesh.points();
   const std::vector<char> fixed = boundaryFlags(mesh);
-  // The boundary mirrored in x, the interior left: the fixed boundary now encloses negative
-  // volume, so some tet stays inverted wherever the interior goes.
-  for (Id v = 0; v < mesh.numberOfPoints(); ++v)
-  {
-    if (fixed[v])
-    {
-      points[v][0] = -points[v][0];
-    }
-  }
+  std::vector<Vec3> points = mirroredBoundary(mesh, fixed);
   const std::vector<Vec3> before = points;
   UntanglingOptions options;
   options.maxOuterIterations = 8;
@@ -322,6 +328,113 @@ TEST(Untangling, TheGradientIsTheEnergysDerivative)
     }
     EXPECT_GT(checked, 30);
   }
+}
+
+TEST(Untangling, SlidingPointsMoveOnlyAlongTheirLineOrInTheirPlane)
+{
+  // The tangled ball with its boundary points sliding, half in the plane z = const through them
+  // and half on the line along x: the energy's gradient at them lies in that plane or on that
+  // line, and scatter puts any coordinates back onto it.
+  const TetMesh mesh = ball();
+  std::vector<Id> pushed;
+  std::vector<Vec3> points = tangled(mesh, 10, pushed);
+  std::vector<PointFreedom> freedom(static_cast<std::size_t>(mesh.numberOfPoints()));
+  int planes = 0, lines = 0;
+  for (Id v : mesh.boundaryVertices())
+  {
+    freedom[v] = v % 2 ? PointFreedom{ PointFreedom::Plane, { 0, 0, 2 } } : PointFreedom{ PointFreedom::Line, { 3, 0, 0 } };
+    (v % 2 ? planes : lines) += 1;
+  }
+  ASSERT_GT(planes, 10);
+  ASSERT_GT(lines, 10);
+  UntanglingEnergy energy(mesh.tets(), mesh.points(), points, freedom, 1.0);
+  energy.Eps = 0.05;
+  Eigen::VectorXd x = energy.coordinates();
+  Eigen::VectorXd gradient(x.size());
+  energy(x, gradient);
+  // The free vertices in id order (UntanglingEnergy.h): 3 coordinates each.
+  Id index = 0;
+  double largest = 0;
+  for (Id v = 0; v < mesh.numberOfPoints(); ++v)
+  {
+    if (freedom[v].kind == PointFreedom::Plane)
+    {
+      EXPECT_EQ(gradient[3 * index + 2], 0.0) << "point " << v;
+    }
+    if (freedom[v].kind == PointFreedom::Line)
+    {
+      EXPECT_EQ(gradient[3 * index + 1], 0.0) << "point " << v;
+      EXPECT_EQ(gradient[3 * index + 2], 0.0) << "point " << v;
+      largest = std::max(largest, std::abs(gradient[3 * index]));
+    }
+    index += freedom[v].kind == PointFreedom::Fixed ? 0 : 1;
+  }
+  EXPECT_GT(largest, 0.0) << "the line points must still move along their line";
+  x.array() += 0.01; // off every line and plane
+  std::vector<Vec3> moved = points;
+  energy.scatter(x, moved);
+  for (Id v = 0; v < mesh.numberOfPoints(); ++v)
+  {
+    if (freedom[v].kind == PointFreedom::Plane)
+    {
+      EXPECT_NEAR(moved[v][2], points[v][2], 1e-15) << "point " << v;
+      EXPECT_NE(moved[v][0], points[v][0]);
+    }
+    if (freedom[v].kind == PointFreedom::Line)
+    {
+      EXPECT_NEAR(moved[v][1], points[v][1], 1e-15) << "point " << v;
+      EXPECT_NEAR(moved[v][2], points[v][2], 1e-15) << "point " << v;
+    }
+  }
+}
+
+TEST(Untangling, RegularReferenceShapesIgnoreTheReferenceSlivers)
+{
+  // A sliver reference tet (apex 1e-3 above its base) mapped onto a regular tet. det J is the
+  // volume ratio r with either shape (a single tet: the regular shape has the sliver's volume),
+  // but only with the model's shape is the map far from conformal: the regular shape's J is a
+  // scaled rotation, so its shape term is exactly 3 (UntanglingEnergy.h).
+  const std::vector<Vec3> reference = { { 0, 0, 0 }, { 1, 0, 0 }, { 0.5, 0.8, 0 }, { 0.5, 0.3, 1e-3 } };
+  const std::vector<Vec3> regular = { { 0, 0, 0 }, { 1, 0, 0 }, { 0.5, std::sqrt(3.0) / 2, 0 },
+    { 0.5, std::sqrt(3.0) / 6, std::sqrt(2.0 / 3.0) } };
+  const std::vector<Tet> tets = { { 0, 1, 2, 3 } };
+  const std::vector<char> fixed = { 1, 1, 1, 0 };
+  // Scale 1: the reference as it is.
+  UntanglingEnergy model(tets, reference, regular, fixed, 1.0, 1.0, ReferenceShapes::Model);
+  UntanglingEnergy shapes(tets, reference, regular, fixed, 1.0, 1.0, ReferenceShapes::Regular);
+  const double r = signedVolume(regular[0], regular[1], regular[2], regular[3]) /
+                   signedVolume(reference[0], reference[1], reference[2], reference[3]);
+  ASSERT_GT(r, 100.0);
+  EXPECT_NEAR(model.minDeterminant(model.coordinates()), r, 1e-9 * r);
+  EXPECT_NEAR(shapes.minDeterminant(shapes.coordinates()), r, 1e-9 * r);
+  shapes.Eps = model.Eps = 1e-10;
+  Eigen::VectorXd g(3);
+  const double volumeTerm = (r * r + 1) / r;
+  EXPECT_NEAR(shapes(shapes.coordinates(), g), 3 + volumeTerm, 1e-9 * volumeTerm);
+  EXPECT_GT(model(model.coordinates(), g) - volumeTerm, 30.0);
+}
+
+TEST(Untangling, AGroupThatCannotUntangleStopsWhenItStalls)
+{
+  // The mirrored boundary of the test above with a generous bound: each eps schedule stops after
+  // stallIterations updates without progress instead of running to the bound.
+  const TetMesh mesh = ball();
+  const std::vector<char> fixed = boundaryFlags(mesh);
+  std::vector<Vec3> points = mirroredBoundary(mesh, fixed);
+  UntanglingOptions options;
+  options.maxOuterIterations = 1000;
+  options.maxInnerIterations = 20;
+  options.stallIterations = 10;
+  options.rings = 0; // one region: the whole ball
+  const UntanglingReport report = untangle(mesh, points, fixed, options);
+  std::printf("mirrored boundary, stall rule: %d outer iterations, %d stalled, %d retries (%d kept), %.2f s\n",
+    report.iterations, static_cast<int>(report.stalled), static_cast<int>(report.retries),
+    static_cast<int>(report.retriesKept), report.seconds);
+  EXPECT_GT(report.invertedAfter, 0);
+  EXPECT_EQ(report.regions, 1);
+  EXPECT_EQ(report.retries, 1); // the group, once more with regular shapes
+  EXPECT_EQ(report.stalled, 2);
+  EXPECT_LT(report.iterations, 2 * options.maxOuterIterations);
 }
 
 TEST(Lbfgs, MinimizesRosenbrock)
