@@ -10,9 +10,12 @@
 #include <vtkMeanValueCoordinatesInterpolator.h>
 #include <vtkNew.h>
 #include <vtkPoints.h>
+#include <vtkSMPThreadLocal.h>
+#include <vtkSMPTools.h>
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -156,26 +159,45 @@ std::string mapInteriors(const ModelComplex& model,
     {
       return error;
     }
-    std::vector<double> weights(boundaryDomain.size());
-    for (Id v : interior)
+    // Each point's weights are independent (VTK's static MVC keeps its scratch local), so they
+    // run in parallel on vtkSMPTools' backend (CrossVol's CLI picks STDThread), in batches so
+    // that progress and abort are checked between them; the result is the same on any backend.
+    vtkSMPThreadLocal<std::vector<double>> weights;
+    std::vector<double> sums(interior.size(), 0.0);
+    constexpr size_t batch = 4096;
+    for (size_t first = 0; first < interior.size(); first += batch)
     {
-      vtkMeanValueCoordinatesInterpolator::ComputeInterpolationWeights(
-        mesh.point(v).data(), boundaryPoints, triangles, weights.data());
-      Vec3 p{ 0, 0, 0 };
-      double sum = 0;
-      for (size_t i = 0; i < weights.size(); ++i)
+      const size_t last = std::min(interior.size(), first + batch);
+      vtkSMPTools::For(static_cast<vtkIdType>(first), static_cast<vtkIdType>(last), [&](vtkIdType begin, vtkIdType stop) {
+        std::vector<double>& w = weights.Local();
+        w.resize(boundaryDomain.size());
+        for (vtkIdType k = begin; k < stop; ++k)
+        {
+          const Id v = interior[k];
+          vtkMeanValueCoordinatesInterpolator::ComputeInterpolationWeights(
+            mesh.point(v).data(), boundaryPoints, triangles, w.data());
+          Vec3 p{ 0, 0, 0 };
+          double sum = 0;
+          for (size_t i = 0; i < w.size(); ++i)
+          {
+            p = p + w[i] * boundaryDomain[i];
+            sum += w[i];
+          }
+          sums[k] = std::isfinite(p[0] + p[1] + p[2]) ? sum : std::numeric_limits<double>::quiet_NaN();
+          image.domain[v] = p;
+          image.mapped[v] = 1;
+        }
+      });
+      for (size_t k = first; k < last; ++k)
       {
-        p = p + weights[i] * boundaryDomain[i];
-        sum += weights[i];
+        if (!(std::abs(sums[k] - 1.0) < 1e-6))
+        {
+          return "the mean value coordinates of point " + idText(interior[k]) + " in C-poly " + idText(c) +
+                 " are degenerate (their sum is " + std::to_string(sums[k]) + ")";
+        }
       }
-      if (!(std::abs(sum - 1.0) < 1e-6) || !std::isfinite(p[0] + p[1] + p[2]))
-      {
-        return "the mean value coordinates of point " + idText(v) + " in C-poly " + idText(c) +
-               " are degenerate (their sum is " + std::to_string(sum) + ")";
-      }
-      image.domain[v] = p;
-      image.mapped[v] = 1;
-      if (++done % 1024 == 0 && !progress(static_cast<double>(done) / static_cast<double>(std::max<Id>(toMap, 1))))
+      done += static_cast<Id>(last - first);
+      if (!progress(static_cast<double>(done) / static_cast<double>(std::max<Id>(toMap, 1))))
       {
         return "aborted";
       }

@@ -3,6 +3,9 @@
 #include "CliCommon.h"
 #include "Commands.h"
 
+#include <vtkSMPTools.h>
+
+#include <cstdlib>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -38,6 +41,12 @@ int main(int argc, char* argv[])
   const Command commands[] = { { "mesh", meshCommand, MeshUsage },
     { "template", templateCommand, TemplateUsage }, { "decompose", decomposeCommand, DecomposeUsage },
     { "check", checkCommand, CheckUsage }, { "map", mapCommand, MapUsage }, { "bend", bendCommand, BendUsage } };
+  // VTK's default SMP backend here is Sequential; the CLI runs its parallel loops (the mean value
+  // coordinates of the domain images) on threads unless the user chose a backend.
+  if (!std::getenv("VTK_SMP_BACKEND_IN_USE"))
+  {
+    vtkSMPTools::SetBackend("STDThread");
+  }
   std::vector<std::string> args(argv + 1, argv + argc);
   if (args.empty() || args[0] == "--help" || args[0] == "-h" || args[0] == "help")
   {
