@@ -388,6 +388,27 @@ std::vector<Id> withSlidingNeighbours(const std::vector<Id>& group, const std::v
   return wider;
 }
 
+/// `moved` (positions of `part`'s points) seen on `wider`, a part that holds `part`: wider's
+/// positions where part has no point. `localOf` is scratch, restored on return.
+std::vector<Vec3> seenOn(const MapPart& wider, const MapPart& part, const std::vector<Vec3>& moved, std::vector<Id>& localOf)
+{
+  for (std::size_t v = 0; v < part.points.size(); ++v)
+  {
+    localOf[part.points[v]] = static_cast<Id>(v);
+  }
+  std::vector<Vec3> seen = wider.positions;
+  for (std::size_t v = 0; v < wider.points.size(); ++v)
+  {
+    const Id local = localOf[wider.points[v]];
+    seen[v] = local >= 0 ? moved[local] : wider.positions[v];
+  }
+  for (Id v : part.points)
+  {
+    localOf[v] = -1;
+  }
+  return seen;
+}
+
 void restoreStill(const std::vector<Id>& wider, const std::vector<PointFreedom>& freedom, std::vector<char>& still)
 {
   for (Id v : wider)
@@ -505,22 +526,7 @@ UntanglingReport untangle(const std::vector<Tet>& tets,
         Attempt second = attempt(widerPart, options, scale, ReferenceShapes::Regular, hold, report);
         ++report.retries;
         first.aborted = second.aborted;
-        // The first attempt's result seen on the wider part (it moved only the group's points).
-        for (std::size_t v = 0; v < part.points.size(); ++v)
-        {
-          localOf[part.points[v]] = static_cast<Id>(v);
-        }
-        std::vector<Vec3> firstOnWider = widerPart.positions;
-        for (std::size_t v = 0; v < widerPart.points.size(); ++v)
-        {
-          const Id local = localOf[widerPart.points[v]];
-          firstOnWider[v] = local >= 0 ? first.moved[local] : widerPart.positions[v];
-        }
-        for (Id v : part.points)
-        {
-          localOf[v] = -1;
-        }
-        const Id firstInverted = countInverted(widerPart.tets, firstOnWider);
+        const Id firstInverted = countInverted(widerPart.tets, seenOn(widerPart, part, first.moved, localOf));
         if (second.inverted < firstInverted)
         {
           ++report.retriesKept;
