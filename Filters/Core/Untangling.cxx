@@ -269,13 +269,13 @@ Schedule runSchedule(UntanglingEnergy& energy, Eigen::VectorXd& x, const Untangl
   const ProgressCallback& progress)
 {
   Schedule run;
-  run.minDeterminant = energy.minDeterminant(x);
+  Id bestFolded = 0;
+  run.minDeterminant = energy.minDeterminant(x, &bestFolded);
   energy.Eps = std::sqrt(1e-12 + 0.04 * std::pow(std::min(run.minDeterminant, 0.0), 2));
   Eigen::VectorXd gradient(x.size());
   const EnergyAndGradient evaluate = [&energy](const Eigen::VectorXd& y, Eigen::VectorXd& g) { return energy(y, g); };
   LbfgsOptions lbfgs;
   lbfgs.maxIterations = options.maxInnerIterations;
-  Id bestFolded = energy.countNonPositive(x);
   double bestMinimum = run.minDeterminant;
   int lastProgress = 0;
   while (run.iterations < options.maxOuterIterations)
@@ -284,7 +284,8 @@ Schedule runSchedule(UntanglingEnergy& energy, Eigen::VectorXd& x, const Untangl
     // E_prev: the energy before this run at this eps, so that sigma is this run's decrease.
     const double previous = energy(x, gradient);
     run.innerIterations += minimizeLbfgs(evaluate, x, lbfgs).iterations;
-    run.minDeterminant = energy.minDeterminant(x);
+    Id folded = 0;
+    run.minDeterminant = energy.minDeterminant(x, &folded);
     const double e = energy(x, gradient);
     // Shrink eps in step with the energy's relative decrease.
     const double sigma = std::max(1.0 - e / previous, 0.1);
@@ -298,7 +299,6 @@ Schedule runSchedule(UntanglingEnergy& energy, Eigen::VectorXd& x, const Untangl
     // Stalled: for stallIterations runs neither has the count of folded tets gone below its best
     // nor has D_min risen clearly above its best (while eps is large, the count stays flat and
     // D_min rises; a group that cannot untangle has both flat).
-    const Id folded = energy.countNonPositive(x);
     const bool fewerFolded = folded < bestFolded;
     const bool higherMinimum = run.minDeterminant > bestMinimum + 0.01 * std::max(std::abs(bestMinimum), 1e-4);
     bestFolded = std::min(bestFolded, folded);

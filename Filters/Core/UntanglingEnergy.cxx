@@ -172,24 +172,21 @@ void UntanglingEnergy::scatter(const Eigen::VectorXd& x, std::vector<Vec3>& posi
   }
 }
 
-double UntanglingEnergy::minDeterminant(const Eigen::VectorXd& x) const
+double UntanglingEnergy::minDeterminant(const Eigen::VectorXd& x, Id* nonPositive) const
 {
   double smallest = std::numeric_limits<double>::infinity();
-  for (std::size_t k = 0; k < this->Tets.size(); ++k)
-  {
-    smallest = std::min(smallest, this->jacobian(k, x).determinant());
-  }
-  return smallest;
-}
-
-Id UntanglingEnergy::countNonPositive(const Eigen::VectorXd& x) const
-{
   Id count = 0;
   for (std::size_t k = 0; k < this->Tets.size(); ++k)
   {
-    count += this->jacobian(k, x).determinant() <= 0 ? 1 : 0;
+    const double d = this->jacobian(k, x).determinant();
+    smallest = std::min(smallest, d);
+    count += d <= 0 ? 1 : 0;
   }
-  return count;
+  if (nonPositive)
+  {
+    *nonPositive = count;
+  }
+  return smallest;
 }
 
 double UntanglingEnergy::tetTerm(std::size_t k, const Eigen::VectorXd& x, Eigen::Matrix<double, 3, 4>& perVertex) const

@@ -61,9 +61,8 @@ public:
   /// plane through its position at construction.
   void scatter(const Eigen::VectorXd& x, std::vector<Vec3>& positions) const;
   /// Smallest det J at x over the tets with a free vertex.
-  double minDeterminant(const Eigen::VectorXd& x) const;
-  /// Tets with a free vertex whose det J at x is <= 0 (floating point).
-  Id countNonPositive(const Eigen::VectorXd& x) const;
+  /// With `nonPositive`, also the count of those tets whose det J is <= 0 (floating point).
+  double minDeterminant(const Eigen::VectorXd& x, Id* nonPositive = nullptr) const;
   /// The energy at x for Eps, its gradient into `gradient` (sized like x).
   double operator()(const Eigen::VectorXd& x, Eigen::VectorXd& gradient) const;
 
