@@ -64,6 +64,11 @@
 //   Sliding points taken by one group's retry are held by the later groups of the region, and
 //   each group starts from the positions the earlier groups left, so two groups never move the
 //   same point.
+// - Known limit (measured 2026-12-21, not solved): the eight's largest C-poly (83k tets, 4,368
+//   inverted, min det -326 at the start) took over 10 minutes on its own with these rules, and the
+//   eight's whole map stage (no stretching) was still untangling after 45 minutes. Candidates:
+//   the regular-shape attempt first when a part starts far below det 0, fewer reference slivers
+//   from the skeleton refinement, a steeper eps schedule (eps shrinks ~5% per update there).
 // - Stopping: D_min > 0 and |E_prev - E| / E < `energyTolerance` (the paper's 1e-5), or
 //   `maxOuterIterations` eps updates per group; each L-BFGS run (Lbfgs.h) is bounded by
 //   `maxInnerIterations` (short runs: the eps schedule, not the inner convergence, is what
