@@ -206,11 +206,6 @@ std::string mapInteriors(const ModelComplex& model,
   return {};
 }
 
-Vec3 cross(const Vec3& a, const Vec3& b)
-{
-  return { a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0] };
-}
-
 /// How each point may move while its domain image is untangled: points off the skeleton are
 /// free; curve points slide along their template edge, patch points in their template face's
 /// plane (Untangling.h retries with them sliding); anchors and points of no tet are fixed.

@@ -26,6 +26,11 @@ Id countInverted(const std::vector<Tet>& tets, const std::vector<Vec3>& position
   return inverted;
 }
 
+bool isSliding(const PointFreedom& freedom)
+{
+  return freedom.kind == PointFreedom::Line || freedom.kind == PointFreedom::Plane;
+}
+
 std::string checkInput(const std::vector<Tet>& tets,
   const std::vector<Vec3>& reference,
   const std::vector<Vec3>& positions,
@@ -39,9 +44,7 @@ std::string checkInput(const std::vector<Tet>& tets,
   }
   for (std::size_t v = 0; v < n; ++v)
   {
-    const Vec3& a = freedom[v].axis;
-    const bool slides = freedom[v].kind == PointFreedom::Line || freedom[v].kind == PointFreedom::Plane;
-    if (slides && !(a[0] * a[0] + a[1] * a[1] + a[2] * a[2] > 0))
+    if (isSliding(freedom[v]) && !(dot(freedom[v].axis, freedom[v].axis) > 0))
     {
       return "point " + std::to_string(v) + " slides along a zero axis";
     }
@@ -324,11 +327,6 @@ Schedule runSchedule(UntanglingEnergy& energy, Eigen::VectorXd& x, const Untangl
   return run;
 }
 
-bool isSliding(const PointFreedom& freedom)
-{
-  return freedom.kind == PointFreedom::Line || freedom.kind == PointFreedom::Plane;
-}
-
 bool hasFreeVertices(const MapPart& part)
 {
   return std::any_of(part.freedom.begin(), part.freedom.end(),
@@ -418,6 +416,16 @@ void restoreStill(const std::vector<Id>& wider, const std::vector<PointFreedom>&
 }
 } // namespace
 
+std::vector<PointFreedom> freedomOfFlags(const std::vector<char>& fixed)
+{
+  std::vector<PointFreedom> freedom(fixed.size());
+  for (std::size_t v = 0; v < fixed.size(); ++v)
+  {
+    freedom[v].kind = fixed[v] ? PointFreedom::Fixed : PointFreedom::Free;
+  }
+  return freedom;
+}
+
 UntanglingReport untangle(const std::vector<Tet>& tets,
   const std::vector<Vec3>& reference,
   std::vector<Vec3>& positions,
@@ -425,18 +433,8 @@ UntanglingReport untangle(const std::vector<Tet>& tets,
   const UntanglingOptions& options,
   const ProgressCallback& progress)
 {
-  if (fixed.size() != positions.size())
-  {
-    UntanglingReport report;
-    report.error = checkInput(tets, reference, positions, std::vector<PointFreedom>(fixed.size()));
-    return report;
-  }
-  std::vector<PointFreedom> freedom(fixed.size());
-  for (std::size_t v = 0; v < fixed.size(); ++v)
-  {
-    freedom[v].kind = fixed[v] ? PointFreedom::Fixed : PointFreedom::Free;
-  }
-  return untangle(tets, reference, positions, freedom, options, progress);
+  // A size mismatch is reported by the untangling's own input check.
+  return untangle(tets, reference, positions, freedomOfFlags(fixed), options, progress);
 }
 
 UntanglingReport untangle(const std::vector<Tet>& tets,

@@ -108,6 +108,9 @@ struct PointFreedom
   Vec3 axis{ 0, 0, 0 }; ///< Line: the direction, Plane: the normal (any length > 0)
 };
 
+/// Fixed for the flagged points, free for the others.
+std::vector<PointFreedom> freedomOfFlags(const std::vector<char>& fixed);
+
 struct UntanglingOptions
 {
   double lambda = 1.0;

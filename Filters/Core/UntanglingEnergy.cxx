@@ -32,16 +32,6 @@ double referenceScale(const std::vector<Tet>& tets, const std::vector<Vec3>& ref
 
 namespace
 {
-std::vector<PointFreedom> freedomOf(const std::vector<char>& fixed)
-{
-  std::vector<PointFreedom> freedom(fixed.size());
-  for (std::size_t v = 0; v < fixed.size(); ++v)
-  {
-    freedom[v].kind = fixed[v] ? PointFreedom::Fixed : PointFreedom::Free;
-  }
-  return freedom;
-}
-
 /// A regular tet's edges from its first vertex (columns), positively oriented, of unit volume.
 Eigen::Matrix3d regularEdges()
 {
@@ -68,7 +58,7 @@ UntanglingEnergy::UntanglingEnergy(const std::vector<Tet>& tets,
   double lambda,
   double scale,
   ReferenceShapes shapes)
-  : UntanglingEnergy(tets, reference, positions, freedomOf(fixed), lambda, scale, shapes)
+  : UntanglingEnergy(tets, reference, positions, freedomOfFlags(fixed), lambda, scale, shapes)
 {
 }
 
