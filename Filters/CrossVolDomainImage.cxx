@@ -18,6 +18,7 @@
 #include <limits>
 #include <map>
 #include <set>
+#include <sstream>
 
 namespace crossvol::vtkbridge
 {
@@ -208,7 +209,8 @@ std::string mapInteriors(const ModelComplex& model,
 
 /// How each point may move while its domain image is untangled: points off the skeleton are
 /// free; curve points slide along their template edge, patch points in their template face's
-/// plane (Untangling.h retries with them sliding); anchors and points of no tet are fixed.
+/// plane (the local sweeps and the retries of Untangling.h slide them); anchors and points of no
+/// tet are fixed.
 std::vector<PointFreedom> untanglingFreedom(const ModelComplex& model, const TemplateComplex& psi, const DomainImage& image)
 {
   std::vector<PointFreedom> freedom(image.domain.size());
@@ -257,6 +259,17 @@ vtkIdType countInverted(const TetMesh& mesh, const std::vector<Vec3>& domain)
 }
 } // namespace
 
+/// One line on an untangling: the counts before, after the local sweeps and at the end, times.
+std::string describeUntangling(const UntanglingReport& report)
+{
+  std::ostringstream text;
+  text.precision(3);
+  text << report.invertedBefore << " inverted tets, " << report.invertedAfterLocal << " after "
+       << report.localSweeps << " local sweeps (" << report.localSeconds << " s), " << report.invertedAfter
+       << " after " << report.regions << " global regions (" << report.seconds << " s in all)";
+  return text.str();
+}
+
 std::string checkDecomposed(const ModelComplex& model, const TemplateComplex& psi)
 {
   const Id cells = static_cast<Id>(psi.cellFaces.size());
@@ -278,8 +291,10 @@ std::string mapOntoTemplate(const ModelComplex& model,
   DomainImage& image,
   vtkAlgorithm* algorithm,
   double begin,
-  double end)
+  double end,
+  const std::string& role)
 {
+  const std::string name = role.empty() ? std::string("domain image") : role + " domain image";
   const TetMesh& mesh = model.mesh;
   SkeletonParameterization skeleton = parameterizeSkeleton(model, psi);
   if (!skeleton.error.empty())
@@ -294,6 +309,7 @@ std::string mapOntoTemplate(const ModelComplex& model,
 
   // Untangling gets the larger share of the progress range when it runs: it costs more.
   const double middle = untangle ? begin + 0.3 * (end - begin) : end;
+  algorithm->SetProgressText((name + ": mean value coordinates").c_str());
   const std::string error = mapInteriors(model, psi, image, progressOf(algorithm, begin, middle));
   if (!error.empty())
   {
@@ -303,8 +319,11 @@ std::string mapOntoTemplate(const ModelComplex& model,
   image.inverted = image.invertedBefore;
   if (untangle && image.invertedBefore > 0)
   {
+    algorithm->SetProgressText(
+      (name + ": untangling " + std::to_string(image.invertedBefore) + " inverted tets").c_str());
     image.untangling = crossvol::untangle(mesh.tets(), mesh.points(), image.domain,
       untanglingFreedom(model, psi, image), {}, progressOf(algorithm, middle, end));
+    algorithm->SetProgressText((name + ": " + describeUntangling(image.untangling)).c_str());
     if (!image.untangling.error.empty())
     {
       return image.untangling.error == "aborted" ? "aborted" : "cannot untangle: " + image.untangling.error;

@@ -5,14 +5,19 @@
 // (vtkMeanValueCoordinatesInterpolator) of c's boundary mesh - the patch faces of c's template
 // faces, in the model's own coordinates, outward from c - applied to those boundary points'
 // template positions. MVC maps are not injective on curved C-polys, so the image may then be
-// untangled (crossvol::untangle, Filters/Core/Untangling.h) with the skeleton held: each C-poly's
-// boundary stays where the skeleton maps put it, the reference shapes are the model's own tets.
-// A group of free points that stays tangled is retried (Untangling.h) with the curve and patch
-// points next to it sliding along their template edge or in their template face's plane, so the
-// skeleton image stays on the template's edges and faces (the anchors never move). Measured on
-// the sphere with 4 anchors into its bent copy: the target image's 3 inverted tets go to 0 (173
-// points moved, 0.2 s), and the warp's L2 stretch mean goes from 1.008 to 1.024 - the untangled
-// region no longer matches the source's MVC image exactly.
+// untangled (crossvol::untangle, Filters/Core/Untangling.h). Its local sweeps
+// (LocalUntangling.h) come first and move the free points and slide the curve and patch points
+// along their template edge or in their template face's plane; the anchors never move, so the
+// skeleton image stays on the template's edges and faces and each C-poly's image in its cell.
+// The global stage then holds the skeleton and takes the model's own tets as reference shapes;
+// a group of free points that stays tangled is retried with the curve and patch points next to
+// it sliding. Sliding changes each model's skeleton map but not what the composition needs: a
+// point on a template face is still mapped onto the other model's patch of that face.
+// Measured on the eight with 48 anchors (source image, 703,475 tets, 26,397 inverted): without
+// the local sweeps the untangling had not finished after 45 minutes; the sweeps leave 151 in
+// 6 s. On the sphere with 4 anchors into its bent copy (before the sweeps): the target image's 3
+// inverted tets go to 0 (173 points moved, 0.2 s), and the warp's L2 stretch mean goes from
+// 1.008 to 1.024 - the untangled region no longer matches the source's MVC image exactly.
 #pragma once
 
 #include "CellComplex.h"
@@ -31,7 +36,7 @@ struct DomainImage
 {
   std::vector<Vec3> domain;   ///< per point: its template position
   std::vector<char> mapped;   ///< per point: `domain` is set (false only for points of no tet)
-  std::vector<char> skeleton; ///< per point: on the skeleton (held while untangling, see above)
+  std::vector<char> skeleton; ///< per point: on the skeleton (held or sliding while untangling, see above)
   vtkIdType invertedBefore = 0; ///< tets whose MVC image is not positive (exact orientation)
   vtkIdType inverted = 0;       ///< the same after untangling (= invertedBefore without it)
   UntanglingReport untangling;  ///< empty when not untangled
@@ -41,13 +46,19 @@ struct DomainImage
 std::string checkDecomposed(const ModelComplex& model, const TemplateComplex& psi);
 
 /// Maps `model` onto the template into `image`, then untangles it when `untangle` is set (and it
-/// has inverted tets); progress over [begin, end] of the algorithm's. Returns an error message,
-/// empty on success ("aborted" when the user aborted).
+/// has inverted tets); progress over [begin, end] of the algorithm's, and its progress text says
+/// which step runs (prefixed with `role`, e.g. "source"), then how the untangling went. Returns an
+/// error message, empty on success ("aborted" when the user aborted).
 std::string mapOntoTemplate(const ModelComplex& model,
   const TemplateComplex& psi,
   bool untangle,
   DomainImage& image,
   vtkAlgorithm* algorithm,
   double begin,
-  double end);
+  double end,
+  const std::string& role = "");
+
+/// One line on an untangling (counts before, after the local sweeps and at the end; seconds),
+/// for progress texts and logs.
+std::string describeUntangling(const UntanglingReport& report);
 } // namespace crossvol::vtkbridge

@@ -66,7 +66,7 @@ std::string prepareModels(vtkUnstructuredGrid* const grids[3],
     if (error.empty())
     {
       error = crossvol::vtkbridge::mapOntoTemplate(
-        *models[m], psi, untangle, *images[m], algorithm, 0.25 * m, 0.25 * (m + 1));
+        *models[m], psi, untangle, *images[m], algorithm, 0.25 * m, 0.25 * (m + 1), m == 0 ? "source" : "target");
     }
     if (!error.empty())
     {
@@ -149,6 +149,7 @@ int vtkCrossVolMVCWarp::RequestData(vtkInformation*,
   }
 
   // Locate every source point in the target's domain image, within its C-polys.
+  this->SetProgressText("locating the source points in the target's domain image");
   bridge::DomainImageLocator locator(target, targetImage.domain, this->LocationTolerance);
   const crossvol::TetMesh& sourceMesh = source.mesh;
   const Id n = sourceMesh.numberOfPoints();
@@ -181,8 +182,10 @@ int vtkCrossVolMVCWarp::RequestData(vtkInformation*,
   {
     // The composed warp can fold where both domain images are valid (WarpUntangling.h).
     composed = warped;
+    this->SetProgressText("untangling the composed warp");
     const crossvol::UntanglingReport untangling =
       crossvol::untangleWarp(source, this->FixSkeleton, warped, bridge::progressOf(this, 0.7, 0.95));
+    this->SetProgressText(("composed warp: " + bridge::describeUntangling(untangling)).c_str());
     if (!untangling.error.empty())
     {
       vtkErrorMacro("Cannot warp: " << (untangling.error == "aborted" ? "" : "cannot untangle the warp: ")

@@ -15,8 +15,11 @@
  * applied to those boundary points' template positions. The model's tets with these template
  * positions are its "domain image". MVC is not injective on curved C-polys, so with Untangle on
  * (the default) a domain image with inverted or degenerate tets is untangled (crossvol::untangle,
- * Garanzha et al. 2021; Filters/Core/Untangling.h) with every skeleton point fixed - every
- * C-poly's boundary stays on the template - and the model's own tets as reference shapes.
+ * Filters/Core/Untangling.h): local max-min-volume sweeps (Freitag and Plassmann 2000;
+ * LocalUntangling.h) in which curve and patch points slide along their template edge or in their
+ * template face's plane and anchors stay fixed - every C-poly's boundary stays on the template -
+ * then, for what they leave, Garanzha et al. 2021 with the model's own tets as reference shapes
+ * (CrossVolDomainImage.h).
  * Each source point's template position is located in the target's domain image among the tets
  * of the same C-poly (CrossVolDomainLocation.h: a vtkStaticCellLocator; the candidate with the
  * largest smallest barycentric coordinate wins, accepted down to -LocationTolerance), and mapped

@@ -266,6 +266,7 @@ void runMap(const Arguments& arguments, long long sourceTets, long long targetTe
   {
     StageTimer timer(report, "map");
     ErrorCatcher errors(warp);
+    const ProgressTextLog log(warp, "map");
     warp->Update();
     // The figures of a failed warp (e.g. unlocated points) are what the report is for.
     report.Mvc = fieldDataJson(warp->GetOutput()->GetFieldData());

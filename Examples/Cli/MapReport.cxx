@@ -5,6 +5,8 @@
 #include "PeakMemory.h"
 
 #include <vtkAbstractArray.h>
+#include <vtkAlgorithm.h>
+#include <vtkCommand.h>
 #include <vtkDataArray.h>
 #include <vtkFieldData.h>
 #include <vtkStringArray.h>
@@ -106,6 +108,28 @@ void printFinishedStage(const std::string& stage, double seconds)
   // A line per finished stage: a map of large meshes runs for minutes, and this says where it is.
   std::cout << "stage " << stage << " done in " << seconds << " s (peak memory " << crossvol::peakMegabytes()
             << " MB)" << std::endl;
+}
+
+ProgressTextLog::ProgressTextLog(vtkAlgorithm* algorithm, std::string stage)
+  : Algorithm(algorithm)
+  , Stage(std::move(stage))
+  , Observer(algorithm->AddObserver(vtkCommand::ProgressEvent, this, &ProgressTextLog::onProgress))
+{
+}
+
+ProgressTextLog::~ProgressTextLog()
+{
+  this->Algorithm->RemoveObserver(this->Observer);
+}
+
+void ProgressTextLog::onProgress(vtkObject*, unsigned long, void*)
+{
+  const char* text = this->Algorithm->GetProgressText();
+  if (text && this->Last != text)
+  {
+    this->Last = text;
+    std::cout << "  " << this->Stage << ": " << text << " (" << this->Watch.seconds() << " s)" << std::endl;
+  }
 }
 
 JsonObject fieldDataJson(vtkFieldData* fieldData)

@@ -11,7 +11,9 @@
 #include <utility>
 #include <vector>
 
+class vtkAlgorithm;
 class vtkFieldData;
+class vtkObject;
 
 namespace crossvol::cli
 {
@@ -39,6 +41,26 @@ private:
 
 /// The line `crossvol map` prints as a stage finishes: "stage NAME done in S s (peak memory M MB)".
 void printFinishedStage(const std::string& stage, double seconds);
+
+/// Prints each new progress text of `algorithm` while it runs, as "  STAGE: TEXT (S s)", S since
+/// construction: the map stage of a large pair runs for minutes, and its filter's progress text
+/// says which step (domain image, untangling, location) it is in and how each went.
+class ProgressTextLog
+{
+public:
+  ProgressTextLog(vtkAlgorithm* algorithm, std::string stage);
+  ~ProgressTextLog();
+  ProgressTextLog(const ProgressTextLog&) = delete;
+  ProgressTextLog& operator=(const ProgressTextLog&) = delete;
+
+private:
+  void onProgress(vtkObject* caller, unsigned long event, void* data);
+  vtkAlgorithm* Algorithm;
+  std::string Stage;
+  std::string Last;
+  unsigned long Observer;
+  crossvol::Stopwatch Watch;
+};
 
 /// Times one stage into the report; a stage left by an exception is recorded as the failing one.
 class StageTimer

@@ -34,6 +34,8 @@ set(crossvol_core_sources
   SkeletonParameterization.cxx
   SkeletonRefinement.cxx
   Stretching.cxx
+  MaxMinProgram.cxx
+  LocalUntangling.cxx
   Untangling.cxx
   UntanglingEnergy.cxx
   WarpUntangling.cxx

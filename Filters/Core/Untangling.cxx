@@ -3,7 +3,9 @@
 
 #include "ExactPredicates.h"
 #include "Lbfgs.h"
+#include "LocalUntangling.h"
 #include "Stopwatch.h"
+#include "TetStars.h"
 #include "UntanglingEnergy.h"
 
 #include <Eigen/Core>
@@ -74,37 +76,6 @@ std::string checkInput(const std::vector<Tet>& tets,
   return {};
 }
 
-/// The tets around each vertex (CSR), for growing regions.
-struct VertexTets
-{
-  VertexTets(const std::vector<Tet>& tets, std::size_t points)
-    : Offsets(points + 1, 0)
-  {
-    for (const Tet& t : tets)
-    {
-      for (Id v : t)
-      {
-        ++this->Offsets[v + 1];
-      }
-    }
-    for (std::size_t v = 0; v < points; ++v)
-    {
-      this->Offsets[v + 1] += this->Offsets[v];
-    }
-    this->Tets.resize(this->Offsets.back());
-    std::vector<Id> next(this->Offsets.begin(), this->Offsets.end() - 1);
-    for (std::size_t k = 0; k < tets.size(); ++k)
-    {
-      for (Id v : tets[k])
-      {
-        this->Tets[next[v]++] = static_cast<Id>(k);
-      }
-    }
-  }
-  std::vector<Id> Offsets;
-  std::vector<Id> Tets;
-};
-
 struct Region
 {
   Id free = 0;        ///< free vertices in it
@@ -114,7 +85,7 @@ struct Region
 /// Marks in `still` (a copy of `fixed`) every free vertex farther than `rings` rings from the
 /// inverted tets as fixed too.
 Region freeRegion(const std::vector<Tet>& tets,
-  const VertexTets& star,
+  const TetStars& star,
   const std::vector<Vec3>& positions,
   const std::vector<char>& fixed,
   int rings,
@@ -168,7 +139,7 @@ Region freeRegion(const std::vector<Tet>& tets,
 
 /// The free vertices (still[v] == 0) in groups that share no tet, each ascending. No tet's energy
 /// depends on two groups, so each group is untangled on its own (see the header).
-std::vector<std::vector<Id>> freeGroups(const std::vector<Tet>& tets, const VertexTets& star, const std::vector<char>& still)
+std::vector<std::vector<Id>> freeGroups(const std::vector<Tet>& tets, const TetStars& star, const std::vector<char>& still)
 {
   std::vector<std::vector<Id>> groups;
   std::vector<char> seen(still.size(), 0);
@@ -212,7 +183,7 @@ struct MapPart
 };
 
 /// `localOf` (per global point, -1) and `taken` (per tet, 0) are scratch, restored on return.
-MapPart partOf(const std::vector<Id>& group, const std::vector<Tet>& tets, const VertexTets& star,
+MapPart partOf(const std::vector<Id>& group, const std::vector<Tet>& tets, const TetStars& star,
   const std::vector<Vec3>& reference, const std::vector<Vec3>& positions, const std::vector<PointFreedom>& freedom,
   const std::vector<char>& still, std::vector<Id>& localOf, std::vector<char>& taken)
 {
@@ -364,7 +335,7 @@ Attempt attempt(const MapPart& part, const UntanglingOptions& options, double sc
 /// The group and the sliding points (not yet claimed by another group's retry) on its tets, each
 /// of those released from `still` (restoreStill puts them back).
 std::vector<Id> withSlidingNeighbours(const std::vector<Id>& group, const std::vector<Tet>& tets,
-  const VertexTets& star, const std::vector<PointFreedom>& freedom, const std::vector<char>& claimed,
+  const TetStars& star, const std::vector<PointFreedom>& freedom, const std::vector<char>& claimed,
   std::vector<char>& still)
 {
   std::vector<Id> wider = group;
@@ -457,14 +428,34 @@ UntanglingReport untangle(const std::vector<Tet>& tets,
   {
     fixed[v] = freedom[v].kind != PointFreedom::Free;
   }
+  report.invertedBefore = countInverted(tets, positions);
+  report.invertedAfter = report.invertedBefore;
+  const TetStars star(tets, positions.size());
+  if (options.localSweeps > 0 && report.invertedBefore > 0)
+  {
+    // The cheap local sweeps first (LocalUntangling.h), with the sliding points sliding; the
+    // global untangling below gets what they leave. Progress stays at 0 here (abort only).
+    LocalUntanglingOptions localOptions;
+    localOptions.maxSweeps = options.localSweeps;
+    const ProgressCallback localProgress = [&](double) { return !progress || progress(0.0); };
+    const LocalUntanglingReport local = untangleLocally(tets, positions, freedom, localOptions, localProgress);
+    report.localSweeps = local.sweeps;
+    report.localSteps = local.steps;
+    report.localSeconds = local.seconds;
+    report.invertedAfter = local.invertedAfter;
+    if (local.aborted)
+    {
+      report.error = "aborted";
+      report.seconds = watch.seconds();
+      return report;
+    }
+  }
+  report.invertedAfterLocal = report.invertedAfter;
   for (const Tet& t : tets)
   {
     const bool isInverted = orientation(positions[t[0]], positions[t[1]], positions[t[2]], positions[t[3]]) <= 0;
-    report.invertedBefore += isInverted ? 1 : 0;
     report.invertedFixed += (isInverted && fixed[t[0]] && fixed[t[1]] && fixed[t[2]] && fixed[t[3]]) ? 1 : 0;
   }
-  report.invertedAfter = report.invertedBefore;
-  const VertexTets star(tets, positions.size());
   // Regions of `rings`, 2 `rings`, 4 `rings`, ... rings around the inverted tets, up to the whole
   // map (rings <= 0: the whole map at once). Bounded: the rings double until the region holds
   // everything connected to the inverted tets, at most log2(number of points) + 1 stages.

@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // Untangling a tet map with fixed vertices (issue 5): moves the free vertices of a map until no
-// tet is inverted, following Garanzha, Kaporin, Kudryavtseva, Protais, Ray and Sokolov,
-// "Foldover-free maps in 50 lines of code" (SIGGRAPH 2021).
+// tet is inverted: local sweeps (LocalUntangling.h) first, then, for what they leave, Garanzha,
+// Kaporin, Kudryavtseva, Protais, Ray and Sokolov, "Foldover-free maps in 50 lines of code"
+// (SIGGRAPH 2021).
 //
 // Per tet, with J the Jacobian of the affine map from the tet's reference shape to its current
 // position and D = det J,
@@ -64,11 +65,16 @@
 //   Sliding points taken by one group's retry are held by the later groups of the region, and
 //   each group starts from the positions the earlier groups left, so two groups never move the
 //   same point.
-// - Known limit (measured 2026-12-21, not solved): the eight's largest C-poly (83k tets, 4,368
-//   inverted, min det -326 at the start) took over 10 minutes on its own with these rules, and the
-//   eight's whole map stage (no stretching) was still untangling after 45 minutes. Candidates:
-//   the regular-shape attempt first when a part starts far below det 0, fewer reference slivers
-//   from the skeleton refinement, a steeper eps schedule (eps shrinks ~5% per update there).
+// - Local sweeps first (`localSweeps`, LocalUntangling.h): per-vertex max-min-volume steps,
+//   with the sliding points sliding, are cheap and take most folds; the regions below get what
+//   they leave (the fixed-vertex count invertedFixed is taken after them). Measured on the eight
+//   with 48 anchors (source domain image, no stretching, 703k tets, 26,397 inverted): the
+//   regions alone were still untangling after 45 minutes; the sweeps leave 158-518 in 3 s. On
+//   cube -> larger sphere the two domain images go from 903 and 255 inverted to 0 and 7 in
+//   0.1 s. The warp's untangling turns them off (WarpUntangling.h: they cost its shape).
+// - Known limit (measured 2026-12-21): what the sweeps leave on the eight still takes the
+//   regions minutes: 30-60 groups of 20-2,000 free vertices, about a second each with the stall
+//   rule and the retry, and the regions double while any stays tangled.
 // - Stopping: D_min > 0 and |E_prev - E| / E < `energyTolerance` (the paper's 1e-5), or
 //   `maxOuterIterations` eps updates per group; each L-BFGS run (Lbfgs.h) is bounded by
 //   `maxInnerIterations` (short runs: the eps schedule, not the inner convergence, is what
@@ -123,6 +129,8 @@ struct UntanglingOptions
   /// this many eps updates (<= 0: never).
   int stallIterations = 30;
   bool retry = true; ///< retry a group left tangled with regular shapes and its sliding points free
+  /// Local sweeps before the global untangling (LocalUntangling.h; <= 0: none).
+  int localSweeps = 300;
 };
 
 struct UntanglingReport
@@ -130,7 +138,11 @@ struct UntanglingReport
   std::string error;          ///< non-empty: bad input (nothing moved)
   Id invertedBefore = 0;      ///< tets with exact orientation <= 0 in the input positions
   Id invertedAfter = 0;       ///< the same in the output positions
-  Id invertedFixed = 0;       ///< inverted input tets with four fixed vertices (beyond repair)
+  Id invertedFixed = 0;       ///< inverted tets with four held vertices after the local sweeps
+  Id invertedAfterLocal = 0;  ///< inverted tets after the local sweeps (= invertedBefore without)
+  int localSweeps = 0;        ///< local sweeps run (LocalUntangling.h)
+  Id localSteps = 0;          ///< vertex moves of the local sweeps
+  double localSeconds = 0;
   int regions = 0;            ///< regions optimized (see above)
   int iterations = 0;         ///< outer (eps) iterations, all regions together
   int innerIterations = 0;    ///< L-BFGS iterations, all outer iterations together

@@ -273,7 +273,9 @@ std::size_t UntanglingEnergy::threadCount() const
   {
     return static_cast<std::size_t>(this->Threads);
   }
-  return std::max(1u, std::min(8u, std::thread::hardware_concurrency()));
+  // Asked once: glibc reads /sys for it on every call, which showed in profiles of small groups.
+  static const unsigned machine = std::thread::hardware_concurrency();
+  return std::max(1u, std::min(8u, machine));
 }
 
 Eigen::Matrix3d UntanglingEnergy::jacobian(std::size_t k, const Eigen::VectorXd& x) const

@@ -55,7 +55,8 @@ UntanglingReport untangleWarp(const ModelComplex& source,
   const ProgressCallback& progress)
 {
   UntanglingOptions options;
-  options.rings = 4; // see the header
+  options.rings = 4;       // see the header
+  options.localSweeps = 0; // the same
   return untangle(source.mesh, warped, fixedWarpPoints(source, fixSkeleton), options, progress);
 }
 

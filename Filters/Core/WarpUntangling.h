@@ -21,6 +21,12 @@
 //   (The domain images keep 2 rings: there 4 rings and the whole image were slower, 6.7 and
 //   5.8 s against 4.0 s.) Single-threaded: at 1.7 s a split over this machine's 2 shared cores
 //   would save under a second.
+// - No local sweeps (UntanglingOptions::localSweeps = 0; LocalUntangling.h): they make the warp
+//   valid fast but not like its source. Measured on cube -> larger sphere (8 corners + centre,
+//   94k source tets, 1,481 inverted after composing): with the sweeps the warp untangles in
+//   1.7 s but its L2 stretch is 1.174 mean / 75.6 max; weighting each volume by its source
+//   volume gives 1.169 / 89.4; the global untangling alone takes 32 s for 1.0776 / 3.554. The
+//   warp is the product, so its shape wins here; the domain images keep the sweeps.
 #pragma once
 
 #include "CellComplex.h"

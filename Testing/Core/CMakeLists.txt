@@ -22,6 +22,7 @@ set(crossvol_core_tests
   TestSkeletonParameterization
   TestStretching
   TestUntangling
+  TestLocalUntangling
   TestWarpUntangling
   TestMapQuality
   TestVolumeDecomposition

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// untangle (Garanzha et al. 2021) on a TetGen ball of sphere.off with its boundary fixed: interior
-// vertices pushed through their stars are pulled back until no tet is inverted (exact
-// orientation) and the boundary stays bit-identical; a valid map is returned unchanged; a
+// untangle (the local sweeps of LocalUntangling.h, then Garanzha et al. 2021) on a TetGen ball of
+// sphere.off with its boundary fixed: interior vertices pushed through their stars are pulled
+// back until no tet is inverted (exact orientation) and the boundary stays bit-identical; a valid map is returned unchanged; a
 // mirrored fixed boundary cannot be untangled and says so within the bounds; bad input is
 // refused. The L-BFGS minimizer alone on Rosenbrock's function.
 #include "Untangling.h"
@@ -10,6 +10,7 @@
 #include "ExactPredicates.h"
 #include "Lbfgs.h"
 #include "TestMeshes.h"
+#include "UntanglingTestCases.h"
 
 #include <gtest/gtest.h>
 
@@ -19,74 +20,8 @@
 #include <set>
 
 using namespace crossvol;
+using namespace crossvol::test;
 
-namespace
-{
-Id countNonPositive(const std::vector<Tet>& tets, const std::vector<Vec3>& points)
-{
-  Id count = 0;
-  for (const Tet& t : tets)
-  {
-    count += orientation(points[t[0]], points[t[1]], points[t[2]], points[t[3]]) <= 0 ? 1 : 0;
-  }
-  return count;
-}
-
-std::vector<char> boundaryFlags(const TetMesh& mesh)
-{
-  std::vector<char> fixed(static_cast<std::size_t>(mesh.numberOfPoints()), 0);
-  for (Id v : mesh.boundaryVertices())
-  {
-    fixed[v] = 1;
-  }
-  return fixed;
-}
-
-/// The ball of sphere.off at about 4000 tets.
-TetMesh ball()
-{
-  return test::meshedModel(test::loadSurface("sphere.off"), {}, 4000).mesh;
-}
-
-/// The mesh's points with the fixed ones mirrored in x, the others left: the fixed boundary then
-/// encloses negative volume, so some tet stays inverted wherever the interior goes.
-std::vector<Vec3> mirroredBoundary(const TetMesh& mesh, const std::vector<char>& fixed)
-{
-  std::vector<Vec3> points = mesh.points();
-  for (Id v = 0; v < mesh.numberOfPoints(); ++v)
-  {
-    if (fixed[v])
-    {
-      points[v][0] = -points[v][0];
-    }
-  }
-  return points;
-}
-
-/// A smooth injective deformation of the ball's points.
-std::vector<Vec3> deformed(const TetMesh& mesh)
-{
-  std::vector<Vec3> points = mesh.points();
-  for (Vec3& p : points)
-  {
-    p = { 1.3 * p[0] + 0.2 * p[1] * p[1], p[1], 0.8 * p[2] };
-  }
-  return points;
-}
-
-/// The deformed ball with up to `count` interior vertices pushed through their stars.
-std::vector<Vec3> tangled(const TetMesh& mesh, int count, std::vector<Id>& pushed)
-{
-  std::vector<Vec3> points = deformed(mesh);
-  std::vector<char> interior(static_cast<std::size_t>(mesh.numberOfPoints()), 0);
-  for (Id v = 0; v < mesh.numberOfPoints(); ++v)
-  {
-    interior[v] = !mesh.isBoundaryVertex(v) && !mesh.vertexTets(v).empty();
-  }
-  pushed = test::pushThroughStars(mesh, interior, count, points);
-  return points;
-}
-} // namespace
 
 TEST(Untangling, PullsPushedInteriorVerticesBackWithTheBoundaryFixed)
 {
@@ -99,7 +34,8 @@ TEST(Untangling, PullsPushedInteriorVerticesBackWithTheBoundaryFixed)
   const Id invertedBefore = countNonPositive(mesh.tets(), points);
   ASSERT_GE(invertedBefore, 40) << "the test needs tens of inverted tets (" << pushed.size() << " pushed vertices)";
 
-  const UntanglingOptions options;
+  UntanglingOptions options;
+  options.localSweeps = 0; // the global untangling alone (the local sweeps have their own tests)
   const UntanglingReport report = untangle(mesh, points, fixed, options);
   std::printf("untangling a ball: %d tets, %zu pushed vertices, inverted %d -> %d, %d regions (last %d vertices, "
               "%d rings), %d outer / %d L-BFGS iterations, eps %.2e, min det %.3f, %.3f s\n",
@@ -160,6 +96,7 @@ TEST(Untangling, FoldsFarApartAreUntangledAsSeparateGroups)
 
   UntanglingOptions options;
   options.rings = 1;
+  options.localSweeps = 0; // they would untangle both folds before the groups are formed
   const UntanglingReport report = untangle(mesh, points, fixed, options);
   EXPECT_EQ(report.error, "");
   EXPECT_EQ(report.invertedAfter, 0);
@@ -186,11 +123,57 @@ TEST(Untangling, ReportsMonotoneProgressAndStopsWhenAsked)
   EXPECT_GE(fractions.front(), 0.0);
   EXPECT_LE(fractions.back(), 1.0);
 
+  // Asked to stop at once: in the local sweeps (the default), or after the first eps update of
+  // the global untangling without them. Nothing moves either way.
   points = before;
-  const UntanglingReport aborted = untangle(mesh, points, boundaryFlags(mesh), {}, [](double) { return false; });
+  const UntanglingReport abortedLocally = untangle(mesh, points, boundaryFlags(mesh), {}, [](double) { return false; });
+  EXPECT_EQ(abortedLocally.error, "aborted");
+  EXPECT_EQ(abortedLocally.localSweeps, 0);
+  EXPECT_EQ(abortedLocally.iterations, 0);
+  EXPECT_EQ(points, before);
+  UntanglingOptions globalOnly;
+  globalOnly.localSweeps = 0;
+  const UntanglingReport aborted = untangle(mesh, points, boundaryFlags(mesh), globalOnly, [](double) { return false; });
   EXPECT_EQ(aborted.error, "aborted");
   EXPECT_EQ(aborted.iterations, 1);
   EXPECT_EQ(points, before);
+}
+
+TEST(Untangling, TheLocalSweepsComeFirstAndTheGlobalUntanglingGetsWhatIsLeft)
+{
+  // The pushed ball of the first test with the default options: the local sweeps
+  // (LocalUntangling.h) untangle it alone, so the global stage never starts.
+  const TetMesh mesh = ball();
+  std::vector<Id> pushed;
+  std::vector<Vec3> points = tangled(mesh, 40, pushed);
+  const std::vector<Vec3> before = points;
+  const std::vector<char> fixed = boundaryFlags(mesh);
+  const UntanglingReport report = untangle(mesh, points, fixed);
+  EXPECT_EQ(report.error, "");
+  EXPECT_GT(report.invertedBefore, 0);
+  EXPECT_GE(report.localSweeps, 1);
+  EXPECT_GT(report.localSteps, 0);
+  EXPECT_EQ(report.invertedAfterLocal, 0);
+  EXPECT_EQ(report.invertedAfter, 0);
+  EXPECT_EQ(countNonPositive(mesh.tets(), points), 0);
+  EXPECT_EQ(report.regions, 0);
+  EXPECT_EQ(report.iterations, 0);
+  for (Id v = 0; v < mesh.numberOfPoints(); ++v)
+  {
+    if (fixed[v])
+    {
+      ASSERT_EQ(points[v], before[v]) << "fixed vertex " << v << " moved";
+    }
+  }
+  // The mirrored boundary: the local sweeps leave inverted tets, the global stage runs on them.
+  std::vector<Vec3> mirrored = mirroredBoundary(mesh, fixed);
+  UntanglingOptions options;
+  options.maxOuterIterations = 4;
+  const UntanglingReport hopeless = untangle(mesh, mirrored, fixed, options);
+  EXPECT_GT(hopeless.invertedAfterLocal, 0);
+  EXPECT_LE(hopeless.invertedAfterLocal, hopeless.invertedBefore);
+  EXPECT_GE(hopeless.regions, 1);
+  EXPECT_LE(hopeless.invertedAfter, hopeless.invertedAfterLocal);
 }
 
 TEST(Untangling, AValidMapIsReturnedUnchanged)

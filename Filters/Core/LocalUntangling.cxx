@@ -1,0 +1,250 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "LocalUntangling.h"
+
+#include "ExactPredicates.h"
+#include "MaxMinProgram.h"
+#include "Stopwatch.h"
+#include "TetStars.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace crossvol
+{
+namespace
+{
+bool isInverted(const Tet& t, const std::vector<Vec3>& p)
+{
+  return orientation(p[t[0]], p[t[1]], p[t[2]], p[t[3]]) <= 0;
+}
+
+Vec3 normalized(const Vec3& a)
+{
+  return (1.0 / std::sqrt(dot(a, a))) * a;
+}
+
+/// An orthonormal basis of the directions a point may move in; its size is the unknowns.
+std::vector<Vec3> directionsOf(const PointFreedom& freedom)
+{
+  switch (freedom.kind)
+  {
+    case PointFreedom::Fixed:
+      return {};
+    case PointFreedom::Line:
+      return { normalized(freedom.axis) };
+    case PointFreedom::Plane:
+    {
+      const Vec3 n = normalized(freedom.axis);
+      // Any unit vector not parallel to n, then Gram-Schmidt.
+      const Vec3 seed = std::abs(n[0]) < 0.9 ? Vec3{ 1, 0, 0 } : Vec3{ 0, 1, 0 };
+      const Vec3 u = normalized(seed - dot(seed, n) * n);
+      return { u, cross(n, u) };
+    }
+    case PointFreedom::Free:
+    default:
+      return { Vec3{ 1, 0, 0 }, Vec3{ 0, 1, 0 }, Vec3{ 0, 0, 1 } };
+  }
+}
+
+/// 6 x the signed volume of tet t as an affine function of the position x of its vertex at
+/// `slot`: dot(gradient, x - base).
+struct VolumeFunction
+{
+  Vec3 gradient;
+  Vec3 base;
+};
+
+VolumeFunction volumeOf(const Tet& t, int slot, const std::vector<Vec3>& p)
+{
+  // V(q0, q1, q2, q3) = (q3 - q0) . ((q1 - q0) x (q2 - q0)) / 6 is affine in q3; moving the
+  // vertex to slot 3 by one swap flips the sign (no swap when it is there already).
+  std::array<Vec3, 4> q{ p[t[0]], p[t[1]], p[t[2]], p[t[3]] };
+  std::swap(q[slot], q[3]);
+  const double sign = slot == 3 ? 1.0 : -1.0;
+  return { sign * cross(q[1] - q[0], q[2] - q[0]), q[0] };
+}
+
+/// The star's (tet, slot of v) pairs.
+int slotOf(const Tet& t, Id v)
+{
+  int slot = 0;
+  while (t[slot] != v)
+  {
+    ++slot;
+  }
+  return slot;
+}
+
+/// One local step at v: the max-min position in its box, or v's own when that is no better.
+/// Returns whether v moved.
+bool step(Id v, const std::vector<Tet>& tets, const TetStars& stars, const std::vector<Vec3>& directions, double box,
+  std::vector<Vec3>& positions)
+{
+  const Vec3 x0 = positions[v];
+  double distance = 0;
+  int neighbours = 0;
+  std::vector<Id> around;
+  for (Id i = stars.Offsets[v]; i < stars.Offsets[v + 1]; ++i)
+  {
+    for (Id u : tets[stars.Tets[i]])
+    {
+      if (u != v)
+      {
+        around.push_back(u);
+      }
+    }
+  }
+  std::sort(around.begin(), around.end());
+  around.erase(std::unique(around.begin(), around.end()), around.end());
+  for (Id u : around)
+  {
+    const Vec3 d = positions[u] - x0;
+    distance += std::sqrt(dot(d, d));
+    ++neighbours;
+  }
+  const double h = neighbours > 0 ? box * distance / neighbours : 0.0;
+  if (!(h > 0))
+  {
+    return false;
+  }
+  const int k = static_cast<int>(directions.size());
+  std::vector<MaxMinRow> rows;
+  rows.reserve(stars.Offsets[v + 1] - stars.Offsets[v]);
+  double current = std::numeric_limits<double>::infinity();
+  for (Id i = stars.Offsets[v]; i < stars.Offsets[v + 1]; ++i)
+  {
+    const Tet& t = tets[stars.Tets[i]];
+    const VolumeFunction f = volumeOf(t, slotOf(t, v), positions);
+    MaxMinRow row;
+    for (int j = 0; j < k; ++j)
+    {
+      row.a[j] = h * dot(f.gradient, directions[j]);
+    }
+    row.b = dot(f.gradient, x0 - f.base);
+    current = std::min(current, row.b);
+    rows.push_back(row);
+  }
+  const MaxMinResult best = maximizeMinimum(rows, k);
+  if (!best.ok || !(best.value > current))
+  {
+    return false;
+  }
+  Vec3 x = x0;
+  for (int j = 0; j < k; ++j)
+  {
+    x = x + (h * best.s[j]) * directions[j];
+  }
+  positions[v] = x;
+  return true;
+}
+} // namespace
+
+LocalUntanglingReport untangleLocally(const std::vector<Tet>& tets,
+  std::vector<Vec3>& positions,
+  const std::vector<PointFreedom>& freedom,
+  const LocalUntanglingOptions& options,
+  const ProgressCallback& progress)
+{
+  const Stopwatch watch;
+  LocalUntanglingReport report;
+  const TetStars stars(tets, positions.size());
+  std::vector<std::vector<Vec3>> directions(positions.size());
+  for (std::size_t v = 0; v < positions.size(); ++v)
+  {
+    directions[v] = directionsOf(freedom[v]);
+  }
+  std::vector<char> inverted(tets.size(), 0);
+  std::vector<Id> invertedTets;
+  for (std::size_t t = 0; t < tets.size(); ++t)
+  {
+    inverted[t] = isInverted(tets[t], positions) ? 1 : 0;
+    if (inverted[t])
+    {
+      invertedTets.push_back(static_cast<Id>(t));
+    }
+  }
+  Id count = static_cast<Id>(invertedTets.size());
+  report.invertedBefore = count;
+  Id bestCount = count;
+  std::vector<Vec3> best = positions;
+  int lastBest = 0;
+  std::vector<char> active(positions.size(), 0);
+  std::vector<char> listed(tets.size(), 0);
+  while (count > 0 && report.sweeps < options.maxSweeps)
+  {
+    if (report.sweeps - lastBest >= options.stallSweeps)
+    {
+      break;
+    }
+    if (progress && !progress(static_cast<double>(report.sweeps) / options.maxSweeps))
+    {
+      report.aborted = true;
+      break;
+    }
+    ++report.sweeps;
+    // This sweep's vertices: the movable ones of the inverted tets, in id order.
+    std::vector<Id> sweep;
+    for (Id t : invertedTets)
+    {
+      for (Id v : tets[t])
+      {
+        if (!directions[v].empty() && !active[v])
+        {
+          active[v] = 1;
+          sweep.push_back(v);
+        }
+      }
+    }
+    for (Id v : sweep)
+    {
+      active[v] = 0;
+    }
+    std::sort(sweep.begin(), sweep.end());
+    std::vector<Id> touched = invertedTets;
+    for (Id v : sweep)
+    {
+      if (!step(v, tets, stars, directions[v], options.box, positions))
+      {
+        continue;
+      }
+      ++report.steps;
+      for (Id i = stars.Offsets[v]; i < stars.Offsets[v + 1]; ++i)
+      {
+        const Id t = stars.Tets[i];
+        const char now = isInverted(tets[t], positions) ? 1 : 0;
+        count += now - inverted[t];
+        inverted[t] = now;
+        touched.push_back(t);
+      }
+    }
+    // The inverted tets are among those that were inverted or around a moved vertex.
+    invertedTets.clear();
+    for (Id t : touched)
+    {
+      if (inverted[t] && !listed[t])
+      {
+        listed[t] = 1;
+        invertedTets.push_back(t);
+      }
+    }
+    for (Id t : invertedTets)
+    {
+      listed[t] = 0;
+    }
+    if (count < bestCount)
+    {
+      bestCount = count;
+      best = positions;
+      lastBest = report.sweeps;
+    }
+  }
+  if (bestCount < count)
+  {
+    positions.swap(best);
+  }
+  report.invertedAfter = std::min(bestCount, count);
+  report.seconds = watch.seconds();
+  return report;
+}
+} // namespace crossvol

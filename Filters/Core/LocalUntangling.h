@@ -1,0 +1,66 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Local untangling (issue 5): sweeps over the movable vertices of inverted tets, each moved to
+// the point of a small box around it that maximizes the smallest signed volume of its star
+// (Freitag and Plassmann, "Local optimization-based simplicial mesh untangling and
+// improvement", IJNME 2000). The other vertices of the star stay where they are, so each step
+// is a linear program in the vertex's 1-3 unknowns (MaxMinProgram.h).
+//
+// It runs before the global untangling (Untangling.h) and hands it what is left.
+//
+// Decisions:
+// - Sliding points (PointFreedom::Line / Plane) move in their line or plane: the step's unknowns
+//   are coordinates in an orthonormal basis of it. In a domain image those are the curve and
+//   patch points, and without them the sweeps stall. Measured on the eight with 48 anchors
+//   (source domain image, 703,475 tets, 26,397 inverted; vertices of inverted tets only): with
+//   the skeleton held, 200 sweeps leave 8,200 inverted (its largest C-poly 4,368 -> 4,245); with
+//   the curve and patch points sliding they leave 151 in 6 s.
+// - Each sweep moves the movable vertices of the inverted tets, in id order (Gauss-Seidel).
+//   The sweeps reach a plateau where the remaining folds need several vertices to move together;
+//   the global untangling takes those. Measured on the eight (sliding on, box 0.2): 158 left
+//   after 300 sweeps (2.7 s), all in tets without a fixed point (mostly patch and free points);
+//   stopped by a 30-sweep stall rule instead, 518 after 169 sweeps (so 50 by default).
+//   Tried and dropped, each measured on the same image: sweeping one ring around the inverted
+//   tets too (458-679 left, one lucky run of the first prototype reached 0), a box of 0.1 or 0.4
+//   (106-1,071 left over the variants), Laplacian kicks of a stalled region (10-20 kicks, no new
+//   best, 10 times the time).
+// - Raw signed volumes, not volumes relative to a reference shape: the step only has to make
+//   the star positive, and relative volumes would let the reference mesh's slivers decide.
+// - The box: `box` (0.2) times the mean length of the vertex's edges (to the distinct other
+//   points of its star), so that one step never jumps across the neighbourhood.
+// - A step is taken only when it raises the star's smallest volume (floating point). The exact
+//   count of inverted tets (orientation <= 0, ExactPredicates.h) is kept up to date per step; it
+//   is not monotone over a sweep (a step may flip a neighbour's tet), so the positions with the
+//   fewest inverted tets seen after any sweep are the result (never worse than the input).
+// - Bounded: `maxSweeps` sweeps, and it stops after `stallSweeps` sweeps without a new best.
+#pragma once
+
+#include "Untangling.h"
+
+namespace crossvol
+{
+struct LocalUntanglingOptions
+{
+  int maxSweeps = 300;
+  int stallSweeps = 50; ///< stop after this many sweeps without fewer inverted tets than the best
+  double box = 0.2;     ///< half width of the box, over the mean distance to the star's points
+};
+
+struct LocalUntanglingReport
+{
+  Id invertedBefore = 0; ///< exact orientation <= 0
+  Id invertedAfter = 0;
+  int sweeps = 0;
+  Id steps = 0;          ///< vertex moves taken
+  bool aborted = false;  ///< the progress callback asked to stop (the best positions are kept)
+  double seconds = 0;
+};
+
+/// Moves the free and sliding points of `positions` (`freedom` as in untangle) until no tet of
+/// `tets` is inverted or the bounds are reached; fixed points never move. Returns the positions
+/// with the fewest inverted tets seen. `progress` receives the fraction of maxSweeps done.
+LocalUntanglingReport untangleLocally(const std::vector<Tet>& tets,
+  std::vector<Vec3>& positions,
+  const std::vector<PointFreedom>& freedom,
+  const LocalUntanglingOptions& options = {},
+  const ProgressCallback& progress = {});
+} // namespace crossvol

@@ -1,0 +1,224 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The local untangling (LocalUntangling.h) and its linear program (MaxMinProgram.h): the program's
+// maximizer against hand-solved cases and a brute-force search; the sweeps on the pushed ball
+// (untangled, fixed points bit-identical), with sliding points (they stay on their line or
+// plane), on the mirrored boundary (stops by its stall rule, never worse), on a valid map (left
+// as it is) and when asked to stop.
+#include "LocalUntangling.h"
+#include "MaxMinProgram.h"
+
+#include "TestMeshes.h"
+#include "UntanglingTestCases.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+using namespace crossvol;
+using namespace crossvol::test;
+
+namespace
+{
+double valueAt(const std::vector<MaxMinRow>& rows, int k, const std::array<double, 3>& s)
+{
+  double value = std::numeric_limits<double>::infinity();
+  for (const MaxMinRow& row : rows)
+  {
+    double g = row.b;
+    for (int j = 0; j < k; ++j)
+    {
+      g += row.a[j] * s[j];
+    }
+    value = std::min(value, g);
+  }
+  return value;
+}
+} // namespace
+
+TEST(MaxMinProgram, SolvesSmallCasesByHand)
+{
+  // min(s, 0.5 - s) is largest at s = 0.25.
+  const MaxMinResult line = maximizeMinimum({ { { 1, 0, 0 }, 0 }, { { -1, 0, 0 }, 0.5 } }, 1);
+  ASSERT_TRUE(line.ok);
+  EXPECT_NEAR(line.s[0], 0.25, 1e-12);
+  EXPECT_NEAR(line.value, 0.25, 1e-12);
+  // One increasing function: the box corner.
+  const MaxMinResult corner = maximizeMinimum({ { { 1, 1, 0 }, 0 } }, 2);
+  ASSERT_TRUE(corner.ok);
+  EXPECT_NEAR(corner.s[0], 1.0, 1e-12);
+  EXPECT_NEAR(corner.s[1], 1.0, 1e-12);
+  EXPECT_NEAR(corner.value, 2.0, 1e-12);
+  // +-s_j for j = 1..3: the centre, value 0.
+  std::vector<MaxMinRow> sides;
+  for (int j = 0; j < 3; ++j)
+  {
+    MaxMinRow plus, minus;
+    plus.a[j] = 1;
+    minus.a[j] = -1;
+    sides.push_back(plus);
+    sides.push_back(minus);
+  }
+  const MaxMinResult centre = maximizeMinimum(sides, 3);
+  ASSERT_TRUE(centre.ok);
+  EXPECT_NEAR(centre.value, 0.0, 1e-12);
+  for (int j = 0; j < 3; ++j)
+  {
+    EXPECT_NEAR(centre.s[j], 0.0, 1e-12);
+  }
+  // Negative everywhere, tiny coefficients (the program scales its rows): s_x = 1 is best.
+  const MaxMinResult small = maximizeMinimum({ { { 1e-9, 0, 0 }, -5e-9 } }, 3);
+  ASSERT_TRUE(small.ok);
+  EXPECT_NEAR(small.value, -4e-9, 1e-20);
+}
+
+TEST(MaxMinProgram, NoPointOfTheBoxIsBetter)
+{
+  // Random star-like programs (rows through a common region, as a vertex's tets are): the
+  // maximizer's value is what the rows give there, and no point of a 41^3 grid over the box does
+  // better.
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> uniform(-1.0, 1.0);
+  for (int trial = 0; trial < 20; ++trial)
+  {
+    const int k = 1 + trial % 3;
+    std::vector<MaxMinRow> rows(25);
+    for (MaxMinRow& row : rows)
+    {
+      for (int j = 0; j < k; ++j)
+      {
+        row.a[j] = uniform(random);
+      }
+      row.b = 0.3 * uniform(random);
+    }
+    const MaxMinResult best = maximizeMinimum(rows, k);
+    ASSERT_TRUE(best.ok) << "trial " << trial;
+    EXPECT_NEAR(best.value, valueAt(rows, k, best.s), 1e-12);
+    double grid = -std::numeric_limits<double>::infinity();
+    const int n = 40;
+    for (int x = 0; x <= n; ++x)
+    {
+      for (int y = 0; y <= (k > 1 ? n : 0); ++y)
+      {
+        for (int z = 0; z <= (k > 2 ? n : 0); ++z)
+        {
+          const std::array<double, 3> s{ -1 + 2.0 * x / n, -1 + 2.0 * y / n, -1 + 2.0 * z / n };
+          grid = std::max(grid, valueAt(rows, k, s));
+        }
+      }
+    }
+    EXPECT_GE(best.value, grid - 1e-12) << "trial " << trial << ", " << k << " unknowns";
+  }
+}
+
+TEST(LocalUntangling, UntanglesThePushedBallWithTheBoundaryFixed)
+{
+  const TetMesh mesh = ball();
+  std::vector<Id> pushed;
+  std::vector<Vec3> points = tangled(mesh, 40, pushed);
+  const std::vector<Vec3> before = points;
+  const std::vector<char> fixed = boundaryFlags(mesh);
+  const Id inverted = countNonPositive(mesh.tets(), points);
+  ASSERT_GE(inverted, 40);
+  const LocalUntanglingReport report = untangleLocally(mesh.tets(), points, freedomOfFlags(fixed));
+  std::printf("local untangling of a ball: %d tets, inverted %d -> %d, %d sweeps, %d steps, %.3f s\n",
+    mesh.numberOfTets(), report.invertedBefore, report.invertedAfter, report.sweeps, report.steps, report.seconds);
+  EXPECT_EQ(report.invertedBefore, inverted);
+  EXPECT_EQ(report.invertedAfter, 0);
+  EXPECT_EQ(countNonPositive(mesh.tets(), points), 0);
+  EXPECT_GE(report.sweeps, 1);
+  EXPECT_GT(report.steps, 0);
+  EXPECT_FALSE(report.aborted);
+  for (Id v = 0; v < mesh.numberOfPoints(); ++v)
+  {
+    if (fixed[v])
+    {
+      ASSERT_EQ(points[v], before[v]) << "fixed vertex " << v << " moved";
+    }
+  }
+}
+
+TEST(LocalUntangling, SlidingPointsStayOnTheirLineOrPlane)
+{
+  // Only the pushed vertices may move, half of them along x and half in their plane z = const:
+  // the sweeps untangle what they can that way, and no sliding point leaves its line or plane.
+  const TetMesh mesh = ball();
+  std::vector<Id> pushed;
+  std::vector<Vec3> points = tangled(mesh, 40, pushed);
+  const std::vector<Vec3> before = points;
+  std::vector<PointFreedom> freedom(static_cast<std::size_t>(mesh.numberOfPoints()), PointFreedom{ PointFreedom::Fixed, {} });
+  for (std::size_t i = 0; i < pushed.size(); ++i)
+  {
+    freedom[pushed[i]] = i % 2 ? PointFreedom{ PointFreedom::Plane, { 0, 0, 3 } } : PointFreedom{ PointFreedom::Line, { 2, 0, 0 } };
+  }
+  const LocalUntanglingReport report = untangleLocally(mesh.tets(), points, freedom);
+  std::printf("sliding: inverted %d -> %d, %d sweeps\n", report.invertedBefore, report.invertedAfter, report.sweeps);
+  EXPECT_LT(report.invertedAfter, report.invertedBefore);
+  EXPECT_EQ(report.invertedAfter, countNonPositive(mesh.tets(), points));
+  Id movedLines = 0, movedPlanes = 0;
+  for (Id v = 0; v < mesh.numberOfPoints(); ++v)
+  {
+    switch (freedom[v].kind)
+    {
+      case PointFreedom::Fixed:
+        ASSERT_EQ(points[v], before[v]) << "fixed vertex " << v << " moved";
+        break;
+      case PointFreedom::Line:
+        EXPECT_EQ(points[v][1], before[v][1]) << "point " << v;
+        EXPECT_EQ(points[v][2], before[v][2]) << "point " << v;
+        movedLines += points[v][0] != before[v][0] ? 1 : 0;
+        break;
+      case PointFreedom::Plane:
+        EXPECT_EQ(points[v][2], before[v][2]) << "point " << v;
+        movedPlanes += points[v] != before[v] ? 1 : 0;
+        break;
+      default:
+        break;
+    }
+  }
+  EXPECT_GT(movedLines, 0);
+  EXPECT_GT(movedPlanes, 0);
+}
+
+TEST(LocalUntangling, AMirroredBoundaryStopsByTheStallRuleAndIsNeverWorse)
+{
+  const TetMesh mesh = ball();
+  const std::vector<char> fixed = boundaryFlags(mesh);
+  std::vector<Vec3> points = mirroredBoundary(mesh, fixed);
+  const std::vector<Vec3> before = points;
+  LocalUntanglingOptions options;
+  options.maxSweeps = 100000;
+  options.stallSweeps = 20;
+  const LocalUntanglingReport report = untangleLocally(mesh.tets(), points, freedomOfFlags(fixed), options);
+  std::printf("mirrored: inverted %d -> %d, %d sweeps\n", report.invertedBefore, report.invertedAfter, report.sweeps);
+  EXPECT_GT(report.invertedAfter, 0);
+  EXPECT_LE(report.invertedAfter, report.invertedBefore);
+  EXPECT_EQ(report.invertedAfter, countNonPositive(mesh.tets(), points));
+  EXPECT_LT(report.sweeps, 1000) << "the stall rule, not the bound, must stop it";
+  for (Id v = 0; v < mesh.numberOfPoints(); ++v)
+  {
+    if (fixed[v])
+    {
+      ASSERT_EQ(points[v], before[v]) << "fixed vertex " << v << " moved";
+    }
+  }
+}
+
+TEST(LocalUntangling, AValidMapIsLeftAsItIsAndAStopRequestMovesNothing)
+{
+  const TetMesh mesh = ball();
+  std::vector<Vec3> points = deformed(mesh);
+  const std::vector<Vec3> valid = points;
+  const std::vector<PointFreedom> freedom = freedomOfFlags(boundaryFlags(mesh));
+  const LocalUntanglingReport untouched = untangleLocally(mesh.tets(), points, freedom);
+  EXPECT_EQ(untouched.sweeps, 0);
+  EXPECT_EQ(points, valid);
+
+  std::vector<Id> pushed;
+  points = tangled(mesh, 40, pushed);
+  const std::vector<Vec3> before = points;
+  const LocalUntanglingReport stopped = untangleLocally(mesh.tets(), points, freedom, {}, [](double) { return false; });
+  EXPECT_TRUE(stopped.aborted);
+  EXPECT_EQ(stopped.sweeps, 0);
+  EXPECT_EQ(points, before);
+}
