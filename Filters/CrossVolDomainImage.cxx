@@ -207,6 +207,10 @@ std::string mapInteriors(const ModelComplex& model,
   return {};
 }
 
+/// Regions of the global untangling after the local sweeps: 2, 4 and 8 rings around what they
+/// leave (CrossVolDomainImage.h).
+constexpr int MaxUntanglingRegions = 3;
+
 /// How each point may move while its domain image is untangled: points off the skeleton are
 /// free; curve points slide along their template edge, patch points in their template face's
 /// plane (the local sweeps and the retries of Untangling.h slide them); anchors and points of no
@@ -321,8 +325,10 @@ std::string mapOntoTemplate(const ModelComplex& model,
   {
     algorithm->SetProgressText(
       (name + ": untangling " + std::to_string(image.invertedBefore) + " inverted tets").c_str());
+    UntanglingOptions options;
+    options.maxRegions = MaxUntanglingRegions;
     image.untangling = crossvol::untangle(mesh.tets(), mesh.points(), image.domain,
-      untanglingFreedom(model, psi, image), {}, progressOf(algorithm, middle, end));
+      untanglingFreedom(model, psi, image), options, progressOf(algorithm, middle, end));
     algorithm->SetProgressText((name + ": " + describeUntangling(image.untangling)).c_str());
     if (!image.untangling.error.empty())
     {

@@ -11,7 +11,10 @@
 // skeleton image stays on the template's edges and faces and each C-poly's image in its cell.
 // The global stage then holds the skeleton and takes the model's own tets as reference shapes;
 // a group of free points that stays tangled is retried with the curve and patch points next to
-// it sliding. Sliding changes each model's skeleton map but not what the composition needs: a
+// it sliding. It stops after three regions (2, 4 and 8 rings around the folds): on the eight the
+// later regions grow towards the whole image and each costs more than the one before (Untangling.h),
+// so an image may keep a few inverted tets; vtkCrossVolMVCWarp reports them (a warning for the
+// target's), and the warp's own untangling repairs the folds they cause. Sliding changes each model's skeleton map but not what the composition needs: a
 // point on a template face is still mapped onto the other model's patch of that face.
 // Measured on the eight with 48 anchors (source image, 703,475 tets, 26,397 inverted): without
 // the local sweeps the untangling had not finished after 45 minutes; the sweeps leave 151 in

@@ -431,24 +431,30 @@ UntanglingReport untangle(const std::vector<Tet>& tets,
   report.invertedBefore = countInverted(tets, positions);
   report.invertedAfter = report.invertedBefore;
   const TetStars star(tets, positions.size());
-  if (options.localSweeps > 0 && report.invertedBefore > 0)
-  {
-    // The cheap local sweeps first (LocalUntangling.h), with the sliding points sliding; the
-    // global untangling below gets what they leave. Progress stays at 0 here (abort only).
+  // The cheap local sweeps (LocalUntangling.h), with the sliding points sliding: first, and again
+  // before each larger region (a region's untangling changes what they can reach). Progress
+  // stays where it is during them (abort only). Returns false when aborted.
+  double progressSoFar = 0;
+  const auto sweepLocally = [&]() {
+    if (options.localSweeps <= 0 || report.invertedAfter == 0)
+    {
+      return true;
+    }
     LocalUntanglingOptions localOptions;
     localOptions.maxSweeps = options.localSweeps;
-    const ProgressCallback localProgress = [&](double) { return !progress || progress(0.0); };
+    const ProgressCallback localProgress = [&](double) { return !progress || progress(progressSoFar); };
     const LocalUntanglingReport local = untangleLocally(tets, positions, freedom, localOptions, localProgress);
-    report.localSweeps = local.sweeps;
-    report.localSteps = local.steps;
-    report.localSeconds = local.seconds;
+    report.localSweeps += local.sweeps;
+    report.localSteps += local.steps;
+    report.localSeconds += local.seconds;
     report.invertedAfter = local.invertedAfter;
-    if (local.aborted)
-    {
-      report.error = "aborted";
-      report.seconds = watch.seconds();
-      return report;
-    }
+    return !local.aborted;
+  };
+  if (!sweepLocally())
+  {
+    report.error = "aborted";
+    report.seconds = watch.seconds();
+    return report;
   }
   report.invertedAfterLocal = report.invertedAfter;
   for (const Tet& t : tets)
@@ -462,6 +468,16 @@ UntanglingReport untangle(const std::vector<Tet>& tets,
   int rings = options.rings;
   for (int stage = 0; report.invertedAfter > report.invertedFixed; ++stage)
   {
+    progressSoFar = 1.0 - std::ldexp(1.0, -stage);
+    if (stage > 0 && !sweepLocally())
+    {
+      report.error = "aborted";
+      break;
+    }
+    if (report.invertedAfter <= report.invertedFixed)
+    {
+      break;
+    }
     std::vector<char> still = fixed;
     Region region;
     if (rings > 0 && rings < static_cast<int>(positions.size()))
@@ -561,7 +577,7 @@ UntanglingReport untangle(const std::vector<Tet>& tets,
       positions.swap(result);
       report.invertedAfter = after;
     }
-    if (region.whole)
+    if (region.whole || (options.maxRegions > 0 && report.regions >= options.maxRegions))
     {
       break;
     }

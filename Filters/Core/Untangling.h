@@ -67,14 +67,17 @@
 //   same point.
 // - Local sweeps first (`localSweeps`, LocalUntangling.h): per-vertex max-min-volume steps,
 //   with the sliding points sliding, are cheap and take most folds; the regions below get what
-//   they leave (the fixed-vertex count invertedFixed is taken after them). Measured on the eight
+//   they leave (the fixed-vertex count invertedFixed is taken after them), and the sweeps run
+//   again before each larger region, from what the smaller one left. Measured on the eight
 //   with 48 anchors (source domain image, no stretching, 703k tets, 26,397 inverted): the
 //   regions alone were still untangling after 45 minutes; the sweeps leave 158-518 in 3 s. On
 //   cube -> larger sphere the two domain images go from 903 and 255 inverted to 0 and 7 in
 //   0.1 s. The warp's untangling turns them off (WarpUntangling.h: they cost its shape).
 // - Known limit (measured 2026-12-21): what the sweeps leave on the eight still takes the
-//   regions minutes: 30-60 groups of 20-2,000 free vertices, about a second each with the stall
-//   rule and the retry, and the regions double while any stays tangled.
+//   regions minutes: 46 groups of 20-2,000 free vertices in the first region (518 inverted, 160
+//   s), about 3 s each with the stall rule and the retry, and the regions double while any stays
+//   tangled (the larger ones cost more: the last holds the whole image). `maxRegions` bounds
+//   that; the domain images use it (CrossVolDomainImage.h).
 // - Stopping: D_min > 0 and |E_prev - E| / E < `energyTolerance` (the paper's 1e-5), or
 //   `maxOuterIterations` eps updates per group; each L-BFGS run (Lbfgs.h) is bounded by
 //   `maxInnerIterations` (short runs: the eps schedule, not the inner convergence, is what
@@ -131,6 +134,8 @@ struct UntanglingOptions
   bool retry = true; ///< retry a group left tangled with regular shapes and its sliding points free
   /// Local sweeps before the global untangling (LocalUntangling.h; <= 0: none).
   int localSweeps = 300;
+  /// At most this many regions (2, 4, 8, ... `rings`; <= 0: until the region holds everything).
+  int maxRegions = 0;
 };
 
 struct UntanglingReport
@@ -139,8 +144,8 @@ struct UntanglingReport
   Id invertedBefore = 0;      ///< tets with exact orientation <= 0 in the input positions
   Id invertedAfter = 0;       ///< the same in the output positions
   Id invertedFixed = 0;       ///< inverted tets with four held vertices after the local sweeps
-  Id invertedAfterLocal = 0;  ///< inverted tets after the local sweeps (= invertedBefore without)
-  int localSweeps = 0;        ///< local sweeps run (LocalUntangling.h)
+  Id invertedAfterLocal = 0;  ///< inverted tets after the first local sweeps (= invertedBefore without)
+  int localSweeps = 0;        ///< local sweeps run (LocalUntangling.h), before each region too
   Id localSteps = 0;          ///< vertex moves of the local sweeps
   double localSeconds = 0;
   int regions = 0;            ///< regions optimized (see above)

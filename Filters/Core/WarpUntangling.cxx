@@ -57,6 +57,7 @@ UntanglingReport untangleWarp(const ModelComplex& source,
   UntanglingOptions options;
   options.rings = 4;       // see the header
   options.localSweeps = 0; // the same
+  options.maxRegions = 3;   // the same
   return untangle(source.mesh, warped, fixedWarpPoints(source, fixSkeleton), options, progress);
 }
 

@@ -27,6 +27,9 @@
 //   1.7 s but its L2 stretch is 1.174 mean / 75.6 max; weighting each volume by its source
 //   volume gives 1.169 / 89.4; the global untangling alone takes 32 s for 1.0776 / 3.554. The
 //   warp is the product, so its shape wins here; the domain images keep the sweeps.
+// - At most three regions (4, 8 and 16 rings; UntanglingOptions::maxRegions), as for the domain
+//   images: each doubling costs more than the one before, up to the whole mesh, and on the
+//   largest pairs that took longer than a session. The warp's field data report what is left.
 #pragma once
 
 #include "CellComplex.h"

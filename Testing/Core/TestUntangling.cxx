@@ -223,6 +223,24 @@ TEST(Untangling, AMirroredFixedBoundaryCannotBeUntangled)
   }
 }
 
+TEST(Untangling, MaxRegionsBoundsTheRegions)
+{
+  // The mirrored boundary never untangles, so without a bound the regions double up to the whole
+  // ball (the test above: several); with maxRegions = 1 there is one.
+  const TetMesh mesh = ball();
+  const std::vector<char> fixed = boundaryFlags(mesh);
+  std::vector<Vec3> points = mirroredBoundary(mesh, fixed);
+  UntanglingOptions options;
+  options.maxOuterIterations = 4;
+  options.maxRegions = 1;
+  const UntanglingReport report = untangle(mesh, points, fixed, options);
+  EXPECT_EQ(report.regions, 1);
+  EXPECT_GT(report.invertedAfter, 0);
+  options.maxRegions = 0;
+  points = mirroredBoundary(mesh, fixed);
+  EXPECT_GT(untangle(mesh, points, fixed, options).regions, 1);
+}
+
 TEST(Untangling, BadInputIsRefusedAndNothingMoves)
 {
   const TetMesh tet = test::singleTetMesh();
