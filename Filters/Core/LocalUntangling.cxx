@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 namespace crossvol
 {
@@ -65,7 +66,7 @@ VolumeFunction volumeOf(const Tet& t, int slot, const std::vector<Vec3>& p)
   return { sign * cross(q[1] - q[0], q[2] - q[0]), q[0] };
 }
 
-/// The star's (tet, slot of v) pairs.
+/// Where v is among t's four points.
 int slotOf(const Tet& t, Id v)
 {
   int slot = 0;
@@ -148,6 +149,23 @@ LocalUntanglingReport untangleLocally(const std::vector<Tet>& tets,
 {
   const Stopwatch watch;
   LocalUntanglingReport report;
+  if (freedom.size() != positions.size())
+  {
+    report.error = "the positions (" + std::to_string(positions.size()) + ") and freedoms (" +
+      std::to_string(freedom.size()) + ") differ in size";
+    return report;
+  }
+  for (std::size_t k = 0; k < tets.size(); ++k)
+  {
+    for (Id v : tets[k])
+    {
+      if (v < 0 || static_cast<std::size_t>(v) >= positions.size())
+      {
+        report.error = "tet " + std::to_string(k) + " has point " + std::to_string(v) + ", out of range";
+        return report;
+      }
+    }
+  }
   const TetStars stars(tets, positions.size());
   std::vector<std::vector<Vec3>> directions(positions.size());
   for (std::size_t v = 0; v < positions.size(); ++v)

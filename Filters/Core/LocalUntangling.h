@@ -36,6 +36,8 @@
 
 #include "Untangling.h"
 
+#include <string>
+
 namespace crossvol
 {
 struct LocalUntanglingOptions
@@ -47,6 +49,7 @@ struct LocalUntanglingOptions
 
 struct LocalUntanglingReport
 {
+  std::string error;     ///< non-empty: bad input (nothing moved)
   Id invertedBefore = 0; ///< exact orientation <= 0
   Id invertedAfter = 0;
   int sweeps = 0;

@@ -448,7 +448,7 @@ UntanglingReport untangle(const std::vector<Tet>& tets,
     report.localSteps += local.steps;
     report.localSeconds += local.seconds;
     report.invertedAfter = local.invertedAfter;
-    return !local.aborted;
+    return !local.aborted; // its input was checked above
   };
   if (!sweepLocally())
   {
@@ -457,11 +457,20 @@ UntanglingReport untangle(const std::vector<Tet>& tets,
     return report;
   }
   report.invertedAfterLocal = report.invertedAfter;
-  for (const Tet& t : tets)
-  {
-    const bool isInverted = orientation(positions[t[0]], positions[t[1]], positions[t[2]], positions[t[3]]) <= 0;
-    report.invertedFixed += (isInverted && fixed[t[0]] && fixed[t[1]] && fixed[t[2]] && fixed[t[3]]) ? 1 : 0;
-  }
+  // Inverted tets with four held points, which no region can move: counted again after each
+  // sweep, which may move their sliding points.
+  const auto countHeldInverted = [&]() {
+    Id held = 0;
+    for (const Tet& t : tets)
+    {
+      held += (fixed[t[0]] && fixed[t[1]] && fixed[t[2]] && fixed[t[3]] &&
+                orientation(positions[t[0]], positions[t[1]], positions[t[2]], positions[t[3]]) <= 0)
+        ? 1
+        : 0;
+    }
+    return held;
+  };
+  report.invertedFixed = countHeldInverted();
   // Regions of `rings`, 2 `rings`, 4 `rings`, ... rings around the inverted tets, up to the whole
   // map (rings <= 0: the whole map at once). Bounded: the rings double until the region holds
   // everything connected to the inverted tets, at most log2(number of points) + 1 stages.
@@ -474,6 +483,7 @@ UntanglingReport untangle(const std::vector<Tet>& tets,
       report.error = "aborted";
       break;
     }
+    report.invertedFixed = stage > 0 ? countHeldInverted() : report.invertedFixed;
     if (report.invertedAfter <= report.invertedFixed)
     {
       break;

@@ -143,7 +143,7 @@ struct UntanglingReport
   std::string error;          ///< non-empty: bad input (nothing moved)
   Id invertedBefore = 0;      ///< tets with exact orientation <= 0 in the input positions
   Id invertedAfter = 0;       ///< the same in the output positions
-  Id invertedFixed = 0;       ///< inverted tets with four held vertices after the local sweeps
+  Id invertedFixed = 0;       ///< inverted tets with four held vertices after the last local sweeps
   Id invertedAfterLocal = 0;  ///< inverted tets after the first local sweeps (= invertedBefore without)
   int localSweeps = 0;        ///< local sweeps run (LocalUntangling.h), before each region too
   Id localSteps = 0;          ///< vertex moves of the local sweeps

@@ -2,8 +2,8 @@
 // The local untangling (LocalUntangling.h) and its linear program (MaxMinProgram.h): the program's
 // maximizer against hand-solved cases and a brute-force search; the sweeps on the pushed ball
 // (untangled, fixed points bit-identical), with sliding points (they stay on their line or
-// plane), on the mirrored boundary (stops by its stall rule, never worse), on a valid map (left
-// as it is) and when asked to stop.
+// plane), on the mirrored boundary (stops by its stall rule, never worse), on bad input (refused),
+// on a valid map (left as it is) and when asked to stop.
 #include "LocalUntangling.h"
 #include "MaxMinProgram.h"
 
@@ -202,6 +202,17 @@ TEST(LocalUntangling, AMirroredBoundaryStopsByTheStallRuleAndIsNeverWorse)
       ASSERT_EQ(points[v], before[v]) << "fixed vertex " << v << " moved";
     }
   }
+}
+
+TEST(LocalUntangling, BadInputIsRefusedAndNothingMoves)
+{
+  const TetMesh tet = test::singleTetMesh();
+  std::vector<Vec3> points = tet.points();
+  points[3][2] = -1;
+  const std::vector<Vec3> before = points;
+  EXPECT_TRUE(test::contains(untangleLocally(tet.tets(), points, std::vector<PointFreedom>(2)).error, "differ in size"));
+  EXPECT_TRUE(test::contains(untangleLocally({ { 0, 1, 2, 7 } }, points, std::vector<PointFreedom>(4)).error, "out of range"));
+  EXPECT_EQ(points, before);
 }
 
 TEST(LocalUntangling, AValidMapIsLeftAsItIsAndAStopRequestMovesNothing)
