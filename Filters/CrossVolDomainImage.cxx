@@ -268,8 +268,8 @@ std::string describeUntangling(const UntanglingReport& report)
 {
   std::ostringstream text;
   text.precision(3);
-  text << report.invertedBefore << " inverted tets, " << report.invertedAfterLocal << " after "
-       << report.localSweeps << " local sweeps (" << report.localSeconds << " s), " << report.invertedAfter
+  text << report.invertedBefore << " inverted tets, " << report.invertedAfterLocal << " after the first local sweeps ("
+       << report.localSweeps << " sweeps in all, " << report.localSeconds << " s), " << report.invertedAfter
        << " after " << report.regions << " global regions (" << report.seconds << " s in all)";
   return text.str();
 }

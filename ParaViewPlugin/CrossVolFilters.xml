@@ -194,7 +194,7 @@
     <SourceProxy name="CrossVolMVCWarp" class="vtkCrossVolMVCWarp" label="CrossVol MVC Warp">
       <Documentation short_help="Warps a decomposed source model into a decomposed target through their template.">
         Maps each model onto the template (skeleton by arc length and mean-value patch maps, C-poly interiors by
-        3D mean value coordinates), untangles each domain image with the skeleton fixed (optional), locates every
+        3D mean value coordinates), untangles each domain image (local max-min-volume sweeps with the curve and patch points sliding on the template, then Garanzha et al. 2021; optional), locates every
         source point in the target's domain image within its C-poly and maps it back with barycentric coordinates,
         then untangles the composed warp with the boundary and the anchors fixed (optional).
         Output: the source grid with warped points, point data SourcePosition, cell data Inverted and L2Stretch;
@@ -223,7 +223,7 @@
       </DoubleVectorProperty>
       <IntVectorProperty name="Untangle" command="SetUntangle" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
-        <Documentation>Untangle each domain image with inverted tets (Garanzha et al. 2021) with the skeleton fixed, before locating.</Documentation>
+        <Documentation>Untangle each domain image with inverted tets before locating: local max-min-volume sweeps (Freitag and Plassmann 2000) with the curve and patch points sliding on their template edge or face and the anchors fixed, then Garanzha et al. 2021 on what they leave.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="UntangleWarp" command="SetUntangleWarp" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
