@@ -77,7 +77,10 @@
 //   regions minutes: 46 groups of 20-2,000 free vertices in the first region (518 inverted, 160
 //   s), about 3 s each with the stall rule and the retry, and the regions double while any stays
 //   tangled (the larger ones cost more: the last holds the whole image). `maxRegions` bounds
-//   that; the domain images use it (CrossVolDomainImage.h).
+//   that; the domain images use it (CrossVolDomainImage.h). On the bent eight (target image,
+//   848k tets, 27,103 inverted) the sweeps stop at 8,481 (their best is at sweep 12; 10,000 of
+//   the rest lie in four C-polys whose MVC images fold on a large scale, which no per-vertex
+//   step undoes), and one region takes them to 5,083 in 346 s.
 // - Stopping: D_min > 0 and |E_prev - E| / E < `energyTolerance` (the paper's 1e-5), or
 //   `maxOuterIterations` eps updates per group; each L-BFGS run (Lbfgs.h) is bounded by
 //   `maxInnerIterations` (short runs: the eps schedule, not the inner convergence, is what
