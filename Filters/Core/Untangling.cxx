@@ -422,7 +422,8 @@ UntanglingReport untangle(const std::vector<Tet>& tets,
   {
     return report;
   }
-  // Held: fixed or sliding. Sliding points move only in a group's retry (see the header).
+  // Held by the regions: fixed or sliding. Sliding points move only in the local sweeps and in a
+  // group's retry (see the header).
   std::vector<char> fixed(freedom.size(), 0);
   for (std::size_t v = 0; v < freedom.size(); ++v)
   {
@@ -478,15 +479,18 @@ UntanglingReport untangle(const std::vector<Tet>& tets,
   for (int stage = 0; report.invertedAfter > report.invertedFixed; ++stage)
   {
     progressSoFar = 1.0 - std::ldexp(1.0, -stage);
-    if (stage > 0 && !sweepLocally())
+    if (stage > 0)
     {
-      report.error = "aborted";
-      break;
-    }
-    report.invertedFixed = stage > 0 ? countHeldInverted() : report.invertedFixed;
-    if (report.invertedAfter <= report.invertedFixed)
-    {
-      break;
+      if (!sweepLocally())
+      {
+        report.error = "aborted";
+        break;
+      }
+      report.invertedFixed = countHeldInverted();
+      if (report.invertedAfter <= report.invertedFixed)
+      {
+        break;
+      }
     }
     std::vector<char> still = fixed;
     Region region;
