@@ -3,14 +3,10 @@
 
 #include "CrossVolProgress.h"
 #include "ExactPredicates.h"
+#include "MeanValueInterpolation.h"
 #include "SkeletonParameterization.h"
 
 #include <vtkAlgorithm.h>
-#include <vtkIdList.h>
-#include <vtkMeanValueCoordinatesInterpolator.h>
-#include <vtkNew.h>
-#include <vtkPoints.h>
-#include <vtkSMPThreadLocal.h>
 #include <vtkSMPTools.h>
 
 #include <algorithm>
@@ -35,13 +31,13 @@ std::string cpolyBoundary(const ModelComplex& model,
   const TemplateComplex& psi,
   Id c,
   const DomainImage& image,
-  vtkPoints* boundaryPoints,
-  vtkIdList* triangles,
+  std::vector<Vec3>& boundaryPoints,
+  std::vector<Triangle>& triangles,
   std::vector<Vec3>& boundaryDomain)
 {
   const TetMesh& mesh = model.mesh;
   const std::set<Id> faces(psi.cellFaces[c].begin(), psi.cellFaces[c].end());
-  std::map<Id, vtkIdType> local;
+  std::map<Id, Id> local;
   for (const LabeledFace& face : model.patchFaces)
   {
     if (!faces.count(face.domain))
@@ -73,6 +69,7 @@ std::string cpolyBoundary(const ModelComplex& model,
     {
       ++opposite;
     }
+    Triangle triangle;
     for (int k = 0; k < 3; ++k)
     {
       const Id v = tet[TetFaceVertices[opposite][k]];
@@ -83,13 +80,15 @@ std::string cpolyBoundary(const ModelComplex& model,
       auto it = local.find(v);
       if (it == local.end())
       {
-        it = local.emplace(v, boundaryPoints->InsertNextPoint(mesh.point(v).data())).first;
+        it = local.emplace(v, static_cast<Id>(boundaryPoints.size())).first;
+        boundaryPoints.push_back(mesh.point(v));
         boundaryDomain.push_back(image.domain[v]);
       }
-      triangles->InsertNextId(it->second);
+      triangle[k] = it->second;
     }
+    triangles.push_back(triangle);
   }
-  if (triangles->GetNumberOfIds() == 0)
+  if (triangles.empty())
   {
     return "C-poly " + idText(c) + " has interior points but no patch faces";
   }
@@ -151,50 +150,39 @@ std::string mapInteriors(const ModelComplex& model,
     {
       continue;
     }
-    vtkNew<vtkPoints> boundaryPoints;
-    boundaryPoints->SetDataTypeToDouble();
-    vtkNew<vtkIdList> triangles;
-    std::vector<Vec3> boundaryDomain;
+    std::vector<Vec3> boundaryPoints, boundaryDomain;
+    std::vector<Triangle> triangles;
     error = cpolyBoundary(model, psi, c, image, boundaryPoints, triangles, boundaryDomain);
     if (!error.empty())
     {
       return error;
     }
-    // Each point's weights are independent (VTK's static MVC keeps its scratch local), so they
-    // run in parallel on vtkSMPTools' backend (CrossVol's CLI picks STDThread), in batches so
-    // that progress and abort are checked between them; the result is the same on any backend.
-    vtkSMPThreadLocal<std::vector<double>> weights;
+    const MeanValueInterpolator interpolator(std::move(boundaryPoints), std::move(triangles), std::move(boundaryDomain));
+    // Each point is independent (the interpolator is read-only), so they run in parallel on
+    // vtkSMPTools' backend (CrossVol's CLI picks STDThread), in batches so that progress and
+    // abort are checked between them; the result is the same on any backend.
+    std::vector<char> valid(interior.size(), 0);
     std::vector<double> sums(interior.size(), 0.0);
     constexpr size_t batch = 4096;
     for (size_t first = 0; first < interior.size(); first += batch)
     {
       const size_t last = std::min(interior.size(), first + batch);
       vtkSMPTools::For(static_cast<vtkIdType>(first), static_cast<vtkIdType>(last), [&](vtkIdType begin, vtkIdType stop) {
-        std::vector<double>& w = weights.Local();
-        w.resize(boundaryDomain.size());
         for (vtkIdType k = begin; k < stop; ++k)
         {
           const Id v = interior[k];
-          vtkMeanValueCoordinatesInterpolator::ComputeInterpolationWeights(
-            mesh.point(v).data(), boundaryPoints, triangles, w.data());
           Vec3 p{ 0, 0, 0 };
-          double sum = 0;
-          for (size_t i = 0; i < w.size(); ++i)
-          {
-            p = p + w[i] * boundaryDomain[i];
-            sum += w[i];
-          }
-          sums[k] = std::isfinite(p[0] + p[1] + p[2]) ? sum : std::numeric_limits<double>::quiet_NaN();
+          valid[k] = interpolator.interpolate(mesh.point(v), p, &sums[k]) ? 1 : 0;
           image.domain[v] = p;
           image.mapped[v] = 1;
         }
       });
       for (size_t k = first; k < last; ++k)
       {
-        if (!(std::abs(sums[k] - 1.0) < 1e-6))
+        if (!valid[k])
         {
           return "the mean value coordinates of point " + idText(interior[k]) + " in C-poly " + idText(c) +
-                 " are degenerate (their sum is " + std::to_string(sums[k]) + ")";
+                 " are degenerate (their weight sum is " + std::to_string(sums[k]) + ")";
         }
       }
       done += static_cast<Id>(last - first);

@@ -2,9 +2,10 @@
 // Private helper of vtkCrossVolMVCWarp: one model mapped onto the template's geometry, its
 // "domain image" (same tets, template positions). The skeleton (anchors, curves, patches) by
 // crossvol::parameterizeSkeleton, every other point of C-poly c by the 3D mean value coordinates
-// (vtkMeanValueCoordinatesInterpolator) of c's boundary mesh - the patch faces of c's template
-// faces, in the model's own coordinates, outward from c - applied to those boundary points'
-// template positions. MVC maps are not injective on curved C-polys, so the image may then be
+// of c's boundary mesh - the patch faces of c's template faces, in the model's own coordinates,
+// outward from c - applied to those boundary points' template positions
+// (crossvol::MeanValueInterpolator: Ju et al.'s closed form for the triangles near a point, a
+// tree's moments for the far ones; Filters/Core/MeanValueInterpolation.h). MVC maps are not injective on curved C-polys, so the image may then be
 // untangled (crossvol::untangle, Filters/Core/Untangling.h). Its local sweeps
 // (LocalUntangling.h) come first and move the free points and slide the curve and patch points
 // along their template edge or in their template face's plane; the anchors never move, so the

@@ -10,7 +10,9 @@
  *
  * Each model is mapped onto the template's geometry (CrossVolDomainImage.h): its skeleton
  * (anchors, curves, patches) by crossvol::parameterizeSkeleton, every other point of C-poly c by
- * the 3D mean value coordinates (vtkMeanValueCoordinatesInterpolator) of c's boundary mesh - the
+ * the 3D mean value coordinates (crossvol::MeanValueInterpolator, Filters/Core/MeanValueInterpolation.h:
+ * VTK's vtkMeanValueCoordinatesInterpolator up to a bounded tree error, at O(log n) instead of O(n)
+ * triangles per point) of c's boundary mesh - the
  * patch faces of c's template faces, in the model's own coordinates, oriented outward from c -
  * applied to those boundary points' template positions. The model's tets with these template
  * positions are its "domain image". MVC is not injective on curved C-polys, so with Untangle on

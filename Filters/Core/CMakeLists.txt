@@ -35,6 +35,7 @@ set(crossvol_core_sources
   SkeletonRefinement.cxx
   Stretching.cxx
   MaxMinProgram.cxx
+  MeanValueInterpolation.cxx
   LocalUntangling.cxx
   Untangling.cxx
   UntanglingEnergy.cxx

@@ -3,7 +3,7 @@
 // the skeleton. Anchors go to their template positions, each curve onto its template edge by arc
 // length, and each patch onto its template triangle by Floater's mean-value parameterization with
 // that fixed boundary. The interior of each C-poly (3D mean value coordinates of its boundary)
-// is the second half, in the VTK layer (vtkMeanValueCoordinatesInterpolator).
+// is the second half (MeanValueInterpolation.h, used by the VTK layer's CrossVolDomainImage).
 //
 // Decisions:
 // - Mean-value weights (tan(a/2) + tan(b/2)) / |e| are positive on any triangle mesh, so with a

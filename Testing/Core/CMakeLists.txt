@@ -25,6 +25,7 @@ set(crossvol_core_tests
   TestLocalUntangling
   TestWarpUntangling
   TestMapQuality
+  TestMeanValueInterpolation
   TestVolumeDecomposition
   TestMinimumCut
   TestPatchCut

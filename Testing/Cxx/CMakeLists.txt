@@ -12,6 +12,7 @@ add_executable(TestCrossVolFilters
   TestMVCWarp.cxx
   TestStructureTransfer.cxx
   TestThinPlateSplineWarp.cxx
+  TestMeanValueAgainstVTK.cxx
   FilterTestSupport.cxx)
 target_link_libraries(TestCrossVolFilters PRIVATE CrossVol::Filters CrossVol::Core VTK::CommonCore VTK::CommonDataModel
   VTK::IOXML VTK::TestingCore GTest::GTest GTest::Main)
