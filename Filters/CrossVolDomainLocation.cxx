@@ -40,23 +40,49 @@ DomainImageLocator::DomainImageLocator(const ModelComplex& target, const std::ve
   , Tolerance(tolerance)
 {
   const TetMesh& mesh = target.mesh;
-  vtkNew<vtkPoints> points;
+  vtkNew<vtkPoints> points; // shared by the C-polys' grids
   points->SetDataTypeToDouble();
   points->SetNumberOfPoints(mesh.numberOfPoints());
   for (Id v = 0; v < mesh.numberOfPoints(); ++v)
   {
     points->SetPoint(v, domain[v].data());
   }
-  this->Grid->SetPoints(points);
-  this->Grid->Allocate(mesh.numberOfTets());
-  for (const Tet& tet : mesh.tets())
+  for (Id t = 0; t < mesh.numberOfTets(); ++t)
   {
-    const vtkIdType ids[4] = { tet[0], tet[1], tet[2], tet[3] };
-    this->Grid->InsertNextCell(VTK_TETRA, 4, ids);
+    const Id c = t < static_cast<Id>(target.tetDomain.size()) ? target.tetDomain[t] : InvalidId;
+    if (c < 0)
+    {
+      continue;
+    }
+    if (c >= static_cast<Id>(this->Images.size()))
+    {
+      this->Images.resize(c + 1);
+    }
+    this->Images[c].tets.push_back(t);
   }
-  this->Locator->SetDataSet(this->Grid);
-  this->Locator->BuildLocator();
-  this->SearchRadius = 1e-9 * std::sqrt(this->Grid->GetLength2());
+  for (CPolyImage& image : this->Images)
+  {
+    if (image.tets.empty())
+    {
+      continue;
+    }
+    image.grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
+    image.grid->SetPoints(points);
+    image.grid->Allocate(static_cast<vtkIdType>(image.tets.size()));
+    for (Id t : image.tets)
+    {
+      const Tet& tet = mesh.tet(t);
+      const vtkIdType ids[4] = { tet[0], tet[1], tet[2], tet[3] };
+      image.grid->InsertNextCell(VTK_TETRA, 4, ids);
+    }
+    image.locator = vtkSmartPointer<vtkStaticCellLocator>::New();
+    image.locator->SetDataSet(image.grid);
+    image.locator->BuildLocator();
+  }
+  double bounds[6];
+  points->GetBounds(bounds);
+  this->SearchRadius =
+    1e-9 * std::sqrt(std::pow(bounds[1] - bounds[0], 2) + std::pow(bounds[3] - bounds[2], 2) + std::pow(bounds[5] - bounds[4], 2));
 }
 
 DomainImageLocator::~DomainImageLocator() = default;
@@ -65,25 +91,29 @@ bool DomainImageLocator::map(const Vec3& d, const std::set<Id>& cpolys, Vec3& ma
 {
   const double r = this->SearchRadius;
   double box[6] = { d[0] - r, d[0] + r, d[1] - r, d[1] + r, d[2] - r, d[2] + r };
-  this->Locator->FindCellsWithinBounds(box, this->Candidates);
   double best = -std::numeric_limits<double>::infinity();
   double bestWeights[4] = { 0, 0, 0, 0 };
   Id bestTet = InvalidId;
-  for (vtkIdType k = 0; k < this->Candidates->GetNumberOfIds(); ++k)
+  for (Id c : cpolys)
   {
-    const Id t = static_cast<Id>(this->Candidates->GetId(k));
-    if (!cpolys.count(this->Target.tetDomain[t]))
+    if (c < 0 || c >= static_cast<Id>(this->Images.size()) || !this->Images[c].locator)
     {
       continue;
     }
-    const Tet& tet = this->Target.mesh.tet(t);
-    double w[4];
-    if (barycentric(d, this->Domain[tet[0]], this->Domain[tet[1]], this->Domain[tet[2]], this->Domain[tet[3]], w) &&
-        *std::min_element(w, w + 4) > best)
+    const CPolyImage& image = this->Images[c];
+    image.locator->FindCellsWithinBounds(box, this->Candidates);
+    for (vtkIdType k = 0; k < this->Candidates->GetNumberOfIds(); ++k)
     {
-      best = *std::min_element(w, w + 4);
-      bestTet = t;
-      std::copy(w, w + 4, bestWeights);
+      const Id t = image.tets[this->Candidates->GetId(k)];
+      const Tet& tet = this->Target.mesh.tet(t);
+      double w[4];
+      if (barycentric(d, this->Domain[tet[0]], this->Domain[tet[1]], this->Domain[tet[2]], this->Domain[tet[3]], w) &&
+          *std::min_element(w, w + 4) > best)
+      {
+        best = *std::min_element(w, w + 4);
+        bestTet = t;
+        std::copy(w, w + 4, bestWeights);
+      }
     }
   }
   if (bestTet == InvalidId || best < -this->Tolerance)
