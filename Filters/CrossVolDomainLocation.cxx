@@ -4,6 +4,7 @@
 #include "ExactPredicates.h"
 
 #include <vtkCellType.h>
+#include <vtkGenericCell.h>
 #include <vtkIdList.h>
 #include <vtkPoints.h>
 #include <vtkStaticCellLocator.h>
@@ -40,13 +41,6 @@ DomainImageLocator::DomainImageLocator(const ModelComplex& target, const std::ve
   , Tolerance(tolerance)
 {
   const TetMesh& mesh = target.mesh;
-  vtkNew<vtkPoints> points; // shared by the C-polys' grids
-  points->SetDataTypeToDouble();
-  points->SetNumberOfPoints(mesh.numberOfPoints());
-  for (Id v = 0; v < mesh.numberOfPoints(); ++v)
-  {
-    points->SetPoint(v, domain[v].data());
-  }
   for (Id t = 0; t < mesh.numberOfTets(); ++t)
   {
     const Id c = t < static_cast<Id>(target.tetDomain.size()) ? target.tetDomain[t] : InvalidId;
@@ -60,59 +54,125 @@ DomainImageLocator::DomainImageLocator(const ModelComplex& target, const std::ve
     }
     this->Images[c].tets.push_back(t);
   }
+  // Each C-poly's grid has its own points, so that its locator bins its own box (a grid's bounds
+  // are those of all its points).
+  std::vector<vtkIdType> local(mesh.numberOfPoints(), -1);
+  Vec3 low{ std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity() };
+  Vec3 high = -1.0 * low;
   for (CPolyImage& image : this->Images)
   {
     if (image.tets.empty())
     {
       continue;
     }
+    vtkNew<vtkPoints> points;
+    points->SetDataTypeToDouble();
     image.grid = vtkSmartPointer<vtkUnstructuredGrid>::New();
-    image.grid->SetPoints(points);
     image.grid->Allocate(static_cast<vtkIdType>(image.tets.size()));
+    std::vector<Id> used;
     for (Id t : image.tets)
     {
       const Tet& tet = mesh.tet(t);
-      const vtkIdType ids[4] = { tet[0], tet[1], tet[2], tet[3] };
+      vtkIdType ids[4];
+      for (int k = 0; k < 4; ++k)
+      {
+        if (local[tet[k]] < 0)
+        {
+          local[tet[k]] = points->InsertNextPoint(domain[tet[k]].data());
+          used.push_back(tet[k]);
+        }
+        ids[k] = local[tet[k]];
+      }
       image.grid->InsertNextCell(VTK_TETRA, 4, ids);
     }
+    for (Id v : used)
+    {
+      local[v] = -1;
+    }
+    image.grid->SetPoints(points);
     image.locator = vtkSmartPointer<vtkStaticCellLocator>::New();
     image.locator->SetDataSet(image.grid);
     image.locator->BuildLocator();
+    double bounds[6];
+    points->GetBounds(bounds);
+    for (int a = 0; a < 3; ++a)
+    {
+      low[a] = std::min(low[a], bounds[2 * a]);
+      high[a] = std::max(high[a], bounds[2 * a + 1]);
+    }
   }
-  double bounds[6];
-  points->GetBounds(bounds);
-  this->SearchRadius =
-    1e-9 * std::sqrt(std::pow(bounds[1] - bounds[0], 2) + std::pow(bounds[3] - bounds[2], 2) + std::pow(bounds[5] - bounds[4], 2));
+  this->SearchRadius = 1e-9 * distance(low, high);
 }
 
 DomainImageLocator::~DomainImageLocator() = default;
 
 bool DomainImageLocator::map(const Vec3& d, const std::set<Id>& cpolys, Vec3& mapped)
 {
-  const double r = this->SearchRadius;
-  double box[6] = { d[0] - r, d[0] + r, d[1] - r, d[1] + r, d[2] - r, d[2] + r };
   double best = -std::numeric_limits<double>::infinity();
   double bestWeights[4] = { 0, 0, 0, 0 };
   Id bestTet = InvalidId;
+  const auto consider = [&](Id t) {
+    const Tet& tet = this->Target.mesh.tet(t);
+    double w[4];
+    if (barycentric(d, this->Domain[tet[0]], this->Domain[tet[1]], this->Domain[tet[2]], this->Domain[tet[3]], w) &&
+        *std::min_element(w, w + 4) > best)
+    {
+      best = *std::min_element(w, w + 4);
+      bestTet = t;
+      std::copy(w, w + 4, bestWeights);
+    }
+  };
+  // First the tet that contains d (FindCell walks d's bin), then, for a point that none
+  // contains (on a face or the boundary up to rounding), the tet nearest to it. Both
+  // without candidate lists: see the header.
+  Vec3 query = d;
   for (Id c : cpolys)
   {
-    if (c < 0 || c >= static_cast<Id>(this->Images.size()) || !this->Images[c].locator)
+    if (c >= 0 && c < static_cast<Id>(this->Images.size()) && this->Images[c].locator)
     {
-      continue;
-    }
-    const CPolyImage& image = this->Images[c];
-    image.locator->FindCellsWithinBounds(box, this->Candidates);
-    for (vtkIdType k = 0; k < this->Candidates->GetNumberOfIds(); ++k)
-    {
-      const Id t = image.tets[this->Candidates->GetId(k)];
-      const Tet& tet = this->Target.mesh.tet(t);
-      double w[4];
-      if (barycentric(d, this->Domain[tet[0]], this->Domain[tet[1]], this->Domain[tet[2]], this->Domain[tet[3]], w) &&
-          *std::min_element(w, w + 4) > best)
+      int subId = 0;
+      double pcoords[3], weights[4];
+      const vtkIdType cell = this->Images[c].locator->FindCell(query.data(), 0.0, this->Cell, subId, pcoords, weights);
+      if (cell >= 0)
       {
-        best = *std::min_element(w, w + 4);
-        bestTet = t;
-        std::copy(w, w + 4, bestWeights);
+        consider(this->Images[c].tets[cell]);
+      }
+    }
+  }
+  if (best >= 0)
+  {
+    return this->apply(bestTet, bestWeights, mapped);
+  }
+  for (Id c : cpolys)
+  {
+    if (c >= 0 && c < static_cast<Id>(this->Images.size()) && this->Images[c].locator)
+    {
+      double closest[3], dist2 = 0;
+      vtkIdType cell = -1;
+      int subId = 0;
+      this->Images[c].locator->FindClosestPoint(query.data(), closest, this->Cell, cell, subId, dist2);
+      if (cell >= 0)
+      {
+        consider(this->Images[c].tets[cell]);
+      }
+    }
+  }
+  if (best >= -this->Tolerance)
+  {
+    return this->apply(bestTet, bestWeights, mapped);
+  }
+  // Last, rare (3 of 807 points on the bent sphere): the nearest tet is flat or inverted. Every
+  // tet in the bins of a tiny box around d.
+  const double r = this->SearchRadius;
+  double box[6] = { d[0] - r, d[0] + r, d[1] - r, d[1] + r, d[2] - r, d[2] + r };
+  for (Id c : cpolys)
+  {
+    if (c >= 0 && c < static_cast<Id>(this->Images.size()) && this->Images[c].locator)
+    {
+      this->Images[c].locator->FindCellsWithinBounds(box, this->Candidates);
+      for (vtkIdType k = 0; k < this->Candidates->GetNumberOfIds(); ++k)
+      {
+        consider(this->Images[c].tets[this->Candidates->GetId(k)]);
       }
     }
   }
@@ -120,17 +180,23 @@ bool DomainImageLocator::map(const Vec3& d, const std::set<Id>& cpolys, Vec3& ma
   {
     return false;
   }
+  return this->apply(bestTet, bestWeights, mapped);
+}
+
+bool DomainImageLocator::apply(Id t, double weights[4], Vec3& mapped) const
+{
+  // Clamped to the tet, renormalized, applied to the target's own positions.
   double sum = 0;
-  for (double& w : bestWeights)
+  for (int k = 0; k < 4; ++k)
   {
-    w = std::max(w, 0.0);
-    sum += w;
+    weights[k] = std::max(weights[k], 0.0);
+    sum += weights[k];
   }
-  const Tet& tet = this->Target.mesh.tet(bestTet);
+  const Tet& tet = this->Target.mesh.tet(t);
   mapped = { 0, 0, 0 };
   for (int k = 0; k < 4; ++k)
   {
-    mapped = mapped + (bestWeights[k] / sum) * this->Target.mesh.point(tet[k]);
+    mapped = mapped + (weights[k] / sum) * this->Target.mesh.point(tet[k]);
   }
   return true;
 }

@@ -1,20 +1,25 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // Private helper of vtkCrossVolMVCWarp: locate a template position in the target's domain image
 // and map it back onto the target. One vtkStaticCellLocator per C-poly over the tets of its
-// domain image; among the candidate tets of the allowed C-polys the one with the largest
-// smallest barycentric coordinate wins, accepted down to -tolerance, its coordinates clamped to
-// the tet and applied to the target's own positions. Tets of non-positive volume are never
-// candidates.
-// Why one locator per C-poly: a single one bins the whole template's box uniformly, and the
-// template's cells differ in size by orders of magnitude, so a small cell's whole C-poly falls
-// into a few bins; VTK's FindCellsWithinBounds then gathers each query's thousands of candidates
-// with vtkIdList::InsertUniqueId, quadratic in their number. Measured on the hand with 21
-// anchors (1.1M source tets): the location ran for over 20 minutes, 99 % of it in
-// InsertUniqueId (perf). Each C-poly's own locator bins its own cell.
+// domain image: in each allowed C-poly the tet that contains the position (FindCell), else the
+// tet nearest to it (FindClosestPoint), else every tet in the bins of a tiny box around it
+// (FindCellsWithinBounds); of those the one with the largest smallest barycentric coordinate
+// wins, accepted down to -tolerance, its coordinates clamped to the tet and applied to the
+// target's own positions. Tets of non-positive volume are never taken.
+// Why this way: VTK's FindCellsWithinBounds (a tiny box around the position, the first way
+// here) gathers its candidates with vtkIdList::InsertUniqueId, quadratic in their number, and
+// the bins of a locator over a domain image hold thousands of tets where the MVC image is dense.
+// Measured on the hand with 21 anchors (1.1M source tets): the location ran for over 20 minutes,
+// 98-99 % in InsertUniqueId (perf), with one locator for the whole image and with one per
+// C-poly on shared points alike. FindCell and FindClosestPoint keep no list; the box is left
+// for the few points where both find only a flat or inverted tet. Each
+// C-poly has its own locator and points: its candidates are its own, and its bins cover its own
+// cell of the template.
 #pragma once
 
 #include "CellComplex.h"
 
+#include <vtkGenericCell.h>
 #include <vtkIdList.h>
 #include <vtkNew.h>
 #include <vtkSmartPointer.h>
@@ -38,6 +43,9 @@ public:
   bool map(const Vec3& d, const std::set<Id>& cpolys, Vec3& mapped);
 
 private:
+  /// Maps with tet t's barycentric weights (clamped to it); true.
+  bool apply(Id t, double weights[4], Vec3& mapped) const;
+
   /// The domain image of one C-poly: its tets (local cell k is target tet Tets[k]) and their
   /// locator.
   struct CPolyImage
@@ -50,8 +58,9 @@ private:
   const ModelComplex& Target;
   const std::vector<Vec3>& Domain;
   const double Tolerance;
-  double SearchRadius = 0;
   std::vector<CPolyImage> Images; ///< by C-poly id
+  double SearchRadius = 0;
+  vtkNew<vtkGenericCell> Cell;
   vtkNew<vtkIdList> Candidates;
 };
 } // namespace crossvol::vtkbridge

@@ -47,6 +47,23 @@
 //   tets into the hand's mesh (21 anchors; 93 % of the splits between two interior patches);
 //   near the loops it is 1.3M before the final pass (which adds 0.24M), and later patches are cut
 //   and spanned on the smaller mesh (measured, benchmark profile).
+// - Where the full skeleton's tets come from, and what did not reduce them (measured 2026-12-21
+//   on the genus-2 eight with 48 anchors, benchmark --quick: 11,831 tets at the patch stage's
+//   start, 702,516 at its end, 654,668 of them from keeping the skeleton full). 85 % of the
+//   splits before the patches join two different patches, almost all within one to three edge
+//   rings of a curve (ring 1: 78k, ring 2: 58k, ring 3: 22k of 168k splits over both models);
+//   the "everywhere" passes after a face's first failure add as much as all near passes
+//   together. None of these changed the total by more than 5 %: (a) making faces one edge from
+//   the skeleton cost 4 times their area in the cut and span, so patches keep off each other
+//   (675,670 / 640,841 tets, base / bent copy); (b) leaving the C-polys already closed alone
+//   (flooded pieces whose patches are one cell's faces: 702,176); (c) refining before a patch
+//   only the tets its own sectors reach without crossing a patch (697,390 / 631,465; only the
+//   sector tets themselves: 702,396 / 689,371, more everywhere passes take their place);
+//   (d) making the skeleton full after a failure only within 8 or 20 rings of the loop instead
+//   of everywhere (712,776 / 702,525). (Skipping the closed cells by the cells their vertices
+//   bound, without flooding, made both models fail: an edge between two patches of a closed
+//   cell can run through the open rest of the solid.) The size follows from the patches' area
+//   in the refined mesh, not from where the room is made.
 // - Before a patch, its loop is made a tube (loopContactsToSplit): consecutive loop vertex stars
 //   meet exactly in their edge's ring and other stars not at all, which the growing's sweep needs
 //   (PatchGrowth.h). Spokes are split, never loop edges (that only moves a pinch along the loop).
