@@ -182,7 +182,8 @@ std::string mapInteriors(const ModelComplex& model,
         if (!valid[k])
         {
           return "the mean value coordinates of point " + idText(interior[k]) + " in C-poly " + idText(c) +
-                 " are degenerate (their weight sum is " + std::to_string(sums[k]) + ")";
+                 " are degenerate (their weight sum is " + std::to_string(sums[k]) +
+                 (sums[k] < 0 ? ": the point lies outside the C-poly's boundary patches)" : ")");
         }
       }
       done += static_cast<Id>(last - first);

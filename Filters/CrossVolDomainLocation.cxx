@@ -122,20 +122,23 @@ bool DomainImageLocator::map(const Vec3& d, const std::set<Id>& cpolys, Vec3& ma
       std::copy(w, w + 4, bestWeights);
     }
   };
+  const auto imageOf = [&](Id c) -> const CPolyImage* {
+    return c >= 0 && c < static_cast<Id>(this->Images.size()) && this->Images[c].locator ? &this->Images[c] : nullptr;
+  };
   // First the tet that contains d (FindCell walks d's bin), then, for a point that none
   // contains (on a face or the boundary up to rounding), the tet nearest to it. Both
   // without candidate lists: see the header.
   Vec3 query = d;
   for (Id c : cpolys)
   {
-    if (c >= 0 && c < static_cast<Id>(this->Images.size()) && this->Images[c].locator)
+    if (const CPolyImage* image = imageOf(c))
     {
       int subId = 0;
       double pcoords[3], weights[4];
-      const vtkIdType cell = this->Images[c].locator->FindCell(query.data(), 0.0, this->Cell, subId, pcoords, weights);
+      const vtkIdType cell = image->locator->FindCell(query.data(), 0.0, this->Cell, subId, pcoords, weights);
       if (cell >= 0)
       {
-        consider(this->Images[c].tets[cell]);
+        consider(image->tets[cell]);
       }
     }
   }
@@ -145,15 +148,15 @@ bool DomainImageLocator::map(const Vec3& d, const std::set<Id>& cpolys, Vec3& ma
   }
   for (Id c : cpolys)
   {
-    if (c >= 0 && c < static_cast<Id>(this->Images.size()) && this->Images[c].locator)
+    if (const CPolyImage* image = imageOf(c))
     {
       double closest[3], dist2 = 0;
       vtkIdType cell = -1;
       int subId = 0;
-      this->Images[c].locator->FindClosestPoint(query.data(), closest, this->Cell, cell, subId, dist2);
+      image->locator->FindClosestPoint(query.data(), closest, this->Cell, cell, subId, dist2);
       if (cell >= 0)
       {
-        consider(this->Images[c].tets[cell]);
+        consider(image->tets[cell]);
       }
     }
   }
@@ -167,12 +170,12 @@ bool DomainImageLocator::map(const Vec3& d, const std::set<Id>& cpolys, Vec3& ma
   double box[6] = { d[0] - r, d[0] + r, d[1] - r, d[1] + r, d[2] - r, d[2] + r };
   for (Id c : cpolys)
   {
-    if (c >= 0 && c < static_cast<Id>(this->Images.size()) && this->Images[c].locator)
+    if (const CPolyImage* image = imageOf(c))
     {
-      this->Images[c].locator->FindCellsWithinBounds(box, this->Candidates);
+      image->locator->FindCellsWithinBounds(box, this->Candidates);
       for (vtkIdType k = 0; k < this->Candidates->GetNumberOfIds(); ++k)
       {
-        consider(this->Images[c].tets[this->Candidates->GetId(k)]);
+        consider(image->tets[this->Candidates->GetId(k)]);
       }
     }
   }
