@@ -27,6 +27,10 @@
 //   1.7 s but its L2 stretch is 1.174 mean / 75.6 max; weighting each volume by its source
 //   volume gives 1.169 / 89.4; the global untangling alone takes 32 s for 1.0776 / 3.554. The
 //   warp is the product, so its shape wins here; the domain images keep the sweeps.
+// - Tried on cube -> larger sphere (stretched, 1,449 inverted after composing; 86 eps updates of
+//   50 L-BFGS iterations, 54.7 s, L2 1.0777 / 3.553 with the defaults), not adopted: 25
+//   iterations per eps 30.6 s but L2 max 4.13; 10 iterations 56 s and L2 1.233 / 278 (a retry);
+//   a first region of 2 rings 272 s with 9 tets left inverted, of 3 rings 45.6 s with L2 max 6.0.
 // - At most three regions (4, 8 and 16 rings; UntanglingOptions::maxRegions), as for the domain
 //   images: each doubling costs more than the one before, up to the whole mesh, and on the
 //   largest pairs that took longer than a session. The warp's field data report what is left.
