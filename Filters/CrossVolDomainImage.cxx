@@ -10,8 +10,6 @@
 #include <vtkSMPTools.h>
 
 #include <algorithm>
-#include <cmath>
-#include <limits>
 #include <map>
 #include <set>
 #include <sstream>
