@@ -278,7 +278,7 @@ std::string checkDecomposed(const ModelComplex& model, const TemplateComplex& ps
 
 std::string mapOntoTemplate(const ModelComplex& model,
   const TemplateComplex& psi,
-  bool untangle,
+  ImageUntangling untangling,
   DomainImage& image,
   vtkAlgorithm* algorithm,
   double begin,
@@ -299,7 +299,7 @@ std::string mapOntoTemplate(const ModelComplex& model,
   image.skeleton = image.mapped;
 
   // Untangling gets the larger share of the progress range when it runs: it costs more.
-  const double middle = untangle ? begin + 0.3 * (end - begin) : end;
+  const double middle = untangling != ImageUntangling::None ? begin + 0.3 * (end - begin) : end;
   algorithm->SetProgressText((name + ": mean value coordinates").c_str());
   const std::string error = mapInteriors(model, psi, image, progressOf(algorithm, begin, middle));
   if (!error.empty())
@@ -308,12 +308,12 @@ std::string mapOntoTemplate(const ModelComplex& model,
   }
   image.invertedBefore = countInverted(mesh, image.domain);
   image.inverted = image.invertedBefore;
-  if (untangle && image.invertedBefore > 0)
+  if (untangling != ImageUntangling::None && image.invertedBefore > 0)
   {
     algorithm->SetProgressText(
       (name + ": untangling " + std::to_string(image.invertedBefore) + " inverted tets").c_str());
     UntanglingOptions options;
-    options.maxRegions = MaxUntanglingRegions;
+    options.maxRegions = untangling == ImageUntangling::Global ? MaxUntanglingRegions : -1; // the sweeps only
     image.untangling = crossvol::untangle(mesh.tets(), mesh.points(), image.domain,
       untanglingFreedom(model, psi, image), options, progressOf(algorithm, middle, end));
     algorithm->SetProgressText((name + ": " + describeUntangling(image.untangling)).c_str());

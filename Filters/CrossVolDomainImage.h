@@ -15,7 +15,12 @@
 // it sliding. It stops after three regions (2, 4 and 8 rings around the folds): on the eight the
 // later regions grow towards the whole image and each costs more than the one before (Untangling.h),
 // so an image may keep a few inverted tets; vtkCrossVolMVCWarp reports them (a warning for the
-// target's), and the warp's own untangling repairs the folds they cause. Sliding changes each model's skeleton map but not what the composition needs: a
+// target's), and the warp's own untangling repairs the folds they cause.
+// The regions run only with ImageUntangling::Global; by default (Local) the local sweeps alone
+// untangle the images, because the regions cost minutes for the last few folds and the warp's
+// untangling takes what the folds left do to it anyway. Measured (hand, 21 anchors, 1.1M tets):
+// the target image's sweeps leave 120 of 28,825 inverted in 3.8 s, its regions took 622 s to
+// reach 24; on the eight's bent copy the regions took 3,990 s for 8,540 -> 4,962. Sliding changes each model's skeleton map but not what the composition needs: a
 // point on a template face is still mapped onto the other model's patch of that face.
 // Measured on the eight with 48 anchors (source image, 703,475 tets, 26,397 inverted): without
 // the local sweeps the untangling had not finished after 45 minutes; the sweeps leave 151 in
@@ -49,13 +54,23 @@ struct DomainImage
 /// Every tet must carry a C-poly (template cell) id; the message names the first that does not.
 std::string checkDecomposed(const ModelComplex& model, const TemplateComplex& psi);
 
-/// Maps `model` onto the template into `image`, then untangles it when `untangle` is set (and it
+/// How a domain image with inverted tets is untangled (vtkCrossVolMVCWarp's Untangle and
+/// GlobalUntangling): not at all, by the local sweeps alone, or by the sweeps and then up to
+/// three of Garanzha's regions (see above).
+enum class ImageUntangling
+{
+  None,
+  Local,
+  Global
+};
+
+/// Maps `model` onto the template into `image`, then untangles it as `untangling` says (when it
 /// has inverted tets); progress over [begin, end] of the algorithm's, and its progress text says
 /// which step runs (prefixed with `role`, e.g. "source"), then how the untangling went. Returns an
 /// error message, empty on success ("aborted" when the user aborted).
 std::string mapOntoTemplate(const ModelComplex& model,
   const TemplateComplex& psi,
-  bool untangle,
+  ImageUntangling untangling,
   DomainImage& image,
   vtkAlgorithm* algorithm,
   double begin,

@@ -38,7 +38,7 @@ std::string prepareModels(vtkUnstructuredGrid* const grids[3],
   crossvol::ModelComplex& target,
   DomainImage& sourceImage,
   DomainImage& targetImage,
-  bool untangle,
+  crossvol::vtkbridge::ImageUntangling untangling,
   vtkAlgorithm* algorithm)
 {
   const char* portNames[3] = {
@@ -66,7 +66,7 @@ std::string prepareModels(vtkUnstructuredGrid* const grids[3],
     if (error.empty())
     {
       error = crossvol::vtkbridge::mapOntoTemplate(
-        *models[m], psi, untangle, *images[m], algorithm, 0.25 * m, 0.25 * (m + 1), m == 0 ? "source" : "target");
+        *models[m], psi, untangling, *images[m], algorithm, 0.25 * m, 0.25 * (m + 1), m == 0 ? "source" : "target");
     }
     if (!error.empty())
     {
@@ -123,7 +123,11 @@ int vtkCrossVolMVCWarp::RequestData(vtkInformation*,
   DomainImage sourceImage;
   DomainImage targetImage;
   const std::string error =
-    prepareModels(grids, source, target, sourceImage, targetImage, this->Untangle, this);
+    prepareModels(grids, source, target, sourceImage, targetImage,
+      !this->Untangle           ? bridge::ImageUntangling::None
+        : this->GlobalUntangling ? bridge::ImageUntangling::Global
+                                 : bridge::ImageUntangling::Local,
+      this);
   if (!error.empty())
   {
     vtkErrorMacro("Cannot warp: " << error);
@@ -183,17 +187,26 @@ int vtkCrossVolMVCWarp::RequestData(vtkInformation*,
     // The composed warp can fold where both domain images are valid (WarpUntangling.h).
     composed = warped;
     this->SetProgressText("untangling the composed warp");
-    const crossvol::UntanglingReport untangling =
-      crossvol::untangleWarp(source, this->FixSkeleton, warped, bridge::progressOf(this, 0.7, 0.95));
-    this->SetProgressText(("composed warp: " + bridge::describeUntangling(untangling)).c_str());
-    if (!untangling.error.empty())
+    const crossvol::WarpUntanglingReport report = crossvol::untangleWarp(source, this->FixSkeleton,
+      this->GlobalUntangling ? crossvol::WarpUntanglingMethod::Global : crossvol::WarpUntanglingMethod::Local,
+      warped, bridge::progressOf(this, 0.7, 0.95));
+    const crossvol::UntanglingReport& untangling = report.untangling;
+    std::string text = "composed warp: " + bridge::describeUntangling(untangling);
+    if (report.shape.sweeps > 0)
     {
-      vtkErrorMacro("Cannot warp: " << (untangling.error == "aborted" ? "" : "cannot untangle the warp: ")
-                                    << untangling.error);
+      text += "; shape: " + std::to_string(report.shape.poorBefore) + " -> " +
+        std::to_string(report.shape.poorAfter) + " poor tets in " + std::to_string(report.shape.sweeps) +
+        " sweeps (" + std::to_string(report.shape.seconds) + " s)";
+    }
+    this->SetProgressText(text.c_str());
+    const bool aborted = untangling.error == "aborted" || report.shape.aborted;
+    if (!untangling.error.empty() || aborted)
+    {
+      vtkErrorMacro("Cannot warp: " << (aborted ? "aborted" : "cannot untangle the warp: " + untangling.error));
       return 1;
     }
     this->InvertedTetsBefore = untangling.invertedBefore;
-    this->WarpUntangleSeconds = untangling.seconds;
+    this->WarpUntangleSeconds = report.seconds;
   }
 
   // Every score is of the final warp, after its untangling.
@@ -251,6 +264,7 @@ void vtkCrossVolMVCWarp::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Untangle: " << this->Untangle << "\n";
   os << indent << "UntangleWarp: " << this->UntangleWarp << "\n";
   os << indent << "FixSkeleton: " << this->FixSkeleton << "\n";
+  os << indent << "GlobalUntangling: " << this->GlobalUntangling << "\n";
   os << indent << "InvertedTets: " << this->InvertedTets << "\n";
   os << indent << "InvertedTetsBefore: " << this->InvertedTetsBefore << "\n";
   os << indent << "WarpUntangleSeconds: " << this->WarpUntangleSeconds << "\n";

@@ -20,8 +20,8 @@
  * Filters/Core/Untangling.h): local max-min-volume sweeps (Freitag and Plassmann 2000;
  * LocalUntangling.h) in which curve and patch points slide along their template edge or in their
  * template face's plane and anchors stay fixed - every C-poly's boundary stays on the template -
- * then, for what they leave, Garanzha et al. 2021 with the model's own tets as reference shapes
- * (CrossVolDomainImage.h).
+ * and, with GlobalUntangling on, then Garanzha et al. 2021 on what they leave, with the model's
+ * own tets as reference shapes (CrossVolDomainImage.h).
  * Each source point's template position is located in the target's domain image among the tets
  * of the same C-poly (CrossVolDomainLocation.h: a vtkStaticCellLocator; the candidate with the
  * largest smallest barycentric coordinate wins, accepted down to -LocationTolerance), and mapped
@@ -30,10 +30,14 @@
  * The composed warp can still fold where both domain images are valid (a source tet whose
  * points land in different target tets), mostly next to the skeleton. So with UntangleWarp on
  * (the default) the last step untangles the warp itself (crossvol::untangleWarp,
- * Filters/Core/WarpUntangling.h): the source tets are the reference shapes, every source boundary
+ * Filters/Core/WarpUntangling.h): by default local sweeps, Garanzha et al.'s regions for what they
+ * leave, then local shape improvement of the worst tets (LocalShapeImprovement.h); with
+ * GlobalUntangling, Garanzha et al.'s optimization around every fold (lower stretch, much
+ * slower: WarpUntangling.h has the measurements). The source tets are the reference shapes, every source boundary
  * point (already on the target surface) and every anchor stay fixed, so anchors stay exact and
  * the boundary fit unchanged. Interior skeleton points (curves, patches) are free by default:
- * measured on the centred sphere (sphere-4+centre, 26735 source tets into 12373, four C-polys),
+ * measured (before the local method, so with what GlobalUntangling does) on the centred sphere
+ * (sphere-4+centre, 26735 source tets into 12373, four C-polys),
  * the composed warp has 251 inverted tets; untangling with the skeleton free takes them to 0 in
  * 1.7 s (L2 stretch mean 1.107 -> 1.004, max 696 -> 3.4), with the skeleton fixed (FixSkeleton
  * on) also to 0 but in 13 s with max 13.0 (mean 1.060): the folds sit against the skeleton, and
@@ -122,6 +126,17 @@ public:
   ///@}
 
   ///@{
+  /// Untangle with Garanzha et al.'s optimization around every fold of the composed warp (and up
+  /// to three of its regions for what the local sweeps leave in each domain image) instead of the
+  /// default local method (see above). Default off: it gives the lower stretch (cube -> larger
+  /// sphere: L2 1.078 / 3.55 against 1.142 / 30.2) but took 49 s there against 9.9 s, and on the
+  /// 125k-tet hand it did not finish in 39 minutes.
+  vtkSetMacro(GlobalUntangling, bool);
+  vtkGetMacro(GlobalUntangling, bool);
+  vtkBooleanMacro(GlobalUntangling, bool);
+  ///@}
+
+  ///@{
   /// Figures of the last update (also in the output's field data).
   vtkGetMacro(InvertedTets, vtkIdType);
   vtkGetMacro(InvertedTetsBefore, vtkIdType);
@@ -154,6 +169,7 @@ protected:
   bool Untangle = true;
   bool UntangleWarp = true;
   bool FixSkeleton = false;
+  bool GlobalUntangling = false;
   vtkIdType InvertedTets = 0;
   vtkIdType InvertedTetsBefore = 0;
   double WarpUntangleSeconds = 0;

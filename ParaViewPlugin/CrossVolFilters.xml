@@ -223,11 +223,15 @@
       </DoubleVectorProperty>
       <IntVectorProperty name="Untangle" command="SetUntangle" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
-        <Documentation>Untangle each domain image with inverted tets before locating: local max-min-volume sweeps (Freitag and Plassmann 2000) with the curve and patch points sliding on their template edge or face and the anchors fixed, then Garanzha et al. 2021 on what they leave.</Documentation>
+        <Documentation>Untangle each domain image with inverted tets before locating: local max-min-volume sweeps (Freitag and Plassmann 2000) with the curve and patch points sliding on their template edge or face and the anchors fixed (with GlobalUntangling, then Garanzha et al. 2021 on what they leave).</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="UntangleWarp" command="SetUntangleWarp" number_of_elements="1" default_values="1">
         <BooleanDomain name="bool"/>
         <Documentation>Untangle the composed warp when it has inverted tets (the source tets as reference shapes), with every source boundary point and every anchor fixed: the last step.</Documentation>
+      </IntVectorProperty>
+      <IntVectorProperty name="GlobalUntangling" command="SetGlobalUntangling" number_of_elements="1" default_values="0" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Untangle with Garanzha et al. 2021 around every fold of the composed warp (and on what the sweeps leave in the domain images) instead of local sweeps, Garanzha's regions for what they leave and local shape improvement: lower stretch, but minutes to hours on 100k+ tets.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="FixSkeleton" command="SetFixSkeleton" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>

@@ -33,8 +33,9 @@
 namespace crossvol::cli
 {
 const char* const MapUsage = R"(usage: crossvol map --source S --source-anchors SA.csv --target T --target-anchors TA.csv
-                    -o MAPPED.vtu [--template TPL.vtu] [--no-stretch] [--target-tets N]
-                    [--target-density F] [--report REPORT.json] [--png PICTURE.png]
+                    -o MAPPED.vtu [--template TPL.vtu] [--no-stretch] [--global-untangling]
+                    [--target-tets N] [--target-density F] [--report REPORT.json]
+                    [--png PICTURE.png]
 
 Warps the source solid S into the target solid T (the cross-parameterization of Kwok & Wang):
 both are decomposed consistently with one template, their curves and patches stretched, and
@@ -52,6 +53,9 @@ still written, naming the stage.
                            and L2Stretch, field data of the warp (InvertedTets, AnchorError, ...)
   --template TPL.vtu       use (and verify) this template instead of building it from the source
   --no-stretch             skip the stretching of curves and patches on both models
+  --global-untangling      untangle with Garanzha et al.'s optimization around every fold
+                           instead of local sweeps: lower stretch, but minutes on 100k tets
+                           (vtkCrossVolMVCWarp::GlobalUntangling)
   --target-tets N          TetGen's size for a source surface: about N tets (default 3000)
   --target-density F       a target surface gets about F * N tets (default 2: the target's
                            domain image must resolve the source's tets, see the README)
@@ -263,6 +267,7 @@ void runMap(const Arguments& arguments, long long sourceTets, long long targetTe
   warp->SetSourceConnection(sourceLast->GetOutputPort());
   warp->SetTargetConnection(targetLast->GetOutputPort());
   warp->SetTemplateConnection(builder->GetOutputPort());
+  warp->SetGlobalUntangling(arguments.has("--global-untangling"));
   {
     StageTimer timer(report, "map");
     ErrorCatcher errors(warp);
@@ -320,7 +325,7 @@ int mapCommand(const std::vector<std::string>& args)
   const Arguments arguments(args,
     { "--source", "--source-anchors", "--target", "--target-anchors", "--template", "-o", "--report",
       "--target-tets", "--target-density", "--png" },
-    { "--no-stretch" });
+    { "--no-stretch", "--global-untangling" });
   if (!arguments.positional().empty())
   {
     throw CliError("unexpected argument '" + arguments.positional()[0] + "' (inputs go with --source, --target)", 2);
@@ -343,6 +348,7 @@ int mapCommand(const std::vector<std::string>& args)
 
   MapReport report;
   report.Stretch = !arguments.has("--no-stretch");
+  report.Inputs.add("global_untangling", arguments.has("--global-untangling"));
   for (const char* option : { "--source", "--source-anchors", "--target", "--target-anchors", "--template" })
   {
     report.Inputs.add(std::string(option).substr(2), arguments.value(option));

@@ -137,7 +137,8 @@ struct UntanglingOptions
   bool retry = true; ///< retry a group left tangled with regular shapes and its sliding points free
   /// Local sweeps before the global untangling (LocalUntangling.h; <= 0: none).
   int localSweeps = 300;
-  /// At most this many regions (2, 4, 8, ... `rings`; <= 0: until the region holds everything).
+  /// At most this many regions (2, 4, 8, ... `rings`; 0: until the region holds everything;
+  /// < 0: none, the local sweeps only).
   int maxRegions = 0;
 };
 

@@ -179,9 +179,8 @@ double UntanglingEnergy::minDeterminant(const Eigen::VectorXd& x, Id* nonPositiv
   return smallest;
 }
 
-double UntanglingEnergy::tetTerm(std::size_t k, const Eigen::VectorXd& x, Eigen::Matrix<double, 3, 4>& perVertex) const
+double tetEnergy(const Eigen::Matrix3d& j, double eps, double lambda, Eigen::Matrix3d& dj)
 {
-  const Eigen::Matrix3d j = this->jacobian(k, x);
   const double d = j.determinant();
   // Cofactor matrix = d(det J)/dJ, column i = J.col(i+1) x J.col(i+2); valid at d = 0 too.
   Eigen::Matrix3d cofactor;
@@ -189,17 +188,23 @@ double UntanglingEnergy::tetTerm(std::size_t k, const Eigen::VectorXd& x, Eigen:
   {
     cofactor.col(i) = j.col((i + 1) % 3).cross(j.col((i + 2) % 3));
   }
-  const double c = chi(d, this->Eps);
-  const double dc = c / std::sqrt(this->Eps * this->Eps + d * d); // chi'(d)
+  const double c = chi(d, eps);
+  const double dc = c / std::sqrt(eps * eps + d * d); // chi'(d)
   const double frobenius = j.squaredNorm();
   const double c23 = std::cbrt(c * c);
   const double shape = frobenius / c23;
   const double volume = (d * d + 1.0) / c;
-  const Eigen::Matrix3d dj = (2.0 / c23) * j +
-    (-(2.0 / 3.0) * shape * dc / c + this->Lambda * (2.0 * d - volume * dc) / c) * cofactor;
+  dj = (2.0 / c23) * j + (-(2.0 / 3.0) * shape * dc / c + lambda * (2.0 * d - volume * dc) / c) * cofactor;
+  return shape + lambda * volume;
+}
+
+double UntanglingEnergy::tetTerm(std::size_t k, const Eigen::VectorXd& x, Eigen::Matrix<double, 3, 4>& perVertex) const
+{
+  Eigen::Matrix3d dj;
+  const double f = tetEnergy(this->jacobian(k, x), this->Eps, this->Lambda, dj);
   // dE/dp_v = dj N_v for each vertex v of the tet.
   perVertex = this->Weights[k] * dj * this->Shapes[k].transpose();
-  return this->Weights[k] * (shape + this->Lambda * volume);
+  return this->Weights[k] * f;
 }
 
 double UntanglingEnergy::operator()(const Eigen::VectorXd& x, Eigen::VectorXd& gradient) const

@@ -17,6 +17,9 @@ namespace crossvol
 /// chi(D, eps) = (D + sqrt(eps^2 + D^2)) / 2: positive for every D once eps > 0.
 double chi(double d, double eps);
 
+/// f_eps(J) of Untangling.h for one tet (unweighted), and its derivative dF/dJ into `dj`.
+double tetEnergy(const Eigen::Matrix3d& j, double eps, double lambda, Eigen::Matrix3d& dj);
+
 /// The factor that scales the reference solid `tets` on `reference` to the volume of the current
 /// one on `positions` (Untangling.h); 1 when that is no positive finite number.
 double referenceScale(const std::vector<Tet>& tets, const std::vector<Vec3>& reference, const std::vector<Vec3>& positions);

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "WarpUntangling.h"
 
+#include "Stopwatch.h"
+
 #include <algorithm>
 
 namespace crossvol
@@ -49,16 +51,32 @@ std::vector<char> fixedWarpPoints(const ModelComplex& source, bool fixSkeleton)
   return fixed;
 }
 
-UntanglingReport untangleWarp(const ModelComplex& source,
+WarpUntanglingReport untangleWarp(const ModelComplex& source,
   bool fixSkeleton,
+  WarpUntanglingMethod method,
   std::vector<Vec3>& warped,
   const ProgressCallback& progress)
 {
+  const Stopwatch watch;
+  const std::vector<char> fixed = fixedWarpPoints(source, fixSkeleton);
+  const bool local = method == WarpUntanglingMethod::Local;
   UntanglingOptions options;
-  options.rings = 4;       // see the header
-  options.localSweeps = 0; // the same
-  options.maxRegions = 3;   // the same
-  return untangle(source.mesh, warped, fixedWarpPoints(source, fixSkeleton), options, progress);
+  options.rings = 4;                     // see the header
+  options.localSweeps = local ? 300 : 0; // the same
+  options.maxRegions = 3;                // the same
+  // Local: the untangling reports over the first 80% of the progress, the shape sweeps the rest.
+  const auto part = [&progress](double from, double to) -> ProgressCallback {
+    return [&progress, from, to](double f) { return !progress || progress(from + f * (to - from)); };
+  };
+  WarpUntanglingReport report;
+  report.untangling = untangle(source.mesh, warped, fixed, options, part(0.0, local ? 0.8 : 1.0));
+  const UntanglingReport& untangling = report.untangling;
+  if (local && untangling.error.empty() && untangling.invertedBefore > 0 && untangling.invertedAfter == 0)
+  {
+    report.shape = improveShapeLocally(source.mesh.tets(), source.mesh.points(), warped, fixed, {}, part(0.8, 1.0));
+  }
+  report.seconds = watch.seconds();
+  return report;
 }
 
 double largestSkeletonMove(const ModelComplex& source, const std::vector<Vec3>& before, const std::vector<Vec3>& after)

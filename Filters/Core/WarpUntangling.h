@@ -7,6 +7,26 @@
 // inverted with both domain images untangled).
 //
 // Decisions:
+// Two methods (WarpUntanglingMethod), because on large models the better one never finishes:
+// - Local (the default): the local sweeps (LocalUntangling.h) take the folds out, Garanzha's
+//   regions (4, 8, 16 rings, Untangling.h) get only what the sweeps leave, and the local shape
+//   improvement (LocalShapeImprovement.h) then takes out the slivers the sweeps made. Measured on
+//   cube -> larger sphere (8 corners + centre, stretched, 106,787 warped tets, 1,487 inverted
+//   after composing; domain images with local sweeps only, see CrossVolDomainImage.h): the sweeps
+//   leave 20 in 0.05 s, one 4-ring region (2,652 free points, 827 L-BFGS iterations) takes them
+//   in 3.5 s, the shape sweeps lower the worst tet energy 164,833 -> 338 in 5 s; L2 stretch
+//   1.142 mean / 30.2 max, map stage 9.9 s. Without the shape sweeps 1.175 / 78.0.
+// - Global: Garanzha's untangling of every free point near the folds, no local sweeps. Its
+//   L-BFGS runs reshape the whole interior towards the source tets, which is why its stretch is
+//   lower (cube: 1.078 / 3.55) than the composed MVC maps' own (1.164 / 76.7 before untangling),
+//   but it costs 49 s on the cube, and on the hand (1.1M tets) it ran for over 39 minutes
+//   without finishing.
+//   Tried to get its shape from the local result, not adopted: a global L-BFGS run on the same
+//   energy with eps at its floor, from the swept warp: energy 9.57 -> 6.92 in 1,000 iterations
+//   (29.6 s), L2 1.174 / 77.9 (unchanged); the Global schedule cut to 10 or 20 eps updates and
+//   then the sweeps: 1.109 / 15.0 in 30 s and 1.119 / 23.0 in 34 s.
+//
+// Decisions:
 // - Reference shapes: the source tets (the warp should look like the identity on them, up to
 //   scale).
 // - Fixed: every source boundary point (the composed warp put it on the target surface: the
@@ -14,15 +34,15 @@
 //   points of no tet (no shape to untangle), and with `fixSkeleton` every interior skeleton
 //   point (curve edges, patch faces) too, which keeps the C-poly correspondence exact but leaves
 //   the untangler less room; vtkCrossVolMVCWarp.h has the measured choice.
-// - First region: 4 vertex rings around the inverted tets instead of untangle's 2. The warp's
-//   folds lie along the whole skeleton, and a 2-ring region's held rim leaves too little room:
+// - First region (both methods): 4 vertex rings around the inverted tets instead of untangle's 2.
+//   The warp's folds lie along the whole skeleton, and a 2-ring region's held rim leaves too little room:
 //   on the centred sphere 2 rings took 15.8 s (79 eps updates), 4 rings 1.7 s (13), the same
 //   result as every interior point at once; still a region, for large meshes with few folds.
 //   (The domain images keep 2 rings: there 4 rings and the whole image were slower, 6.7 and
 //   5.8 s against 4.0 s.) Single-threaded: at 1.7 s a split over this machine's 2 shared cores
 //   would save under a second.
-// - No local sweeps (UntanglingOptions::localSweeps = 0; LocalUntangling.h): they make the warp
-//   valid fast but not like its source. Measured on cube -> larger sphere (8 corners + centre,
+// - Global has no local sweeps (UntanglingOptions::localSweeps = 0; LocalUntangling.h): they make
+//   the warp valid fast but not like its source. Measured on cube -> larger sphere (8 corners + centre,
 //   94k source tets, 1,481 inverted after composing): with the sweeps the warp untangles in
 //   1.7 s but its L2 stretch is 1.174 mean / 75.6 max; weighting each volume by its source
 //   volume gives 1.169 / 89.4; the global untangling alone takes 32 s for 1.0776 / 3.554. The
@@ -37,6 +57,7 @@
 #pragma once
 
 #include "CellComplex.h"
+#include "LocalShapeImprovement.h"
 #include "Untangling.h"
 
 #include <vector>
@@ -49,10 +70,24 @@ std::vector<char> skeletonPoints(const ModelComplex& source);
 /// Per source point: stays where the composed warp put it (see above).
 std::vector<char> fixedWarpPoints(const ModelComplex& source, bool fixSkeleton);
 
+enum class WarpUntanglingMethod
+{
+  Local, ///< local sweeps, Garanzha's regions for what they leave, local shape improvement
+  Global ///< Garanzha's regions around every fold (see above)
+};
+
+struct WarpUntanglingReport
+{
+  UntanglingReport untangling; ///< invertedBefore: the composed warp's count
+  LocalShapeReport shape;      ///< Local only (0 sweeps otherwise)
+  double seconds = 0;          ///< both
+};
+
 /// Untangles `warped` (per source point: its warped position) in place; a warp with no inverted
-/// tet is returned unchanged. The report's invertedBefore is the composed warp's count.
-UntanglingReport untangleWarp(const ModelComplex& source,
+/// tet is returned unchanged.
+WarpUntanglingReport untangleWarp(const ModelComplex& source,
   bool fixSkeleton,
+  WarpUntanglingMethod method,
   std::vector<Vec3>& warped,
   const ProgressCallback& progress = {});
 

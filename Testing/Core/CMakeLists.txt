@@ -23,6 +23,7 @@ set(crossvol_core_tests
   TestStretching
   TestUntangling
   TestLocalUntangling
+  TestLocalShapeImprovement
   TestWarpUntangling
   TestMapQuality
   TestMeanValueInterpolation

@@ -174,6 +174,16 @@ TEST(Untangling, TheLocalSweepsComeFirstAndTheGlobalUntanglingGetsWhatIsLeft)
   EXPECT_LE(hopeless.invertedAfterLocal, hopeless.invertedBefore);
   EXPECT_GE(hopeless.regions, 1);
   EXPECT_LE(hopeless.invertedAfter, hopeless.invertedAfterLocal);
+  // With maxRegions < 0 the sweeps alone run: what they leave stays.
+  std::vector<Vec3> sweptOnly = mirroredBoundary(mesh, fixed);
+  options.maxRegions = -1;
+  const UntanglingReport local = untangle(mesh, sweptOnly, fixed, options);
+  EXPECT_EQ(local.error, "");
+  EXPECT_EQ(local.regions, 0);
+  EXPECT_EQ(local.iterations, 0);
+  EXPECT_EQ(local.invertedAfter, local.invertedAfterLocal);
+  EXPECT_EQ(local.invertedAfterLocal, hopeless.invertedAfterLocal);
+  EXPECT_EQ(countNonPositive(mesh.tets(), sweptOnly), local.invertedAfter);
 }
 
 TEST(Untangling, AValidMapIsReturnedUnchanged)

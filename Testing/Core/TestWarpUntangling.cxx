@@ -4,7 +4,8 @@
 // tets, mapped by an affine map with some interior vertices pushed through their stars. With the
 // boundary and the anchors fixed the warp comes out with no inverted tet (exact orientation),
 // those points bit-identical; with the skeleton fixed too, every curve and patch point stays as
-// well; a valid warp is returned unchanged; the fixed flags are exactly boundary + anchors
+// well; a valid warp is returned unchanged (all three with both methods; the local one's shape
+// sweeps run after an untangling only); the fixed flags are exactly boundary + anchors
 // (+ skeleton), and the skeleton's largest move is measured on exactly the skeleton points.
 #include "WarpUntangling.h"
 
@@ -121,7 +122,18 @@ TEST(WarpUntangling, FixedPointsAreTheBoundaryTheAnchorsAndOnRequestTheSkeleton)
   EXPECT_GT(freeInterior, 0);
 }
 
-TEST(WarpUntangling, PushedPointsComeBackWithTheBoundaryAndAnchorsFixed)
+/// Each test runs with both methods (WarpUntangling.h).
+class WarpUntanglingMethods : public ::testing::TestWithParam<WarpUntanglingMethod>
+{
+};
+
+INSTANTIATE_TEST_SUITE_P(WarpUntangling, WarpUntanglingMethods,
+  ::testing::Values(WarpUntanglingMethod::Local, WarpUntanglingMethod::Global),
+  [](const ::testing::TestParamInfo<WarpUntanglingMethod>& info) {
+    return info.param == WarpUntanglingMethod::Local ? std::string("Local") : std::string("Global");
+  });
+
+TEST_P(WarpUntanglingMethods, PushedPointsComeBackWithTheBoundaryAndAnchorsFixed)
 {
   const ModelComplex& model = grid();
   const std::vector<char> fixed = fixedWarpPoints(model, false);
@@ -139,10 +151,13 @@ TEST(WarpUntangling, PushedPointsComeBackWithTheBoundaryAndAnchorsFixed)
   ASSERT_TRUE(std::any_of(pushed.begin(), pushed.end(), [&](Id v) { return skeleton[v] != 0; }))
     << "the test needs pushed skeleton points";
 
-  const UntanglingReport report = untangleWarp(model, false, warped);
-  std::printf("warp untangling, Kuhn grid: %d tets, %zu pushed points, inverted %d -> %d, %d regions, %.3f s\n",
+  const WarpUntanglingReport both = untangleWarp(model, false, GetParam(), warped);
+  const UntanglingReport& report = both.untangling;
+  std::printf("warp untangling, Kuhn grid: %d tets, %zu pushed points, inverted %d -> %d, %d regions, "
+              "%d shape sweeps, %.3f s\n",
     model.mesh.numberOfTets(), pushed.size(), report.invertedBefore, report.invertedAfter, report.regions,
-    report.seconds);
+    both.shape.sweeps, both.seconds);
+  EXPECT_EQ(both.shape.sweeps > 0, GetParam() == WarpUntanglingMethod::Local);
   expectUntangled(report, warped, invertedBefore);
   double skeletonMove = 0;
   for (std::size_t v = 0; v < fixed.size(); ++v)
@@ -158,7 +173,7 @@ TEST(WarpUntangling, PushedPointsComeBackWithTheBoundaryAndAnchorsFixed)
   EXPECT_DOUBLE_EQ(largestSkeletonMove(model, before, warped), skeletonMove);
 }
 
-TEST(WarpUntangling, WithTheSkeletonFixedOnlyPointsOffItMove)
+TEST_P(WarpUntanglingMethods, WithTheSkeletonFixedOnlyPointsOffItMove)
 {
   const ModelComplex& model = grid();
   const std::vector<char> fixed = fixedWarpPoints(model, true);
@@ -173,7 +188,7 @@ TEST(WarpUntangling, WithTheSkeletonFixedOnlyPointsOffItMove)
   const Id invertedBefore = countNonPositive(model.mesh, warped);
   ASSERT_GE(invertedBefore, 10) << pushed.size() << " pushed points";
 
-  const UntanglingReport report = untangleWarp(model, true, warped);
+  const UntanglingReport report = untangleWarp(model, true, GetParam(), warped).untangling;
   expectUntangled(report, warped, invertedBefore);
   const std::vector<char> skeleton = curveAndPatchPoints(model);
   Id moved = 0;
@@ -190,12 +205,14 @@ TEST(WarpUntangling, WithTheSkeletonFixedOnlyPointsOffItMove)
   EXPECT_EQ(largestSkeletonMove(model, before, warped), 0.0);
 }
 
-TEST(WarpUntangling, AValidWarpIsKeptBitForBit)
+TEST_P(WarpUntanglingMethods, AValidWarpIsKeptBitForBit)
 {
   const ModelComplex& model = grid();
   std::vector<Vec3> warped = affineWarp(model.mesh);
   const std::vector<Vec3> before = warped;
-  const UntanglingReport report = untangleWarp(model, false, warped);
+  const WarpUntanglingReport both = untangleWarp(model, false, GetParam(), warped);
+  const UntanglingReport& report = both.untangling;
+  EXPECT_EQ(both.shape.sweeps, 0);
   EXPECT_EQ(report.error, "");
   EXPECT_EQ(report.invertedBefore, 0);
   EXPECT_EQ(report.invertedAfter, 0);

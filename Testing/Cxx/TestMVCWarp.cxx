@@ -361,6 +361,22 @@ TEST(MVCWarp, CentredSphereIntoACoarserCopy)
   ASSERT_FALSE(progress.empty());
   EXPECT_TRUE(std::is_sorted(progress.begin(), progress.end()));
   EXPECT_DOUBLE_EQ(progress.back(), 1.0);
+
+  // The same pair with GlobalUntangling: as valid, and no more stretched than the local method
+  // (Garanzha's optimization reshapes the whole interior; WarpUntangling.h).
+  EXPECT_FALSE(warp->GetGlobalUntangling());
+  vtkNew<vtkCrossVolMVCWarp> global;
+  global->GlobalUntanglingOn();
+  pair.connect(global);
+  ASSERT_TRUE(updateCollectingErrors(global).empty());
+  printWarp("centred sphere, global untangling", global);
+  EXPECT_EQ(global->GetInvertedTetsBefore(), warp->GetInvertedTetsBefore());
+  EXPECT_EQ(global->GetInvertedTets(), 0);
+  EXPECT_EQ(countNonPositiveTets(global->GetOutput()), 0);
+  EXPECT_LE(global->GetAnchorError(), 1e-12);
+  EXPECT_LE(global->GetBoundaryFit(), 1e-9);
+  EXPECT_LE(global->GetL2StretchMean(), warp->GetL2StretchMean());
+  EXPECT_LE(global->GetL2StretchMax(), warp->GetL2StretchMax());
 }
 
 // A measurement, not part of the suite (about 40 s): every untangling switched off and on, and

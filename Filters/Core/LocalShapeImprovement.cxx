@@ -1,0 +1,350 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "LocalShapeImprovement.h"
+
+#include "ExactPredicates.h"
+#include "Stopwatch.h"
+#include "TetStars.h"
+#include "UntanglingEnergy.h"
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace crossvol
+{
+namespace
+{
+Eigen::Vector3d vectorOf(const Vec3& p)
+{
+  return { p[0], p[1], p[2] };
+}
+
+/// A tet's reference shape: J = sum_k p_k N.row(k), and its weight (reference volume).
+struct TetShape
+{
+  Eigen::Matrix<double, 4, 3> n;
+  double weight = 0;
+};
+
+std::vector<TetShape> shapesOf(const std::vector<Tet>& tets, const std::vector<Vec3>& reference, double scale)
+{
+  std::vector<TetShape> shapes(tets.size());
+  for (std::size_t k = 0; k < tets.size(); ++k)
+  {
+    const Tet& t = tets[k];
+    Eigen::Matrix3d edges;
+    for (int i = 0; i < 3; ++i)
+    {
+      edges.col(i) = scale * (vectorOf(reference[t[i + 1]]) - vectorOf(reference[t[0]]));
+    }
+    const Eigen::Matrix3d inverse = edges.inverse();
+    shapes[k].n.row(0) = -inverse.colwise().sum();
+    shapes[k].n.bottomRows<3>() = inverse;
+    shapes[k].weight = edges.determinant() / 6.0;
+  }
+  return shapes;
+}
+
+/// The star energy of one vertex as a function of its position, the rest of the map held.
+class StarEnergy
+{
+public:
+  StarEnergy(const std::vector<Tet>& tets, const std::vector<TetShape>& shapes, const TetStars& star,
+    const std::vector<Vec3>& positions, double lambda)
+    : Tets(tets)
+    , Shapes(shapes)
+    , Star(star)
+    , Positions(positions)
+    , Lambda(lambda)
+  {
+  }
+
+  /// f of tet k in the current positions.
+  double tetValue(Id k) const
+  {
+    Eigen::Matrix3d dj;
+    const Eigen::Matrix3d j = this->jacobian(k, -1, Eigen::Vector3d::Zero());
+    return j.determinant() > 0 ? tetEnergy(j, 0.0, this->Lambda, dj) : std::numeric_limits<double>::infinity();
+  }
+
+  /// The weighted energy of v's star with v at x, +inf when a star tet is not positive; its
+  /// gradient with respect to x into `gradient` when given.
+  double operator()(Id v, const Eigen::Vector3d& x, Eigen::Vector3d* gradient) const
+  {
+    double energy = 0;
+    if (gradient)
+    {
+      gradient->setZero();
+    }
+    for (Id i = this->Star.Offsets[v]; i < this->Star.Offsets[v + 1]; ++i)
+    {
+      const Id k = this->Star.Tets[i];
+      const Eigen::Matrix3d j = this->jacobian(k, v, x);
+      if (!(j.determinant() > 0))
+      {
+        return std::numeric_limits<double>::infinity();
+      }
+      Eigen::Matrix3d dj;
+      const TetShape& shape = this->Shapes[k];
+      energy += shape.weight * tetEnergy(j, 0.0, this->Lambda, dj);
+      if (gradient)
+      {
+        const int local = static_cast<int>(std::find(this->Tets[k].begin(), this->Tets[k].end(), v) - this->Tets[k].begin());
+        *gradient += shape.weight * dj * shape.n.row(local).transpose();
+      }
+    }
+    return energy;
+  }
+
+  /// Mean distance from v to the other points of its star: the scale of its steps.
+  double edgeScale(Id v) const
+  {
+    double sum = 0;
+    int count = 0;
+    for (Id i = this->Star.Offsets[v]; i < this->Star.Offsets[v + 1]; ++i)
+    {
+      for (Id u : this->Tets[this->Star.Tets[i]])
+      {
+        if (u != v)
+        {
+          sum += distance(this->Positions[u], this->Positions[v]);
+          ++count;
+        }
+      }
+    }
+    return count > 0 ? sum / count : 0.0;
+  }
+
+  bool starIsPositive(Id v, const Eigen::Vector3d& x) const
+  {
+    const Vec3 at{ x[0], x[1], x[2] };
+    for (Id i = this->Star.Offsets[v]; i < this->Star.Offsets[v + 1]; ++i)
+    {
+      const Tet& t = this->Tets[this->Star.Tets[i]];
+      const auto p = [&](int k) -> const Vec3& { return t[k] == v ? at : this->Positions[t[k]]; };
+      if (orientation(p(0), p(1), p(2), p(3)) <= 0)
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+private:
+  /// J of tet k, with point v (when a vertex of it) at x.
+  Eigen::Matrix3d jacobian(Id k, Id v, const Eigen::Vector3d& x) const
+  {
+    Eigen::Matrix3d j = Eigen::Matrix3d::Zero();
+    for (int i = 0; i < 4; ++i)
+    {
+      const Id u = this->Tets[k][i];
+      j += (u == v ? x : vectorOf(this->Positions[u])) * this->Shapes[k].n.row(i);
+    }
+    return j;
+  }
+
+  const std::vector<Tet>& Tets;
+  const std::vector<TetShape>& Shapes;
+  const TetStars& Star;
+  const std::vector<Vec3>& Positions;
+  const double Lambda;
+};
+
+/// The Hessian of v's star energy at x by forward differences of the gradient (`gradient` is
+/// the one at x), symmetrized; false when a difference leaves the positive tets.
+bool hessianAt(const StarEnergy& energy, Id v, const Eigen::Vector3d& x, const Eigen::Vector3d& gradient, double h,
+  Eigen::Matrix3d& hessian)
+{
+  for (int a = 0; a < 3; ++a)
+  {
+    Eigen::Vector3d moved;
+    Eigen::Vector3d step = Eigen::Vector3d::Zero();
+    step[a] = h;
+    if (!std::isfinite(energy(v, x + step, &moved)))
+    {
+      return false;
+    }
+    hessian.col(a) = (moved - gradient) / h;
+  }
+  hessian = 0.5 * (hessian + hessian.transpose()).eval();
+  return true;
+}
+
+/// A descent direction from the Hessian made positive definite (identity added), or the
+/// negative gradient when the Hessian is not available.
+Eigen::Vector3d newtonDirection(const Eigen::Matrix3d* hessian, const Eigen::Vector3d& gradient)
+{
+  if (hessian)
+  {
+    const double size = std::max(hessian->diagonal().cwiseAbs().maxCoeff(), 1e-300);
+    double shift = 0;
+    for (int attempt = 0; attempt < 20; ++attempt)
+    {
+      const Eigen::LLT<Eigen::Matrix3d> llt(*hessian + shift * Eigen::Matrix3d::Identity());
+      if (llt.info() == Eigen::Success)
+      {
+        return -llt.solve(gradient);
+      }
+      shift = shift == 0 ? 1e-8 * size : 10 * shift;
+    }
+  }
+  return -gradient;
+}
+
+struct Visit
+{
+  Eigen::Vector3d position;
+  double before = 0, after = 0;
+};
+
+/// Newton steps on v's star energy from its current position (see the header).
+Visit visit(const StarEnergy& energy, Id v, const Vec3& start, const LocalShapeOptions& options)
+{
+  Visit result;
+  result.position = vectorOf(start);
+  Eigen::Vector3d gradient;
+  result.before = energy(v, result.position, &gradient);
+  result.after = result.before;
+  const double h = 1e-6 * energy.edgeScale(v);
+  if (!std::isfinite(result.before) || !(h > 0))
+  {
+    return result;
+  }
+  for (int step = 0; step < options.newtonSteps; ++step)
+  {
+    Eigen::Matrix3d hessian;
+    const bool haveHessian = hessianAt(energy, v, result.position, gradient, h, hessian);
+    Eigen::Vector3d direction = newtonDirection(haveHessian ? &hessian : nullptr, gradient);
+    if (!haveHessian)
+    {
+      direction *= energy.edgeScale(v) / std::max(direction.norm(), 1e-300); // one edge length at most
+    }
+    const double slope = direction.dot(gradient);
+    if (!(slope < 0))
+    {
+      break;
+    }
+    bool stepped = false;
+    double t = 1.0;
+    for (int k = 0; k < options.lineSearchSteps && !stepped; ++k, t *= 0.5)
+    {
+      const Eigen::Vector3d trial = result.position + t * direction;
+      Eigen::Vector3d trialGradient;
+      const double e = energy(v, trial, &trialGradient);
+      if (std::isfinite(e) && e <= result.after + 1e-4 * t * slope)
+      {
+        result.position = trial;
+        result.after = e;
+        gradient = trialGradient;
+        stepped = true;
+      }
+    }
+    if (!stepped)
+    {
+      break;
+    }
+  }
+  return result;
+}
+} // namespace
+
+LocalShapeReport improveShapeLocally(const std::vector<Tet>& tets,
+  const std::vector<Vec3>& reference,
+  std::vector<Vec3>& positions,
+  const std::vector<char>& fixed,
+  const LocalShapeOptions& options,
+  const ProgressCallback& progress)
+{
+  const Stopwatch watch;
+  LocalShapeReport report;
+  if (reference.size() != positions.size() || fixed.size() != positions.size())
+  {
+    report.error = "the reference positions, current positions and fixed flags differ in size";
+    return report;
+  }
+  Id inverted = 0;
+  for (const Tet& t : tets)
+  {
+    for (Id v : t)
+    {
+      if (v < 0 || static_cast<std::size_t>(v) >= positions.size())
+      {
+        report.error = "a tet has a point out of range";
+        return report;
+      }
+    }
+    if (orientation(reference[t[0]], reference[t[1]], reference[t[2]], reference[t[3]]) <= 0)
+    {
+      report.error = "a reference tet is not positive: it defines no shape";
+      return report;
+    }
+    inverted += orientation(positions[t[0]], positions[t[1]], positions[t[2]], positions[t[3]]) <= 0 ? 1 : 0;
+  }
+  if (inverted > 0)
+  {
+    report.error = "the map has " + std::to_string(inverted) + " inverted tets: untangle it first";
+    return report;
+  }
+  const std::vector<TetShape> shapes = shapesOf(tets, reference, referenceScale(tets, reference, positions));
+  const TetStars star(tets, positions.size());
+  const StarEnergy energy(tets, shapes, star, positions, options.lambda);
+  // The worst tets and their movable vertices, found again before each sweep.
+  std::vector<char> active(positions.size(), 0);
+  const auto findPoor = [&](double& worst) {
+    Id poor = 0;
+    worst = 0;
+    std::fill(active.begin(), active.end(), 0);
+    for (std::size_t k = 0; k < tets.size(); ++k)
+    {
+      const double f = energy.tetValue(static_cast<Id>(k));
+      worst = std::max(worst, f);
+      if (f > options.poorEnergy)
+      {
+        ++poor;
+        for (Id v : tets[k])
+        {
+          active[v] = !fixed[v];
+        }
+      }
+    }
+    return poor;
+  };
+  report.poorBefore = findPoor(report.worstBefore);
+  report.poorAfter = report.poorBefore;
+  report.worstAfter = report.worstBefore;
+  while (report.sweeps < options.maxSweeps && report.poorAfter > 0)
+  {
+    ++report.sweeps;
+    Id significant = 0;
+    for (std::size_t v = 0; v < positions.size(); ++v)
+    {
+      if (!active[v])
+      {
+        continue;
+      }
+      const Id id = static_cast<Id>(v);
+      const Visit moved = visit(energy, id, positions[v], options);
+      if (moved.after < moved.before && energy.starIsPositive(id, moved.position))
+      {
+        positions[v] = { moved.position[0], moved.position[1], moved.position[2] };
+        ++report.moves;
+        significant += moved.after < (1.0 - options.tolerance) * moved.before ? 1 : 0;
+      }
+    }
+    report.poorAfter = findPoor(report.worstAfter);
+    if (progress && !progress(static_cast<double>(report.sweeps) / options.maxSweeps))
+    {
+      report.aborted = true;
+      break;
+    }
+    if (significant == 0)
+    {
+      break;
+    }
+  }
+  report.seconds = watch.seconds();
+  return report;
+}
+} // namespace crossvol

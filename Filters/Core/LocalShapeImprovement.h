@@ -1,0 +1,76 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Local shape improvement of a foldover-free tet map (issue 5): sweeps over the movable vertices
+// of the map's worst tets, each moved to the minimum of its star's untangling energy in the
+// barrier regime (UntanglingEnergy.h's f with eps = 0: tr(J^T J) / D^(2/3) + lambda (D^2 + 1) / D)
+// with the rest of the star held. What the local untangling sweeps (LocalUntangling.h) leave is
+// valid but has slivers (their steps only maximize the smallest volume); this takes them out
+// at the cost of a few Newton steps per vertex.
+//
+// Decisions:
+// - Local, not global: measured on cube -> larger sphere (106,787 warped tets, valid after the
+//   local untangling sweeps, L2 stretch 1.175 mean / 78.0 max), a global L-BFGS run on the same
+//   energy over the 16,385 free points within 4 rings of the folds lowered the energy from 9.57
+//   to 6.92 in 1,000 iterations (29.6 s) and the L2 stretch not at all (1.174 / 77.9): its steps
+//   are throttled by the few slivers whose terms dominate the energy and its gradient. Per
+//   vertex, a sliver's barrier is a 3-unknown problem that Newton solves in a few steps.
+// - Worst tets: f > `poorEnergy` (default 10, twice f of an isometry, 3 + 2 lambda = 5). Each
+//   sweep visits the movable vertices of those tets, in id order (Gauss-Seidel); a sweep's
+//   worst tets are found again after the previous one (moving a vertex changes its neighbours'
+//   tets).
+// - Reference shapes: each tet's own in `reference`, scaled as Untangling.h does (the reference
+//   solid at the current solid's volume), weighted by reference volume within a star.
+// - Newton on the vertex's 3 coordinates: the Hessian by forward differences of the analytic
+//   gradient (the star is small; an analytic Hessian of f would be most of this file), made
+//   positive definite by adding a multiple of the identity when it is not; Armijo backtracking
+//   with every star tet kept positive (floating point) on the way.
+// - Never worse, never invalid: a vertex's move is taken only when its star's energy falls and
+//   every star tet is positive by the exact orientation (ExactPredicates.h); the map starts
+//   foldover-free (a map with inverted tets is returned unchanged, with its count in the report).
+// - 30 sweeps at most by default. Measured on the cube's warp above: the worst tet energy goes
+//   164,833 -> 338 and the poor tets 25,631 -> 7,121 in 30 sweeps (5.0 s, L2 1.1420 / 30.2); 10
+//   sweeps leave 9,400 poor tets (2.3 s, L2 1.1422 / 39.8). The mean hardly moves: the shape
+//   sweeps take out slivers, the bulk of the warp stays the composed MVC maps'.
+// - Bounded: `maxSweeps` sweeps, `newtonSteps` steps per visit, `lineSearchSteps` halvings per step;
+//   a sweep that lowers no star's energy by more than `tolerance` (relative) ends the sweeps.
+#pragma once
+
+#include "Untangling.h"
+
+#include <string>
+#include <vector>
+
+namespace crossvol
+{
+struct LocalShapeOptions
+{
+  double lambda = 1.0;
+  double poorEnergy = 10.0; ///< tets with f above this are improved (f = 5 for an isometry)
+  int maxSweeps = 30;
+  int newtonSteps = 4;
+  int lineSearchSteps = 30;
+  double tolerance = 1e-3; ///< a move that lowers its star's energy by less (relative) does not count
+};
+
+struct LocalShapeReport
+{
+  std::string error;    ///< non-empty: bad input or an inverted input tet (nothing moved)
+  Id poorBefore = 0;    ///< tets with f > poorEnergy in the input
+  Id poorAfter = 0;
+  double worstBefore = 0; ///< largest f over the tets
+  double worstAfter = 0;
+  int sweeps = 0;
+  Id moves = 0;         ///< vertex moves taken
+  bool aborted = false; ///< the progress callback asked to stop (the moves so far are kept)
+  double seconds = 0;
+};
+
+/// Improves the worst tets of the foldover-free map `positions` on `tets` (reference shapes from
+/// `reference`) by moving its free points (fixed[v] == 0) one at a time; fixed points never move.
+/// `progress` receives the fraction of maxSweeps done.
+LocalShapeReport improveShapeLocally(const std::vector<Tet>& tets,
+  const std::vector<Vec3>& reference,
+  std::vector<Vec3>& positions,
+  const std::vector<char>& fixed,
+  const LocalShapeOptions& options = {},
+  const ProgressCallback& progress = {});
+} // namespace crossvol

@@ -1,0 +1,157 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The local shape improvement (LocalShapeImprovement.h): on the pushed ball after the local
+// untangling sweeps it keeps the map foldover-free (exact count), lowers the worst tet's energy
+// and the number of poor tets, never moves a fixed point; a sliver made by flattening one star is
+// taken out; a valid map with no poor tet, an inverted map and bad input are left as they are.
+#include "LocalShapeImprovement.h"
+#include "LocalUntangling.h"
+#include "UntanglingEnergy.h"
+
+#include "TestMeshes.h"
+#include "UntanglingTestCases.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+
+using namespace crossvol;
+using namespace crossvol::test;
+
+namespace
+{
+/// The largest f over the tets of the map (reference shapes at the current volume).
+double worstEnergy(const std::vector<Tet>& tets, const std::vector<Vec3>& reference, const std::vector<Vec3>& positions)
+{
+  const double scale = referenceScale(tets, reference, positions);
+  double worst = 0;
+  for (const Tet& t : tets)
+  {
+    Eigen::Matrix3d edges, current;
+    for (int i = 0; i < 3; ++i)
+    {
+      const Vec3 e = scale * (reference[t[i + 1]] - reference[t[0]]);
+      const Vec3 c = positions[t[i + 1]] - positions[t[0]];
+      edges.col(i) = Eigen::Vector3d(e[0], e[1], e[2]);
+      current.col(i) = Eigen::Vector3d(c[0], c[1], c[2]);
+    }
+    Eigen::Matrix3d dj;
+    worst = std::max(worst, tetEnergy(current * edges.inverse(), 0.0, 1.0, dj));
+  }
+  return worst;
+}
+
+/// The pushed ball made valid by the local sweeps: valid, with the slivers the sweeps leave.
+std::vector<Vec3> sweptBall(const TetMesh& mesh, const std::vector<char>& fixed)
+{
+  std::vector<Id> pushed;
+  std::vector<Vec3> points = tangled(mesh, 20, pushed);
+  const LocalUntanglingReport local = untangleLocally(mesh.tets(), points, freedomOfFlags(fixed));
+  EXPECT_EQ(local.invertedAfter, 0);
+  return points;
+}
+} // namespace
+
+TEST(LocalShapeImprovement, ImprovesTheSweptBallAndKeepsItValid)
+{
+  const TetMesh mesh = ball();
+  const std::vector<char> fixed = boundaryFlags(mesh);
+  std::vector<Vec3> points = sweptBall(mesh, fixed);
+  ASSERT_EQ(countNonPositive(mesh.tets(), points), 0);
+  const std::vector<Vec3> before = points;
+  const double worstBefore = worstEnergy(mesh.tets(), mesh.points(), points);
+  const LocalShapeReport report = improveShapeLocally(mesh.tets(), mesh.points(), points, fixed);
+  ASSERT_TRUE(report.error.empty()) << report.error;
+  EXPECT_GT(report.poorBefore, 0);
+  EXPECT_LT(report.poorAfter, report.poorBefore);
+  EXPECT_GT(report.moves, 0);
+  EXPECT_NEAR(report.worstBefore, worstBefore, 1e-9 * worstBefore);
+  EXPECT_LT(report.worstAfter, 0.5 * report.worstBefore);
+  EXPECT_NEAR(worstEnergy(mesh.tets(), mesh.points(), points), report.worstAfter, 1e-9 * report.worstAfter);
+  EXPECT_EQ(countNonPositive(mesh.tets(), points), 0);
+  for (Id v = 0; v < mesh.numberOfPoints(); ++v)
+  {
+    if (fixed[v])
+    {
+      EXPECT_EQ(points[v], before[v]) << "fixed point " << v << " moved";
+    }
+  }
+}
+
+TEST(LocalShapeImprovement, TakesOutAFlattenedStar)
+{
+  // One interior point moved towards the opposite face of one of its tets, as far as its star
+  // stays valid (bisection): some tet of its star is then nearly flat.
+  const TetMesh mesh = ball();
+  const std::vector<char> fixed = boundaryFlags(mesh);
+  std::vector<Vec3> points = mesh.points();
+  Id chosen = InvalidId;
+  for (Id v = 0; v < mesh.numberOfPoints() && chosen == InvalidId; ++v)
+  {
+    if (!fixed[v] && !mesh.vertexTets(v).empty())
+    {
+      chosen = v;
+    }
+  }
+  ASSERT_NE(chosen, InvalidId);
+  // Towards the opposite face's centroid of its first tet, as far as the star stays positive.
+  const Tet& t = mesh.tets()[mesh.vertexTets(chosen).front()];
+  Vec3 centroid{ 0, 0, 0 };
+  for (Id u : t)
+  {
+    centroid = u == chosen ? centroid : centroid + (1.0 / 3.0) * points[u];
+  }
+  const Vec3 start = points[chosen];
+  double valid = 0, flat = 1; // at 1 the first tet is flat
+  for (int k = 0; k < 40; ++k)
+  {
+    const double middle = 0.5 * (valid + flat);
+    points[chosen] = start + middle * (centroid - start);
+    (countNonPositive(mesh.tets(), points) == 0 ? valid : flat) = middle;
+  }
+  points[chosen] = start + valid * (centroid - start);
+  ASSERT_EQ(countNonPositive(mesh.tets(), points), 0);
+  const double worstBefore = worstEnergy(mesh.tets(), mesh.points(), points);
+  ASSERT_GT(worstBefore, 100.0);
+  const LocalShapeReport report = improveShapeLocally(mesh.tets(), mesh.points(), points, fixed);
+  ASSERT_TRUE(report.error.empty()) << report.error;
+  EXPECT_EQ(countNonPositive(mesh.tets(), points), 0);
+  EXPECT_LT(report.worstAfter, 10.0);
+  EXPECT_EQ(report.poorAfter, 0);
+}
+
+TEST(LocalShapeImprovement, LeavesGoodAndInvertedMapsAndBadInputAlone)
+{
+  const TetMesh mesh = ball();
+  const std::vector<char> fixed = boundaryFlags(mesh);
+  // The identity: every f is 5, nothing is poor, nothing moves.
+  std::vector<Vec3> identity = mesh.points();
+  const LocalShapeReport good = improveShapeLocally(mesh.tets(), mesh.points(), identity, fixed);
+  EXPECT_TRUE(good.error.empty());
+  EXPECT_EQ(good.poorBefore, 0);
+  EXPECT_EQ(good.sweeps, 0);
+  EXPECT_EQ(identity, mesh.points());
+  // Inverted: refused, unchanged.
+  std::vector<Id> pushed;
+  std::vector<Vec3> tangledPoints = tangled(mesh, 5, pushed);
+  const std::vector<Vec3> copy = tangledPoints;
+  const LocalShapeReport inverted = improveShapeLocally(mesh.tets(), mesh.points(), tangledPoints, fixed);
+  EXPECT_NE(inverted.error.find("inverted"), std::string::npos) << inverted.error;
+  EXPECT_EQ(tangledPoints, copy);
+  // Sizes that differ.
+  std::vector<Vec3> shorter(mesh.points().begin(), mesh.points().end() - 1);
+  EXPECT_FALSE(improveShapeLocally(mesh.tets(), mesh.points(), shorter, fixed).error.empty());
+}
+
+TEST(LocalShapeImprovement, AStopRequestEndsAfterOneSweep)
+{
+  const TetMesh mesh = ball();
+  const std::vector<char> fixed = boundaryFlags(mesh);
+  std::vector<Vec3> points = sweptBall(mesh, fixed);
+  const LocalShapeReport report =
+    improveShapeLocally(mesh.tets(), mesh.points(), points, fixed, {}, [](double) { return false; });
+  EXPECT_TRUE(report.aborted);
+  EXPECT_EQ(report.sweeps, 1);
+  EXPECT_EQ(countNonPositive(mesh.tets(), points), 0);
+}
