@@ -25,6 +25,19 @@
 //   energy with eps at its floor, from the swept warp: energy 9.57 -> 6.92 in 1,000 iterations
 //   (29.6 s), L2 1.174 / 77.9 (unchanged); the Global schedule cut to 10 or 20 eps updates and
 //   then the sweeps: 1.109 / 15.0 in 30 s and 1.119 / 23.0 in 34 s.
+// - Known limit of both (measured 2026-12-22 on the hand with 21 anchors into its bent copy,
+//   stretched): the composed warp folds 161,312 of the decomposed source's 1,087,115 tets. 88 %
+//   of those tets touch a curve, patch or the boundary and their median quality is 0.21 (the
+//   TetGen mesh they were refined from: 0.65), and the folds are spread over the C-polys (up to
+//   26 % of one's tets). The local sweeps (1,500, stall rule 200) leave 6,604 in 55 s, three
+//   Garanzha regions 6,588 after 11 more minutes. Tried around it, not adopted:
+//   - the same composed map applied to the hand's own TetGen mesh (vtkCrossVolStructureTransfer,
+//     131k tets): 1,752 folded, 274 of them with four boundary points (no interior move unfolds
+//     them); the sweeps leave 757 in 0.25 s, the regions 344 after 486 s;
+//   - fattening the decomposed slivers first, by the local shape sweeps with regular reference
+//     shapes and the skeleton held: tets with f > 8 go 728,355 -> 724,486 in 10 sweeps (132 s).
+//     The slivers are made by the skeleton points (the decomposition's refinement), which is
+//     where the remedy belongs.
 //
 // Decisions:
 // - Reference shapes: the source tets (the warp should look like the identity on them, up to
