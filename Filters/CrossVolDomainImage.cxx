@@ -313,7 +313,8 @@ std::string mapOntoTemplate(const ModelComplex& model,
     algorithm->SetProgressText(
       (name + ": untangling " + std::to_string(image.invertedBefore) + " inverted tets").c_str());
     UntanglingOptions options;
-    options.maxRegions = untangling == ImageUntangling::Global ? MaxUntanglingRegions : -1; // the sweeps only
+    options.maxRegions =
+      untangling == ImageUntangling::Global ? MaxUntanglingRegions : -1; // the sweeps only
     image.untangling = crossvol::untangle(mesh.tets(), mesh.points(), image.domain,
       untanglingFreedom(model, psi, image), options, progressOf(algorithm, middle, end));
     algorithm->SetProgressText((name + ": " + describeUntangling(image.untangling)).c_str());

@@ -65,8 +65,14 @@ std::string prepareModels(vtkUnstructuredGrid* const grids[3],
     }
     if (error.empty())
     {
-      error = crossvol::vtkbridge::mapOntoTemplate(
-        *models[m], psi, untangling, *images[m], algorithm, 0.25 * m, 0.25 * (m + 1), m == 0 ? "source" : "target");
+      error = crossvol::vtkbridge::mapOntoTemplate(*models[m],
+        psi,
+        untangling,
+        *images[m],
+        algorithm,
+        0.25 * m,
+        0.25 * (m + 1),
+        m == 0 ? "source" : "target");
     }
     if (!error.empty())
     {
@@ -122,12 +128,15 @@ int vtkCrossVolMVCWarp::RequestData(vtkInformation*,
   crossvol::ModelComplex target;
   DomainImage sourceImage;
   DomainImage targetImage;
-  const std::string error =
-    prepareModels(grids, source, target, sourceImage, targetImage,
-      !this->Untangle           ? bridge::ImageUntangling::None
-        : this->GlobalUntangling ? bridge::ImageUntangling::Global
-                                 : bridge::ImageUntangling::Local,
-      this);
+  const std::string error = prepareModels(grids,
+    source,
+    target,
+    sourceImage,
+    targetImage,
+    !this->Untangle          ? bridge::ImageUntangling::None
+    : this->GlobalUntangling ? bridge::ImageUntangling::Global
+                             : bridge::ImageUntangling::Local,
+    this);
   if (!error.empty())
   {
     vtkErrorMacro("Cannot warp: " << error);
@@ -187,22 +196,27 @@ int vtkCrossVolMVCWarp::RequestData(vtkInformation*,
     // The composed warp can fold where both domain images are valid (WarpUntangling.h).
     composed = warped;
     this->SetProgressText("untangling the composed warp");
-    const crossvol::WarpUntanglingReport report = crossvol::untangleWarp(source, this->FixSkeleton,
-      this->GlobalUntangling ? crossvol::WarpUntanglingMethod::Global : crossvol::WarpUntanglingMethod::Local,
-      warped, bridge::progressOf(this, 0.7, 0.95));
+    const crossvol::WarpUntanglingReport report = crossvol::untangleWarp(source,
+      this->FixSkeleton,
+      this->GlobalUntangling ? crossvol::WarpUntanglingMethod::Global
+                             : crossvol::WarpUntanglingMethod::Local,
+      warped,
+      bridge::progressOf(this, 0.7, 0.95));
     const crossvol::UntanglingReport& untangling = report.untangling;
     std::string text = "composed warp: " + bridge::describeUntangling(untangling);
     if (report.shape.sweeps > 0)
     {
       text += "; shape: " + std::to_string(report.shape.poorBefore) + " -> " +
-        std::to_string(report.shape.poorAfter) + " poor tets in " + std::to_string(report.shape.sweeps) +
-        " sweeps (" + std::to_string(report.shape.seconds) + " s)";
+              std::to_string(report.shape.poorAfter) + " poor tets in " +
+              std::to_string(report.shape.sweeps) + " sweeps (" +
+              std::to_string(report.shape.seconds) + " s)";
     }
     this->SetProgressText(text.c_str());
     const bool aborted = untangling.error == "aborted" || report.shape.aborted;
     if (!untangling.error.empty() || aborted)
     {
-      vtkErrorMacro("Cannot warp: " << (aborted ? "aborted" : "cannot untangle the warp: " + untangling.error));
+      vtkErrorMacro(
+        "Cannot warp: " << (aborted ? "aborted" : "cannot untangle the warp: " + untangling.error));
       return 1;
     }
     this->InvertedTetsBefore = untangling.invertedBefore;

@@ -33,9 +33,10 @@
  * Filters/Core/WarpUntangling.h): by default local sweeps, Garanzha et al.'s regions for what they
  * leave, then local shape improvement of the worst tets (LocalShapeImprovement.h); with
  * GlobalUntangling, Garanzha et al.'s optimization around every fold (lower stretch, much
- * slower: WarpUntangling.h has the measurements). The source tets are the reference shapes, every source boundary
- * point (already on the target surface) and every anchor stay fixed, so anchors stay exact and
- * the boundary fit unchanged. Interior skeleton points (curves, patches) are free by default:
+ * slower: WarpUntangling.h has the measurements). The source tets are the reference shapes,
+ * every source boundary point (already on the target surface) and every anchor stay fixed, so
+ * anchors stay exact and the boundary fit unchanged. Interior skeleton points (curves, patches)
+ * are free by default:
  * measured (before the local method, so with what GlobalUntangling does) on the centred sphere
  * (sphere-4+centre, 26735 source tets into 12373, four C-polys),
  * the composed warp has 251 inverted tets; untangling with the skeleton free takes them to 0 in
@@ -47,8 +48,9 @@
  * correspondence exact. The untangling's first region is 4 vertex rings around
  * the inverted tets (Untangling.h): on the centred sphere 2 rings took 15.8 s (the region's held
  * rim leaves too little room), 4 rings reach the same result as the whole interior (1.7 s).
- * On the sphere into its bent copy the composed warp has no inverted tet and the step costs only
- * its count.
+ * On the sphere into its bent copy (one C-poly) the composed warp has 1 inverted tet with the
+ * default local untangling of the domain images (none when they were untangled globally); the
+ * sweeps take it in one step (0.1 s for the whole untangling).
  *
  * Output: the source grid (same points in the same order, same cells, point and cell data) with
  * the warped positions as points; point data `SourcePosition` (the input positions); cell data

@@ -28,7 +28,9 @@ struct TetShape
   double weight = 0;
 };
 
-std::vector<TetShape> shapesOf(const std::vector<Tet>& tets, const std::vector<Vec3>& reference, double scale)
+std::vector<TetShape> shapesOf(const std::vector<Tet>& tets,
+  const std::vector<Vec3>& reference,
+  double scale)
 {
   std::vector<TetShape> shapes(tets.size());
   for (std::size_t k = 0; k < tets.size(); ++k)
@@ -51,8 +53,11 @@ std::vector<TetShape> shapesOf(const std::vector<Tet>& tets, const std::vector<V
 class StarEnergy
 {
 public:
-  StarEnergy(const std::vector<Tet>& tets, const std::vector<TetShape>& shapes, const TetStars& star,
-    const std::vector<Vec3>& positions, double lambda)
+  StarEnergy(const std::vector<Tet>& tets,
+    const std::vector<TetShape>& shapes,
+    const TetStars& star,
+    const std::vector<Vec3>& positions,
+    double lambda)
     : Tets(tets)
     , Shapes(shapes)
     , Star(star)
@@ -66,7 +71,8 @@ public:
   {
     Eigen::Matrix3d dj;
     const Eigen::Matrix3d j = this->jacobian(k, -1, Eigen::Vector3d::Zero());
-    return j.determinant() > 0 ? tetEnergy(j, 0.0, this->Lambda, dj) : std::numeric_limits<double>::infinity();
+    return j.determinant() > 0 ? tetEnergy(j, 0.0, this->Lambda, dj)
+                               : std::numeric_limits<double>::infinity();
   }
 
   /// The weighted energy of v's star with v at x, +inf when a star tet is not positive; its
@@ -91,7 +97,8 @@ public:
       energy += shape.weight * tetEnergy(j, 0.0, this->Lambda, dj);
       if (gradient)
       {
-        const int local = static_cast<int>(std::find(this->Tets[k].begin(), this->Tets[k].end(), v) - this->Tets[k].begin());
+        const int local = static_cast<int>(
+          std::find(this->Tets[k].begin(), this->Tets[k].end(), v) - this->Tets[k].begin());
         *gradient += shape.weight * dj * shape.n.row(local).transpose();
       }
     }
@@ -154,7 +161,11 @@ private:
 
 /// The Hessian of v's star energy at x by forward differences of the gradient (`gradient` is
 /// the one at x), symmetrized; false when a difference leaves the positive tets.
-bool hessianAt(const StarEnergy& energy, Id v, const Eigen::Vector3d& x, const Eigen::Vector3d& gradient, double h,
+bool hessianAt(const StarEnergy& energy,
+  Id v,
+  const Eigen::Vector3d& x,
+  const Eigen::Vector3d& gradient,
+  double h,
   Eigen::Matrix3d& hessian)
 {
   for (int a = 0; a < 3; ++a)
@@ -219,7 +230,8 @@ Visit visit(const StarEnergy& energy, Id v, const Vec3& start, const LocalShapeO
     Eigen::Vector3d direction = newtonDirection(haveHessian ? &hessian : nullptr, gradient);
     if (!haveHessian)
     {
-      direction *= energy.edgeScale(v) / std::max(direction.norm(), 1e-300); // one edge length at most
+      direction *=
+        energy.edgeScale(v) / std::max(direction.norm(), 1e-300); // one edge length at most
     }
     const double slope = direction.dot(gradient);
     if (!(slope < 0))
@@ -280,19 +292,22 @@ LocalShapeReport improveShapeLocally(const std::vector<Tet>& tets,
       report.error = "a reference tet is not positive: it defines no shape";
       return report;
     }
-    inverted += orientation(positions[t[0]], positions[t[1]], positions[t[2]], positions[t[3]]) <= 0 ? 1 : 0;
+    inverted +=
+      orientation(positions[t[0]], positions[t[1]], positions[t[2]], positions[t[3]]) <= 0 ? 1 : 0;
   }
   if (inverted > 0)
   {
     report.error = "the map has " + std::to_string(inverted) + " inverted tets: untangle it first";
     return report;
   }
-  const std::vector<TetShape> shapes = shapesOf(tets, reference, referenceScale(tets, reference, positions));
+  const std::vector<TetShape> shapes =
+    shapesOf(tets, reference, referenceScale(tets, reference, positions));
   const TetStars star(tets, positions.size());
   const StarEnergy energy(tets, shapes, star, positions, options.lambda);
   // The worst tets and their movable vertices, found again before each sweep.
   std::vector<char> active(positions.size(), 0);
-  const auto findPoor = [&](double& worst) {
+  const auto findPoor = [&](double& worst)
+  {
     Id poor = 0;
     worst = 0;
     std::fill(active.begin(), active.end(), 0);

@@ -30,7 +30,8 @@
 //   164,833 -> 338 and the poor tets 25,631 -> 7,121 in 30 sweeps (5.0 s, L2 1.1420 / 30.2); 10
 //   sweeps leave 9,400 poor tets (2.3 s, L2 1.1422 / 39.8). The mean hardly moves: the shape
 //   sweeps take out slivers, the bulk of the warp stays the composed MVC maps'.
-// - Bounded: `maxSweeps` sweeps, `newtonSteps` steps per visit, `lineSearchSteps` halvings per step;
+// - Bounded: `maxSweeps` sweeps, `newtonSteps` steps per visit, `lineSearchSteps` halvings per
+// step;
 //   a sweep that lowers no star's energy by more than `tolerance` (relative) ends the sweeps.
 #pragma once
 
@@ -48,13 +49,14 @@ struct LocalShapeOptions
   int maxSweeps = 30;
   int newtonSteps = 4;
   int lineSearchSteps = 30;
-  double tolerance = 1e-3; ///< a move that lowers its star's energy by less (relative) does not count
+  double tolerance =
+    1e-3; ///< a move that lowers its star's energy by less (relative) does not count
 };
 
 struct LocalShapeReport
 {
-  std::string error;    ///< non-empty: bad input or an inverted input tet (nothing moved)
-  Id poorBefore = 0;    ///< tets with f > poorEnergy in the input
+  std::string error; ///< non-empty: bad input or an inverted input tet (nothing moved)
+  Id poorBefore = 0; ///< tets with f > poorEnergy in the input
   Id poorAfter = 0;
   double worstBefore = 0; ///< largest f over the tets
   double worstAfter = 0;

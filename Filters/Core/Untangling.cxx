@@ -476,7 +476,8 @@ UntanglingReport untangle(const std::vector<Tet>& tets,
   // map (rings <= 0: the whole map at once). Bounded: the rings double until the region holds
   // everything connected to the inverted tets, at most log2(number of points) + 1 stages.
   int rings = options.rings;
-  for (int stage = 0; options.maxRegions >= 0 && report.invertedAfter > report.invertedFixed; ++stage)
+  for (int stage = 0; options.maxRegions >= 0 && report.invertedAfter > report.invertedFixed;
+       ++stage)
   {
     progressSoFar = 1.0 - std::ldexp(1.0, -stage);
     if (stage > 0)

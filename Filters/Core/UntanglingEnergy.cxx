@@ -194,11 +194,14 @@ double tetEnergy(const Eigen::Matrix3d& j, double eps, double lambda, Eigen::Mat
   const double c23 = std::cbrt(c * c);
   const double shape = frobenius / c23;
   const double volume = (d * d + 1.0) / c;
-  dj = (2.0 / c23) * j + (-(2.0 / 3.0) * shape * dc / c + lambda * (2.0 * d - volume * dc) / c) * cofactor;
+  dj = (2.0 / c23) * j +
+       (-(2.0 / 3.0) * shape * dc / c + lambda * (2.0 * d - volume * dc) / c) * cofactor;
   return shape + lambda * volume;
 }
 
-double UntanglingEnergy::tetTerm(std::size_t k, const Eigen::VectorXd& x, Eigen::Matrix<double, 3, 4>& perVertex) const
+double UntanglingEnergy::tetTerm(std::size_t k,
+  const Eigen::VectorXd& x,
+  Eigen::Matrix<double, 3, 4>& perVertex) const
 {
   Eigen::Matrix3d dj;
   const double f = tetEnergy(this->jacobian(k, x), this->Eps, this->Lambda, dj);

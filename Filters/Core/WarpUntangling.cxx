@@ -65,15 +65,19 @@ WarpUntanglingReport untangleWarp(const ModelComplex& source,
   options.localSweeps = local ? 300 : 0; // the same
   options.maxRegions = 3;                // the same
   // Local: the untangling reports over the first 80% of the progress, the shape sweeps the rest.
-  const auto part = [&progress](double from, double to) -> ProgressCallback {
-    return [&progress, from, to](double f) { return !progress || progress(from + f * (to - from)); };
+  const auto part = [&progress](double from, double to) -> ProgressCallback
+  {
+    return [&progress, from, to](double f)
+    { return !progress || progress(from + f * (to - from)); };
   };
   WarpUntanglingReport report;
   report.untangling = untangle(source.mesh, warped, fixed, options, part(0.0, local ? 0.8 : 1.0));
   const UntanglingReport& untangling = report.untangling;
-  if (local && untangling.error.empty() && untangling.invertedBefore > 0 && untangling.invertedAfter == 0)
+  if (local && untangling.error.empty() && untangling.invertedBefore > 0 &&
+      untangling.invertedAfter == 0)
   {
-    report.shape = improveShapeLocally(source.mesh.tets(), source.mesh.points(), warped, fixed, {}, part(0.8, 1.0));
+    report.shape = improveShapeLocally(
+      source.mesh.tets(), source.mesh.points(), warped, fixed, {}, part(0.8, 1.0));
   }
   report.seconds = watch.seconds();
   return report;

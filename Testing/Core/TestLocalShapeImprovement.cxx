@@ -22,7 +22,9 @@ using namespace crossvol::test;
 namespace
 {
 /// The largest f over the tets of the map (reference shapes at the current volume).
-double worstEnergy(const std::vector<Tet>& tets, const std::vector<Vec3>& reference, const std::vector<Vec3>& positions)
+double worstEnergy(const std::vector<Tet>& tets,
+  const std::vector<Vec3>& reference,
+  const std::vector<Vec3>& positions)
 {
   const double scale = referenceScale(tets, reference, positions);
   double worst = 0;
@@ -68,7 +70,8 @@ TEST(LocalShapeImprovement, ImprovesTheSweptBallAndKeepsItValid)
   EXPECT_GT(report.moves, 0);
   EXPECT_NEAR(report.worstBefore, worstBefore, 1e-9 * worstBefore);
   EXPECT_LT(report.worstAfter, 0.5 * report.worstBefore);
-  EXPECT_NEAR(worstEnergy(mesh.tets(), mesh.points(), points), report.worstAfter, 1e-9 * report.worstAfter);
+  EXPECT_NEAR(
+    worstEnergy(mesh.tets(), mesh.points(), points), report.worstAfter, 1e-9 * report.worstAfter);
   EXPECT_EQ(countNonPositive(mesh.tets(), points), 0);
   for (Id v = 0; v < mesh.numberOfPoints(); ++v)
   {
@@ -136,7 +139,8 @@ TEST(LocalShapeImprovement, LeavesGoodAndInvertedMapsAndBadInputAlone)
   std::vector<Id> pushed;
   std::vector<Vec3> tangledPoints = tangled(mesh, 5, pushed);
   const std::vector<Vec3> copy = tangledPoints;
-  const LocalShapeReport inverted = improveShapeLocally(mesh.tets(), mesh.points(), tangledPoints, fixed);
+  const LocalShapeReport inverted =
+    improveShapeLocally(mesh.tets(), mesh.points(), tangledPoints, fixed);
   EXPECT_NE(inverted.error.find("inverted"), std::string::npos) << inverted.error;
   EXPECT_EQ(tangledPoints, copy);
   // Sizes that differ.
@@ -149,8 +153,8 @@ TEST(LocalShapeImprovement, AStopRequestEndsAfterOneSweep)
   const TetMesh mesh = ball();
   const std::vector<char> fixed = boundaryFlags(mesh);
   std::vector<Vec3> points = sweptBall(mesh, fixed);
-  const LocalShapeReport report =
-    improveShapeLocally(mesh.tets(), mesh.points(), points, fixed, {}, [](double) { return false; });
+  const LocalShapeReport report = improveShapeLocally(
+    mesh.tets(), mesh.points(), points, fixed, {}, [](double) { return false; });
   EXPECT_TRUE(report.aborted);
   EXPECT_EQ(report.sweeps, 1);
   EXPECT_EQ(countNonPositive(mesh.tets(), points), 0);

@@ -127,9 +127,11 @@ class WarpUntanglingMethods : public ::testing::TestWithParam<WarpUntanglingMeth
 {
 };
 
-INSTANTIATE_TEST_SUITE_P(WarpUntangling, WarpUntanglingMethods,
+INSTANTIATE_TEST_SUITE_P(WarpUntangling,
+  WarpUntanglingMethods,
   ::testing::Values(WarpUntanglingMethod::Local, WarpUntanglingMethod::Global),
-  [](const ::testing::TestParamInfo<WarpUntanglingMethod>& info) {
+  [](const ::testing::TestParamInfo<WarpUntanglingMethod>& info)
+  {
     return info.param == WarpUntanglingMethod::Local ? std::string("Local") : std::string("Global");
   });
 
@@ -153,10 +155,16 @@ TEST_P(WarpUntanglingMethods, PushedPointsComeBackWithTheBoundaryAndAnchorsFixed
 
   const WarpUntanglingReport both = untangleWarp(model, false, GetParam(), warped);
   const UntanglingReport& report = both.untangling;
-  std::printf("warp untangling, Kuhn grid: %d tets, %zu pushed points, inverted %d -> %d, %d regions, "
-              "%d shape sweeps, %.3f s\n",
-    model.mesh.numberOfTets(), pushed.size(), report.invertedBefore, report.invertedAfter, report.regions,
-    both.shape.sweeps, both.seconds);
+  std::printf(
+    "warp untangling, Kuhn grid: %d tets, %zu pushed points, inverted %d -> %d, %d regions, "
+    "%d shape sweeps, %.3f s\n",
+    model.mesh.numberOfTets(),
+    pushed.size(),
+    report.invertedBefore,
+    report.invertedAfter,
+    report.regions,
+    both.shape.sweeps,
+    both.seconds);
   EXPECT_EQ(both.shape.sweeps > 0, GetParam() == WarpUntanglingMethod::Local);
   expectUntangled(report, warped, invertedBefore);
   double skeletonMove = 0;
