@@ -106,8 +106,9 @@ DomainImageLocator::DomainImageLocator(const ModelComplex& target, const std::ve
 
 DomainImageLocator::~DomainImageLocator() = default;
 
-bool DomainImageLocator::map(const Vec3& d, const std::set<Id>& cpolys, Vec3& mapped)
+bool DomainImageLocator::map(const Vec3& d, const std::set<Id>& cpolys, Vec3& mapped, double& miss)
 {
+  miss = 0;
   double best = -std::numeric_limits<double>::infinity();
   double bestWeights[4] = { 0, 0, 0, 0 };
   Id bestTet = InvalidId;
@@ -162,6 +163,7 @@ bool DomainImageLocator::map(const Vec3& d, const std::set<Id>& cpolys, Vec3& ma
   }
   if (best >= -this->Tolerance)
   {
+    miss = std::max(-best, 0.0);
     return this->apply(bestTet, bestWeights, mapped);
   }
   // Last, rare (3 of 807 points on the bent sphere): the nearest tet is flat or inverted. Every
@@ -179,10 +181,11 @@ bool DomainImageLocator::map(const Vec3& d, const std::set<Id>& cpolys, Vec3& ma
       }
     }
   }
-  if (bestTet == InvalidId || best < -this->Tolerance)
+  if (bestTet == InvalidId || best < -ClampLimit)
   {
     return false;
   }
+  miss = std::max(-best, 0.0);
   return this->apply(bestTet, bestWeights, mapped);
 }
 

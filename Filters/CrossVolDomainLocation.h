@@ -6,6 +6,13 @@
 // (FindCellsWithinBounds); of those the one with the largest smallest barycentric coordinate
 // wins, accepted down to -tolerance, its coordinates clamped to the tet and applied to the
 // target's own positions. Tets of non-positive volume are never taken.
+// A point that no tet takes within the tolerance but whose best tet misses it by at most
+// ClampLimit (1 % of the tet, barycentric) is mapped clamped too, and the caller counts it
+// (vtkCrossVolMVCWarp: ClampedPoints, a warning). Where a domain image keeps folds (the local
+// untangling leaves some, CrossVolDomainImage.h), a few points fall in a sliver of the cell that
+// only flat or inverted tets cover. Measured on the hand with 21 anchors: 6 of 207,808 source
+// points, all next to one target tet, missed it by 0.9e-6 to 3.2e-6; they made the whole map
+// fail before.
 // Why this way: VTK's FindCellsWithinBounds (a tiny box around the position, the first way
 // here) gathers its candidates with vtkIdList::InsertUniqueId, quadratic in their number, and
 // the bins of a locator over a domain image hold thousands of tets where the MVC image is dense.
@@ -39,8 +46,13 @@ public:
   ~DomainImageLocator();
 
   /// The target position of template position d within the tets of `cpolys` into `mapped`;
-  /// false when no such tet takes it.
-  bool map(const Vec3& d, const std::set<Id>& cpolys, Vec3& mapped);
+  /// false when no such tet takes it. `miss` gets how far outside the chosen tet d lies (minus
+  /// its smallest barycentric coordinate, 0 inside): above the tolerance for a clamped point.
+  bool map(const Vec3& d, const std::set<Id>& cpolys, Vec3& mapped, double& miss);
+
+  /// Nearest tets missed by at most this much (barycentric) are still taken, clamped, when no
+  /// tet takes d within the tolerance (see the header).
+  static constexpr double ClampLimit = 0.01;
 
 private:
   /// Maps with tet t's barycentric weights (clamped to it); true.

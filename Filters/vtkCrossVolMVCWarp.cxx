@@ -110,6 +110,8 @@ int vtkCrossVolMVCWarp::RequestData(vtkInformation*,
   this->WarpUntangleSeconds = 0;
   this->SkeletonDrift = 0;
   this->UnlocatedPoints = 0;
+  this->ClampedPoints = 0;
+  this->LargestClampedMiss = 0;
   this->SourceDomainInverted = 0;
   this->TargetDomainInverted = 0;
   this->SourceDomainInvertedBefore = 0;
@@ -184,9 +186,15 @@ int vtkCrossVolMVCWarp::RequestData(vtkInformation*,
       cpolys.insert(source.tetDomain[t]);
     }
     // A point of no tet has no template position.
-    if (!sourceImage.mapped[v] || !locator.map(sourceImage.domain[v], cpolys, warped[v]))
+    double miss = 0;
+    if (!sourceImage.mapped[v] || !locator.map(sourceImage.domain[v], cpolys, warped[v], miss))
     {
       ++this->UnlocatedPoints;
+    }
+    else if (miss > this->LocationTolerance)
+    {
+      ++this->ClampedPoints;
+      this->LargestClampedMiss = std::max(this->LargestClampedMiss, miss);
     }
   }
 
@@ -247,6 +255,8 @@ int vtkCrossVolMVCWarp::RequestData(vtkInformation*,
   bridge::addFieldValue(fieldData, "SkeletonDrift", this->SkeletonDrift);
   bridge::addFieldValue(fieldData, "AnchorError", this->AnchorError);
   bridge::addFieldValue(fieldData, "UnlocatedPoints", this->UnlocatedPoints);
+  bridge::addFieldValue(fieldData, "ClampedPoints", this->ClampedPoints);
+  bridge::addFieldValue(fieldData, "LargestClampedMiss", this->LargestClampedMiss);
   bridge::addFieldValue(fieldData, "BoundaryFit", this->BoundaryFit);
   bridge::addFieldValue(fieldData, "SourceDomainInverted", this->SourceDomainInverted);
   bridge::addFieldValue(fieldData, "TargetDomainInverted", this->TargetDomainInverted);
@@ -257,6 +267,14 @@ int vtkCrossVolMVCWarp::RequestData(vtkInformation*,
   bridge::addFieldValue(fieldData, "L2StretchMax", this->L2StretchMax);
   bridge::addFieldValue(fieldData, "MapSeconds", this->MapSeconds);
   output->SetFieldData(fieldData);
+  if (this->ClampedPoints > 0)
+  {
+    vtkWarningMacro(<< this->ClampedPoints << " of " << n
+                    << " source points lie outside every positive tet of their C-poly in the "
+                       "target's domain image, by up to "
+                    << this->LargestClampedMiss
+                    << " (barycentric): each is mapped from its nearest tet, clamped");
+  }
   if (this->UnlocatedPoints > 0)
   {
     vtkErrorMacro(
@@ -286,6 +304,8 @@ void vtkCrossVolMVCWarp::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "L2StretchMean: " << this->L2StretchMean << "\n";
   os << indent << "L2StretchMax: " << this->L2StretchMax << "\n";
   os << indent << "UnlocatedPoints: " << this->UnlocatedPoints << "\n";
+  os << indent << "ClampedPoints: " << this->ClampedPoints << "\n";
+  os << indent << "LargestClampedMiss: " << this->LargestClampedMiss << "\n";
   os << indent << "SourceDomainInverted: " << this->SourceDomainInverted << "\n";
   os << indent << "TargetDomainInverted: " << this->TargetDomainInverted << "\n";
   os << indent << "SourceDomainInvertedBefore: " << this->SourceDomainInvertedBefore << "\n";

@@ -10,13 +10,13 @@
  *
  * Each model is mapped onto the template's geometry (CrossVolDomainImage.h): its skeleton
  * (anchors, curves, patches) by crossvol::parameterizeSkeleton, every other point of C-poly c by
- * the 3D mean value coordinates (crossvol::MeanValueInterpolator, Filters/Core/MeanValueInterpolation.h:
- * VTK's vtkMeanValueCoordinatesInterpolator up to a bounded tree error, at O(log n) instead of O(n)
- * triangles per point) of c's boundary mesh - the
- * patch faces of c's template faces, in the model's own coordinates, oriented outward from c -
- * applied to those boundary points' template positions. The model's tets with these template
- * positions are its "domain image". MVC is not injective on curved C-polys, so with Untangle on
- * (the default) a domain image with inverted or degenerate tets is untangled (crossvol::untangle,
+ * the 3D mean value coordinates (crossvol::MeanValueInterpolator,
+ * Filters/Core/MeanValueInterpolation.h: VTK's vtkMeanValueCoordinatesInterpolator up to a bounded
+ * tree error, at O(log n) instead of O(n) triangles per point) of c's boundary mesh - the patch
+ * faces of c's template faces, in the model's own coordinates, oriented outward from c - applied to
+ * those boundary points' template positions. The model's tets with these template positions are its
+ * "domain image". MVC is not injective on curved C-polys, so with Untangle on (the default) a
+ * domain image with inverted or degenerate tets is untangled (crossvol::untangle,
  * Filters/Core/Untangling.h): local max-min-volume sweeps (Freitag and Plassmann 2000;
  * LocalUntangling.h) in which curve and patch points slide along their template edge or in their
  * template face's plane and anchors stay fixed - every C-poly's boundary stays on the template -
@@ -58,6 +58,8 @@
  * data `InvertedTets`, `AnchorError` (largest distance of a warped source anchor to the target
  * anchor with the same AnchorId, over the target's bounding-box diagonal), `UnlocatedPoints`
  * (source points found in no tet of their C-poly; they keep their source position),
+ * `ClampedPoints` and `LargestClampedMiss` (points no tet took within LocationTolerance, mapped
+ * from their nearest tet when it misses them by at most 1 %, with a warning),
  * `BoundaryFit` (largest distance of a warped source boundary point to the target's boundary
  * surface, over the diagonal), `SourceDomainInvertedBefore` and `TargetDomainInvertedBefore`
  * (tets of each MVC domain image whose exact orientation is not positive),
@@ -147,6 +149,10 @@ public:
   /// diagonal; 0 with FixSkeleton or UntangleWarp off, or nothing to untangle).
   vtkGetMacro(SkeletonDrift, double);
   vtkGetMacro(UnlocatedPoints, vtkIdType);
+  /// Source points that no tet took within LocationTolerance, mapped from their nearest tet
+  /// (CrossVolDomainLocation.h), and the largest such miss (barycentric).
+  vtkGetMacro(ClampedPoints, vtkIdType);
+  vtkGetMacro(LargestClampedMiss, double);
   vtkGetMacro(SourceDomainInverted, vtkIdType);
   vtkGetMacro(TargetDomainInverted, vtkIdType);
   vtkGetMacro(SourceDomainInvertedBefore, vtkIdType);
@@ -177,6 +183,8 @@ protected:
   double WarpUntangleSeconds = 0;
   double SkeletonDrift = 0;
   vtkIdType UnlocatedPoints = 0;
+  vtkIdType ClampedPoints = 0;
+  double LargestClampedMiss = 0;
   vtkIdType SourceDomainInverted = 0;
   vtkIdType TargetDomainInverted = 0;
   vtkIdType SourceDomainInvertedBefore = 0;

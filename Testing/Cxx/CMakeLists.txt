@@ -13,6 +13,9 @@ add_executable(TestCrossVolFilters
   TestStructureTransfer.cxx
   TestThinPlateSplineWarp.cxx
   TestMeanValueAgainstVTK.cxx
+  TestDomainLocation.cxx
+  # A private helper of vtkCrossVolMVCWarp, tested on its own.
+  ${PROJECT_SOURCE_DIR}/Filters/CrossVolDomainLocation.cxx
   FilterTestSupport.cxx)
 target_link_libraries(TestCrossVolFilters PRIVATE CrossVol::Filters CrossVol::Core VTK::CommonCore VTK::CommonDataModel
   VTK::IOXML VTK::TestingCore GTest::GTest GTest::Main)
