@@ -43,7 +43,8 @@ namespace crossvol
 struct LocalUntanglingOptions
 {
   int maxSweeps = 300;
-  int stallSweeps = 50; ///< stop after this many sweeps without fewer inverted tets than the best
+  /// stop after this many sweeps without fewer inverted tets than the best
+  int stallSweeps = LocalStallSweepsDefault;
   double box = 0.2;     ///< half width of the box, over the mean distance to the star's points
 };
 

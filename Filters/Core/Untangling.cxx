@@ -443,6 +443,7 @@ UntanglingReport untangle(const std::vector<Tet>& tets,
     }
     LocalUntanglingOptions localOptions;
     localOptions.maxSweeps = options.localSweeps;
+    localOptions.stallSweeps = options.localStallSweeps;
     const ProgressCallback localProgress = [&](double) { return !progress || progress(progressSoFar); };
     const LocalUntanglingReport local = untangleLocally(tets, positions, freedom, localOptions, localProgress);
     report.localSweeps += local.sweeps;

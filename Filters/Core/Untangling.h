@@ -123,6 +123,9 @@ struct PointFreedom
 /// Fixed for the flagged points, free for the others.
 std::vector<PointFreedom> freedomOfFlags(const std::vector<char>& fixed);
 
+/// LocalUntanglingOptions::stallSweeps's default (LocalUntangling.h).
+constexpr int LocalStallSweepsDefault = 50;
+
 struct UntanglingOptions
 {
   double lambda = 1.0;
@@ -137,6 +140,8 @@ struct UntanglingOptions
   bool retry = true; ///< retry a group left tangled with regular shapes and its sliding points free
   /// Local sweeps before the global untangling (LocalUntangling.h; <= 0: none).
   int localSweeps = 300;
+  /// The local sweeps stop after this many sweeps without a new best (LocalUntangling.h).
+  int localStallSweeps = LocalStallSweepsDefault;
   /// At most this many regions (2, 4, 8, ... `rings`; 0: until the region holds everything;
   /// < 0: none, the local sweeps only).
   int maxRegions = 0;

@@ -62,7 +62,8 @@ WarpUntanglingReport untangleWarp(const ModelComplex& source,
   const bool local = method == WarpUntanglingMethod::Local;
   UntanglingOptions options;
   options.rings = 4;                     // see the header
-  options.localSweeps = local ? 300 : 0; // the same
+  options.localSweeps = local ? 1500 : 0; // the same
+  options.localStallSweeps = 200;          // the same
   options.maxRegions = 3;                // the same
   // Local: the untangling reports over the first 80% of the progress, the shape sweeps the rest.
   const auto part = [&progress](double from, double to) -> ProgressCallback
