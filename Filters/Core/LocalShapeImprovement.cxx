@@ -41,9 +41,7 @@ std::vector<TetShape> shapesOf(const std::vector<Tet>& tets,
     {
       edges.col(i) = scale * (vectorOf(reference[t[i + 1]]) - vectorOf(reference[t[0]]));
     }
-    const Eigen::Matrix3d inverse = edges.inverse();
-    shapes[k].n.row(0) = -inverse.colwise().sum();
-    shapes[k].n.bottomRows<3>() = inverse;
+    shapes[k].n = jacobianShape(edges);
     shapes[k].weight = edges.determinant() / 6.0;
   }
   return shapes;

@@ -17,6 +17,16 @@ double chi(double d, double eps)
   return 0.5 * (d + std::sqrt(eps * eps + d * d));
 }
 
+Eigen::Matrix<double, 4, 3> jacobianShape(const Eigen::Matrix3d& edges)
+{
+  // J = sum_k p_k N_k^T: rows 1..3 of N are the rows of edges^-1, row 0 minus their sum.
+  const Eigen::Matrix3d inverse = edges.inverse();
+  Eigen::Matrix<double, 4, 3> shape;
+  shape.row(0) = -inverse.colwise().sum();
+  shape.bottomRows<3>() = inverse;
+  return shape;
+}
+
 double referenceScale(const std::vector<Tet>& tets, const std::vector<Vec3>& reference, const std::vector<Vec3>& positions)
 {
   double referenceVolume = 0, currentVolume = 0;
@@ -108,13 +118,8 @@ UntanglingEnergy::UntanglingEnergy(const std::vector<Tet>& tets,
     {
       edges = regularEdges(); // unit volume: scaled to the mean volume below
     }
-    // J = sum_k p_k N_k^T: rows 1..3 of N are the rows of edges^-1, row 0 minus their sum.
-    const Eigen::Matrix3d inverse = edges.inverse();
-    Eigen::Matrix<double, 4, 3> shape;
-    shape.row(0) = -inverse.colwise().sum();
-    shape.bottomRows<3>() = inverse;
     this->Tets.push_back(t);
-    this->Shapes.push_back(shape);
+    this->Shapes.push_back(jacobianShape(edges));
     this->Weights.push_back(shapes == ReferenceShapes::Regular ? 1.0 : ownVolume);
     weightSum += this->Weights.back();
     meanVolume += ownVolume;

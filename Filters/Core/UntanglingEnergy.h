@@ -17,6 +17,10 @@ namespace crossvol
 /// chi(D, eps) = (D + sqrt(eps^2 + D^2)) / 2: positive for every D once eps > 0.
 double chi(double d, double eps);
 
+/// N of a tet whose reference edges from its first vertex are the columns of `edges`: its
+/// Jacobian is J = sum_k p_k N.row(k) over its current vertex positions p_k.
+Eigen::Matrix<double, 4, 3> jacobianShape(const Eigen::Matrix3d& edges);
+
 /// f_eps(J) of Untangling.h for one tet (unweighted), and its derivative dF/dJ into `dj`.
 double tetEnergy(const Eigen::Matrix3d& j, double eps, double lambda, Eigen::Matrix3d& dj);
 
