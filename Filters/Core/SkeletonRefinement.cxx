@@ -1,7 +1,10 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "SkeletonRefinement.h"
 
+#include "ExactPredicates.h"
 #include "FaceSetTopology.h"
+
+#include <cmath>
 
 #include <algorithm>
 
@@ -64,6 +67,81 @@ SkeletonSets collect(const ModelComplex& model, const std::vector<Id>& faceGuess
   return sets;
 }
 
+/// Shape quality of tet (a, b, c, d): 6 sqrt(2) volume / rms edge length^3, 1 for a regular tet,
+/// <= 0 when not positive.
+double tetQuality(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
+{
+  const double volume = signedVolume(a, b, c, d);
+  const Vec3 edges[6] = { b - a, c - a, d - a, c - b, d - b, d - c };
+  double squares = 0;
+  for (const Vec3& e : edges)
+  {
+    squares += dot(e, e);
+  }
+  const double rms = std::sqrt(squares / 6.0);
+  return rms > 0 ? 6.0 * std::sqrt(2.0) * volume / (rms * rms * rms) : 0.0;
+}
+
+/// The smallest quality of the tets `around` with vertex `replaced` moved to p, one child per
+/// tet and replaced vertex (the children of a split at p); -1 when one is not positive.
+double worstChild(const TetMesh& mesh,
+  const std::vector<Id>& around,
+  const std::vector<Id>& replaced,
+  const Vec3& p)
+{
+  double worst = 1.0;
+  for (Id t : around)
+  {
+    const Tet& tet = mesh.tet(t);
+    for (Id r : replaced)
+    {
+      Vec3 q[4];
+      bool has = false;
+      for (int k = 0; k < 4; ++k)
+      {
+        q[k] = tet[k] == r ? p : mesh.point(tet[k]);
+        has = has || tet[k] == r;
+      }
+      if (!has)
+      {
+        continue;
+      }
+      if (orientation(q[0], q[1], q[2], q[3]) <= 0)
+      {
+        return -1.0;
+      }
+      worst = std::min(worst, tetQuality(q[0], q[1], q[2], q[3]));
+    }
+  }
+  return worst;
+}
+
+/// Of `start` and points from it towards each of `towards` (a quarter and a half of the way), the
+/// one whose split children are the fattest.
+Vec3 fattestSplitPoint(const TetMesh& mesh,
+  const std::vector<Id>& around,
+  const std::vector<Id>& replaced,
+  const Vec3& start,
+  const std::vector<Vec3>& towards)
+{
+  Vec3 best = start;
+  double bestQuality = worstChild(mesh, around, replaced, start);
+  for (const Vec3& target : towards)
+  {
+    for (double t : { 0.25, 0.5 })
+    {
+      const Vec3 p = start + t * (target - start);
+      const double q = worstChild(mesh, around, replaced, p);
+      if (q > bestQuality)
+      {
+        bestQuality = q;
+        best = p;
+      }
+    }
+  }
+  return best;
+}
+
 void followMesh(ModelComplex& model, const SplitResult& split)
 {
   model.anchorOfPoint.resize(model.mesh.numberOfPoints(), InvalidId);
@@ -106,7 +184,28 @@ SkeletonRefinementResult makeSkeletonFull(
     {
       continue;
     }
-    result.edgeSplits += record(mesh.splitEdge(e, 0.5 * (mesh.point(ends[0]) + mesh.point(ends[1]))));
+    const std::vector<Id> around = mesh.edgeTets(e);
+    Vec3 ring{ 0, 0, 0 };
+    int count = 0;
+    for (Id t : around)
+    {
+      for (Id v : mesh.tet(t))
+      {
+        if (v != ends[0] && v != ends[1])
+        {
+          ring = ring + mesh.point(v);
+          ++count;
+        }
+      }
+    }
+    const Vec3 middle = 0.5 * (mesh.point(ends[0]) + mesh.point(ends[1]));
+    // Towards the centroid of the edge's link: the midpoint of a chord between two skeleton
+    // points lies next to the skeleton (see the header).
+    const Vec3 p =
+      count > 0
+        ? fattestSplitPoint(mesh, around, { ends[0], ends[1] }, middle, { (1.0 / count) * ring })
+        : middle;
+    result.edgeSplits += record(mesh.splitEdge(e, p));
   }
   // Then faces: after the edge pass, a face with three skeleton vertices has skeleton edges.
   sets.face.resize(mesh.numberOfFaces(), 0);
@@ -120,7 +219,27 @@ SkeletonRefinementResult makeSkeletonFull(
       continue;
     }
     const Vec3 centroid = (1.0 / 3.0) * (mesh.point(v[0]) + mesh.point(v[1]) + mesh.point(v[2]));
-    result.faceSplits += record(mesh.splitFace(f, centroid));
+    std::vector<Id> around;
+    std::vector<Vec3> opposite;
+    for (Id t : mesh.faceTets(f))
+    {
+      if (t == InvalidId)
+      {
+        continue;
+      }
+      around.push_back(t);
+      for (Id u : mesh.tet(t))
+      {
+        if (u != v[0] && u != v[1] && u != v[2])
+        {
+          opposite.push_back(mesh.point(u));
+        }
+      }
+    }
+    // Towards either opposite vertex: the face's centroid makes flat children where the face
+    // lies close to the skeleton's other parts.
+    const Vec3 p = fattestSplitPoint(mesh, around, { v[0], v[1], v[2] }, centroid, opposite);
+    result.faceSplits += record(mesh.splitFace(f, p));
   }
   return result;
 }

@@ -8,11 +8,14 @@
 #include "AnchorSampling.h"
 #include "BoundaryDecomposition.h"
 #include "DecompositionValidator.h"
+#include "ExactPredicates.h"
 #include "TetGenMeshing.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <cstdio>
 #include <set>
 
 using namespace crossvol;
@@ -140,4 +143,101 @@ TEST(SkeletonRefinement, NearSomePointsOnlyTheirEdgesAndFacesAreSplit)
   EXPECT_TRUE(model.mesh.checkConsistency().empty());
   const auto violations = validateDecomposition(model, psi, ValidationScope::BoundaryOnly);
   EXPECT_TRUE(violations.empty()) << formatViolations(violations);
+}
+
+namespace
+{
+double quality(const TetMesh& mesh, const Tet& t)
+{
+  const Vec3& a = mesh.point(t[0]);
+  const Vec3& b = mesh.point(t[1]);
+  const Vec3& c = mesh.point(t[2]);
+  const Vec3& d = mesh.point(t[3]);
+  const Vec3 edges[6] = { b - a, c - a, d - a, c - b, d - b, d - c };
+  double squares = 0;
+  for (const Vec3& e : edges)
+  {
+    squares += dot(e, e);
+  }
+  const double rms = std::sqrt(squares / 6.0);
+  return 6.0 * std::sqrt(2.0) * signedVolume(a, b, c, d) / (rms * rms * rms);
+}
+
+/// The 10th percentile of the shape quality of the tets with a point from `firstNew` on.
+double lowQualityOfNewTets(const TetMesh& mesh, Id firstNew)
+{
+  std::vector<double> values;
+  for (const Tet& t : mesh.tets())
+  {
+    if (*std::max_element(t.begin(), t.end()) >= firstNew)
+    {
+      values.push_back(quality(mesh, t));
+    }
+  }
+  std::sort(values.begin(), values.end());
+  return values.empty() ? 0.0 : values[values.size() / 10];
+}
+} // namespace
+
+TEST(SkeletonRefinement, SplitPointsMakeFatterTetsThanMidpoints)
+{
+  // The same splits (every offending edge, then every offending face) at the plain midpoints and
+  // centroids, done here with the mesh's own splits, against makeSkeletonFull's choice of split
+  // point (SkeletonRefinement.h): its new tets are fatter.
+  TemplateComplex psi;
+  const ModelComplex decomposed = decomposedCube(psi);
+  const Id firstNew = decomposed.mesh.numberOfPoints();
+  ModelComplex chosen = decomposed;
+  ASSERT_EQ(makeSkeletonFull(chosen).refused, 0);
+
+  ModelComplex plain = decomposed;
+  std::vector<char> skeleton(plain.mesh.numberOfPoints(), 0);
+  std::set<std::pair<Id, Id>> skeletonEdges;
+  std::set<Triangle> skeletonFaces;
+  for (const LabeledEdge& c : plain.curveEdges)
+  {
+    skeleton[c.vertices[0]] = skeleton[c.vertices[1]] = 1;
+    skeletonEdges.insert(std::minmax(c.vertices[0], c.vertices[1]));
+  }
+  for (const LabeledFace& f : plain.patchFaces)
+  {
+    Triangle t = f.vertices;
+    std::sort(t.begin(), t.end());
+    skeletonFaces.insert(t);
+    for (int i = 0; i < 3; ++i)
+    {
+      skeleton[t[i]] = 1;
+      skeletonEdges.insert(std::minmax(t[i], t[(i + 1) % 3]));
+    }
+  }
+  TetMesh& mesh = plain.mesh;
+  const Id edges = mesh.numberOfEdges();
+  for (Id e = 0; e < edges; ++e)
+  {
+    const EdgeVertices v = mesh.edgeVertices(e);
+    if (v[0] < firstNew && v[1] < firstNew && skeleton[v[0]] && skeleton[v[1]] &&
+        !skeletonEdges.count(std::minmax(v[0], v[1])))
+    {
+      ASSERT_TRUE(mesh.splitEdge(e, 0.5 * (mesh.point(v[0]) + mesh.point(v[1]))).ok);
+    }
+  }
+  const Id faces = mesh.numberOfFaces();
+  for (Id f = 0; f < faces; ++f)
+  {
+    const Triangle v = mesh.faceVertices(f);
+    if (v[0] < firstNew && v[1] < firstNew && v[2] < firstNew && skeleton[v[0]] && skeleton[v[1]] &&
+        skeleton[v[2]] && !skeletonFaces.count(v))
+    {
+      ASSERT_TRUE(
+        mesh.splitFace(f, (1.0 / 3.0) * (mesh.point(v[0]) + mesh.point(v[1]) + mesh.point(v[2])))
+          .ok);
+    }
+  }
+  ASSERT_EQ(mesh.numberOfPoints(), chosen.mesh.numberOfPoints()) << "the same number of splits";
+  const double plainLow = lowQualityOfNewTets(mesh, firstNew);
+  const double chosenLow = lowQualityOfNewTets(chosen.mesh, firstNew);
+  std::printf("10th percentile quality of the new tets: midpoints %.4f, chosen points %.4f\n",
+    plainLow,
+    chosenLow);
+  EXPECT_GT(chosenLow, plainLow);
 }
