@@ -42,34 +42,48 @@ ModelComplex decomposedCube(TemplateComplex& psi)
   return model;
 }
 
+/// The model's skeleton: its vertices (anchors, curve and patch points), edges and faces.
+struct Skeleton
+{
+  std::set<std::pair<Id, Id>> edges;
+  std::set<Triangle> faces; ///< sorted vertex ids
+  std::vector<char> vertex;
+
+  explicit Skeleton(const ModelComplex& model)
+    : vertex(model.mesh.numberOfPoints(), 0)
+  {
+    for (Id v = 0; v < model.mesh.numberOfPoints(); ++v)
+    {
+      vertex[v] = model.anchorOfPoint[v] != InvalidId ? 1 : 0;
+    }
+    for (const LabeledEdge& c : model.curveEdges)
+    {
+      vertex[c.vertices[0]] = vertex[c.vertices[1]] = 1;
+      edges.insert(std::minmax(c.vertices[0], c.vertices[1]));
+    }
+    for (const LabeledFace& f : model.patchFaces)
+    {
+      Triangle t = f.vertices;
+      std::sort(t.begin(), t.end());
+      faces.insert(t);
+      for (int i = 0; i < 3; ++i)
+      {
+        vertex[t[i]] = 1;
+        edges.insert(std::minmax(t[i], t[(i + 1) % 3]));
+      }
+    }
+  }
+};
+
 /// Edges and faces joining skeleton vertices that are not skeleton: the invariant's violations
 /// (with `near`: only those with a flagged vertex).
 std::pair<Id, Id> nonFullCount(const ModelComplex& model, const std::vector<char>& near = {})
 {
   const auto counted = [&](Id v) { return near.empty() || (v < static_cast<Id>(near.size()) && near[v]); };
-  std::set<std::pair<Id, Id>> skeletonEdges;
-  std::set<Triangle> skeletonFaces;
-  std::vector<char> onSkeleton(model.mesh.numberOfPoints(), 0);
-  for (Id v = 0; v < model.mesh.numberOfPoints(); ++v)
-  {
-    onSkeleton[v] = model.anchorOfPoint[v] != InvalidId ? 1 : 0;
-  }
-  for (const LabeledEdge& c : model.curveEdges)
-  {
-    onSkeleton[c.vertices[0]] = onSkeleton[c.vertices[1]] = 1;
-    skeletonEdges.insert(std::minmax(c.vertices[0], c.vertices[1]));
-  }
-  for (const LabeledFace& f : model.patchFaces)
-  {
-    Triangle t = f.vertices;
-    std::sort(t.begin(), t.end());
-    skeletonFaces.insert(t);
-    for (int i = 0; i < 3; ++i)
-    {
-      onSkeleton[t[i]] = 1;
-      skeletonEdges.insert(std::minmax(t[i], t[(i + 1) % 3]));
-    }
-  }
+  const Skeleton skeleton(model);
+  const std::set<std::pair<Id, Id>>& skeletonEdges = skeleton.edges;
+  const std::set<Triangle>& skeletonFaces = skeleton.faces;
+  const std::vector<char>& onSkeleton = skeleton.vertex;
   Id edges = 0, faces = 0;
   for (Id e = 0; e < model.mesh.numberOfEdges(); ++e)
   {
@@ -191,25 +205,10 @@ TEST(SkeletonRefinement, SplitPointsMakeFatterTetsThanMidpoints)
   ASSERT_EQ(makeSkeletonFull(chosen).refused, 0);
 
   ModelComplex plain = decomposed;
-  std::vector<char> skeleton(plain.mesh.numberOfPoints(), 0);
-  std::set<std::pair<Id, Id>> skeletonEdges;
-  std::set<Triangle> skeletonFaces;
-  for (const LabeledEdge& c : plain.curveEdges)
-  {
-    skeleton[c.vertices[0]] = skeleton[c.vertices[1]] = 1;
-    skeletonEdges.insert(std::minmax(c.vertices[0], c.vertices[1]));
-  }
-  for (const LabeledFace& f : plain.patchFaces)
-  {
-    Triangle t = f.vertices;
-    std::sort(t.begin(), t.end());
-    skeletonFaces.insert(t);
-    for (int i = 0; i < 3; ++i)
-    {
-      skeleton[t[i]] = 1;
-      skeletonEdges.insert(std::minmax(t[i], t[(i + 1) % 3]));
-    }
-  }
+  const Skeleton old(plain);
+  const std::vector<char>& skeleton = old.vertex;
+  const std::set<std::pair<Id, Id>>& skeletonEdges = old.edges;
+  const std::set<Triangle>& skeletonFaces = old.faces;
   TetMesh& mesh = plain.mesh;
   const Id edges = mesh.numberOfEdges();
   for (Id e = 0; e < edges; ++e)
