@@ -3,8 +3,7 @@
 
 #include "ExactPredicates.h"
 #include "FaceSetTopology.h"
-
-#include <cmath>
+#include "MeshQuality.h"
 
 #include <algorithm>
 
@@ -67,21 +66,6 @@ SkeletonSets collect(const ModelComplex& model, const std::vector<Id>& faceGuess
   return sets;
 }
 
-/// Shape quality of tet (a, b, c, d): 6 sqrt(2) volume / rms edge length^3, 1 for a regular tet,
-/// <= 0 when not positive.
-double tetQuality(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
-{
-  const double volume = signedVolume(a, b, c, d);
-  const Vec3 edges[6] = { b - a, c - a, d - a, c - b, d - b, d - c };
-  double squares = 0;
-  for (const Vec3& e : edges)
-  {
-    squares += dot(e, e);
-  }
-  const double rms = std::sqrt(squares / 6.0);
-  return rms > 0 ? 6.0 * std::sqrt(2.0) * volume / (rms * rms * rms) : 0.0;
-}
-
 /// The smallest quality of the tets `around` with vertex `replaced` moved to p, one child per
 /// tet and replaced vertex (the children of a split at p); -1 when one is not positive.
 double worstChild(const TetMesh& mesh,
@@ -110,7 +94,7 @@ double worstChild(const TetMesh& mesh,
       {
         return -1.0;
       }
-      worst = std::min(worst, tetQuality(q[0], q[1], q[2], q[3]));
+      worst = std::min(worst, shapeQuality(q[0], q[1], q[2], q[3]));
     }
   }
   return worst;

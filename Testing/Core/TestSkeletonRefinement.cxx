@@ -8,13 +8,12 @@
 #include "AnchorSampling.h"
 #include "BoundaryDecomposition.h"
 #include "DecompositionValidator.h"
-#include "ExactPredicates.h"
+#include "MeshQuality.h"
 #include "TetGenMeshing.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <cmath>
 #include <cstdio>
 #include <set>
 
@@ -161,22 +160,6 @@ TEST(SkeletonRefinement, NearSomePointsOnlyTheirEdgesAndFacesAreSplit)
 
 namespace
 {
-double quality(const TetMesh& mesh, const Tet& t)
-{
-  const Vec3& a = mesh.point(t[0]);
-  const Vec3& b = mesh.point(t[1]);
-  const Vec3& c = mesh.point(t[2]);
-  const Vec3& d = mesh.point(t[3]);
-  const Vec3 edges[6] = { b - a, c - a, d - a, c - b, d - b, d - c };
-  double squares = 0;
-  for (const Vec3& e : edges)
-  {
-    squares += dot(e, e);
-  }
-  const double rms = std::sqrt(squares / 6.0);
-  return 6.0 * std::sqrt(2.0) * signedVolume(a, b, c, d) / (rms * rms * rms);
-}
-
 /// The 10th percentile of the shape quality of the tets with a point from `firstNew` on.
 double lowQualityOfNewTets(const TetMesh& mesh, Id firstNew)
 {
@@ -185,7 +168,7 @@ double lowQualityOfNewTets(const TetMesh& mesh, Id firstNew)
   {
     if (*std::max_element(t.begin(), t.end()) >= firstNew)
     {
-      values.push_back(quality(mesh, t));
+      values.push_back(shapeQuality(mesh.point(t[0]), mesh.point(t[1]), mesh.point(t[2]), mesh.point(t[3])));
     }
   }
   std::sort(values.begin(), values.end());
