@@ -16,6 +16,9 @@
 //   leave 20 in 0.05 s, one 4-ring region (2,652 free points, 827 L-BFGS iterations) takes them
 //   in 3.5 s, the shape sweeps lower the worst tet energy 164,833 -> 338 in 5 s; L2 stretch
 //   1.142 mean / 30.2 max, map stage 9.9 s. Without the shape sweeps 1.175 / 78.0.
+//   Since the refinement's fatter split points (SkeletonRefinement.h) the cube decomposes
+//   differently (91,628 tets, 1,145 composed folds): Local 0 inverted, L2 1.141 / 87.2, map stage
+//   6.5 s; Global 1.078 / 16.5, 29.6 s. The means stayed, both maxima rose.
 //   Its sweeps run longer than the domain images' (1,500 at most, stall rule 200 instead of 300
 //   and 50): on the hand (below) 300 / 50 leave 18,374 folded tets in 33 s, 1,500 / 200 leave
 //   6,604 in 55 s; on the cube both leave the same 20 (the sweeps stall after 213).
