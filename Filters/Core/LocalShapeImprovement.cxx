@@ -269,27 +269,15 @@ LocalShapeReport improveShapeLocally(const std::vector<Tet>& tets,
 {
   const Stopwatch watch;
   LocalShapeReport report;
-  if (reference.size() != positions.size() || fixed.size() != positions.size())
+  // Sizes, tet points, positive reference tets and finite positions, as untangle checks them.
+  report.error = checkUntanglingInput(tets, reference, positions, freedomOfFlags(fixed));
+  if (!report.error.empty())
   {
-    report.error = "the reference positions, current positions and fixed flags differ in size";
     return report;
   }
   Id inverted = 0;
   for (const Tet& t : tets)
   {
-    for (Id v : t)
-    {
-      if (v < 0 || static_cast<std::size_t>(v) >= positions.size())
-      {
-        report.error = "a tet has a point out of range";
-        return report;
-      }
-    }
-    if (orientation(reference[t[0]], reference[t[1]], reference[t[2]], reference[t[3]]) <= 0)
-    {
-      report.error = "a reference tet is not positive: it defines no shape";
-      return report;
-    }
     inverted +=
       orientation(positions[t[0]], positions[t[1]], positions[t[2]], positions[t[3]]) <= 0 ? 1 : 0;
   }

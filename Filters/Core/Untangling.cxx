@@ -33,49 +33,6 @@ bool isSliding(const PointFreedom& freedom)
   return freedom.kind == PointFreedom::Line || freedom.kind == PointFreedom::Plane;
 }
 
-std::string checkInput(const std::vector<Tet>& tets,
-  const std::vector<Vec3>& reference,
-  const std::vector<Vec3>& positions,
-  const std::vector<PointFreedom>& freedom)
-{
-  const std::size_t n = positions.size();
-  if (reference.size() != n || freedom.size() != n)
-  {
-    return "the reference positions (" + std::to_string(reference.size()) + "), current positions (" +
-           std::to_string(n) + ") and fixed flags (" + std::to_string(freedom.size()) + ") differ in size";
-  }
-  for (std::size_t v = 0; v < n; ++v)
-  {
-    if (isSliding(freedom[v]) && !(dot(freedom[v].axis, freedom[v].axis) > 0))
-    {
-      return "point " + std::to_string(v) + " slides along a zero axis";
-    }
-  }
-  for (std::size_t k = 0; k < tets.size(); ++k)
-  {
-    const Tet& t = tets[k];
-    for (Id v : t)
-    {
-      if (v < 0 || static_cast<std::size_t>(v) >= n)
-      {
-        return "tet " + std::to_string(k) + " has point " + std::to_string(v) + ", out of range";
-      }
-    }
-    if (orientation(reference[t[0]], reference[t[1]], reference[t[2]], reference[t[3]]) <= 0)
-    {
-      return "reference tet " + std::to_string(k) + " is not positive: it defines no shape";
-    }
-    for (Id v : t)
-    {
-      if (!std::isfinite(positions[v][0] + positions[v][1] + positions[v][2]))
-      {
-        return "point " + std::to_string(v) + " has a non-finite position";
-      }
-    }
-  }
-  return {};
-}
-
 struct Region
 {
   Id free = 0;        ///< free vertices in it
@@ -387,6 +344,49 @@ void restoreStill(const std::vector<Id>& wider, const std::vector<PointFreedom>&
 }
 } // namespace
 
+std::string checkUntanglingInput(const std::vector<Tet>& tets,
+  const std::vector<Vec3>& reference,
+  const std::vector<Vec3>& positions,
+  const std::vector<PointFreedom>& freedom)
+{
+  const std::size_t n = positions.size();
+  if (reference.size() != n || freedom.size() != n)
+  {
+    return "the reference positions (" + std::to_string(reference.size()) + "), current positions (" +
+           std::to_string(n) + ") and fixed flags (" + std::to_string(freedom.size()) + ") differ in size";
+  }
+  for (std::size_t v = 0; v < n; ++v)
+  {
+    if (isSliding(freedom[v]) && !(dot(freedom[v].axis, freedom[v].axis) > 0))
+    {
+      return "point " + std::to_string(v) + " slides along a zero axis";
+    }
+  }
+  for (std::size_t k = 0; k < tets.size(); ++k)
+  {
+    const Tet& t = tets[k];
+    for (Id v : t)
+    {
+      if (v < 0 || static_cast<std::size_t>(v) >= n)
+      {
+        return "tet " + std::to_string(k) + " has point " + std::to_string(v) + ", out of range";
+      }
+    }
+    if (orientation(reference[t[0]], reference[t[1]], reference[t[2]], reference[t[3]]) <= 0)
+    {
+      return "reference tet " + std::to_string(k) + " is not positive: it defines no shape";
+    }
+    for (Id v : t)
+    {
+      if (!std::isfinite(positions[v][0] + positions[v][1] + positions[v][2]))
+      {
+        return "point " + std::to_string(v) + " has a non-finite position";
+      }
+    }
+  }
+  return {};
+}
+
 std::vector<PointFreedom> freedomOfFlags(const std::vector<char>& fixed)
 {
   std::vector<PointFreedom> freedom(fixed.size());
@@ -417,7 +417,7 @@ UntanglingReport untangle(const std::vector<Tet>& tets,
 {
   const Stopwatch watch;
   UntanglingReport report;
-  report.error = checkInput(tets, reference, positions, freedom);
+  report.error = checkUntanglingInput(tets, reference, positions, freedom);
   if (!report.error.empty())
   {
     return report;

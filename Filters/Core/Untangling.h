@@ -120,6 +120,13 @@ struct PointFreedom
   Vec3 axis{ 0, 0, 0 }; ///< Line: the direction, Plane: the normal (any length > 0)
 };
 
+/// The input checks of untangle (sizes alike, sliding axes non-zero, tet points in range,
+/// reference tets positive, positions finite): a message naming the first problem, or empty.
+std::string checkUntanglingInput(const std::vector<Tet>& tets,
+  const std::vector<Vec3>& reference,
+  const std::vector<Vec3>& positions,
+  const std::vector<PointFreedom>& freedom);
+
 /// Fixed for the flagged points, free for the others.
 std::vector<PointFreedom> freedomOfFlags(const std::vector<char>& fixed);
 
