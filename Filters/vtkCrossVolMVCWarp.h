@@ -133,7 +133,7 @@ public:
   /// Untangle with Garanzha et al.'s optimization around every fold of the composed warp (and up
   /// to three of its regions for what the local sweeps leave in each domain image) instead of the
   /// default local method (see above). Default off: it gives the lower stretch (cube -> larger
-  /// sphere: L2 1.078 / 16.5 against 1.141 / 87.2) but took 30 s there against 6.5 s, and on the
+  /// sphere: L2 1.078 / 5.5 against 1.137 / 45.4) but took 48 s there against 5.6 s, and on the
   /// 125k-tet hand it did not finish in 39 minutes.
   vtkSetMacro(GlobalUntangling, bool);
   vtkGetMacro(GlobalUntangling, bool);

@@ -10,6 +10,12 @@
 
 vtkStandardNewMacro(vtkCrossVolStretcher);
 
+// The core's default, in one place (Stretching.h has its reason).
+vtkCrossVolStretcher::vtkCrossVolStretcher()
+  : ShapeFloor(crossvol::StretchingOptions{}.shapeFloor)
+{
+}
+
 const char* vtkCrossVolStretcher::StageDescription() const
 {
   return "stretch the curves and patches";
@@ -24,6 +30,7 @@ std::string vtkCrossVolStretcher::RunStage(crossvol::ModelComplex& model, const 
   crossvol::StretchingOptions options;
   options.lambda = this->Lambda;
   options.maxSweeps = this->MaximumSweeps;
+  options.shapeFloor = this->ShapeFloor;
   const crossvol::StretchingResult result = crossvol::stretchSkeleton(model, options);
   this->Sweeps = result.sweeps;
   this->Moves = result.moves;
@@ -44,6 +51,7 @@ void vtkCrossVolStretcher::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Lambda: " << this->Lambda << "\n";
   os << indent << "MaximumSweeps: " << this->MaximumSweeps << "\n";
+  os << indent << "ShapeFloor: " << this->ShapeFloor << "\n";
   os << indent << "Sweeps: " << this->Sweeps << "\n";
   os << indent << "Moves: " << this->Moves << "\n";
   os << indent << "Refused: " << this->Refused << "\n";

@@ -9,8 +9,9 @@
  * Output: the same grid (same points in the same order, same cells and labels) with moved
  * points: curve vertices by eq. 2, patch vertices by eq. 3, free vertices within three rings by
  * the relaxed uniform Laplacian, Lambda = 0.25; surface vertices and anchors never move and a
- * move that would make a tet non-positive (exact orientation) is refused (crossvol::stretchSkeleton,
- * Filters/Core/Stretching.h). Field data: `StretchSweeps`, `StretchMoves`, `StretchRefused`.
+ * move that would make a tet non-positive (exact orientation), or flatten one below ShapeFloor,
+ * is refused (crossvol::stretchSkeleton, Filters/Core/Stretching.h). Field data: `StretchSweeps`,
+ * `StretchMoves`, `StretchRefused`.
  */
 #pragma once
 
@@ -36,6 +37,14 @@ public:
   vtkGetMacro(MaximumSweeps, int);
   ///@}
   ///@{
+  /// The shape guard: a move may not leave a tet around the vertex with a shape (6 sqrt(2) V /
+  /// rms edge length^3; 1 regular, 0 flat) below min(its shape before, ShapeFloor). Default:
+  /// crossvol::StretchingOptions' (Filters/Core/Stretching.h has the measured choice); 0 turns
+  /// the guard off (only inverted tets are refused), 1 refuses every move that flattens a tet.
+  vtkSetClampMacro(ShapeFloor, double, 0.0, 1.0);
+  vtkGetMacro(ShapeFloor, double);
+  ///@}
+  ///@{
   /// Figures of the last update.
   vtkGetMacro(Sweeps, int);
   vtkGetMacro(Moves, vtkIdType);
@@ -43,7 +52,7 @@ public:
   ///@}
 
 protected:
-  vtkCrossVolStretcher() = default;
+  vtkCrossVolStretcher();
   ~vtkCrossVolStretcher() override = default;
   std::string RunStage(crossvol::ModelComplex& model, const crossvol::TemplateComplex& psi) override;
   const char* StageDescription() const override;
@@ -51,6 +60,7 @@ protected:
 
   double Lambda = 0.25;
   int MaximumSweeps = 200;
+  double ShapeFloor; ///< set from crossvol::StretchingOptions by the constructor
   int Sweeps = 0;
   vtkIdType Moves = 0;
   vtkIdType Refused = 0;

@@ -175,6 +175,10 @@
         <IntRangeDomain name="range" min="0" max="100000"/>
         <Documentation>Upper bound on the sweeps (they stop earlier once the moves are trivial).</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="ShapeFloor" command="SetShapeFloor" number_of_elements="1" default_values="0.05" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>Shape guard: a move may not leave a tet around the vertex with a shape (1 regular, 0 flat) below the smaller of its shape before and this floor. 0 refuses only inverted tets.</Documentation>
+      </DoubleVectorProperty>
     </SourceProxy>
     <SourceProxy name="CrossVolWarpQuality" class="vtkCrossVolWarpQuality" label="CrossVol Warp Quality">
       <Documentation short_help="Scores a warp against its source: exact inversions and L2 stretch per tet.">

@@ -17,9 +17,24 @@
 // - Sweeps alternate curves, patches and free vertices until the largest move of a sweep is below
 //   `tolerance` times the bounding-box diagonal, or `maxSweeps` sweeps: every loop is bounded.
 // - A move is also refused when it leaves a tet around the vertex with a shape below min(its
-//   shape before the move, shapeFloor = 0.1) (MeshQuality.h: 6 sqrt(2) V / l_rms^3). Without it
+//   shape before the move, shapeFloor = 0.05) (MeshQuality.h: 6 sqrt(2) V / l_rms^3). Without it
 //   the stretching flattened tets into slivers (source volumes 1e-13 where tets are 6e-5): they
 //   were the L2 stretch spikes of the map (max 38k-47k).
+// - The floor trades smooth patches against fat tets, and smooth patches matter more to the
+//   composed warp: a jagged patch (made of tet faces) must be flattened onto its template face
+//   by both models' maps, each in its own way, and the tets next to it fold when those are
+//   composed. Measured 2026-12-22 (vtkCrossVolMVCWarp, local untangling, stretched; floor 0.1 /
+//   0.05 / 0):
+//   - cube -> larger sphere (8 corners + centre, 91,628 tets; 200 sweeps): composed warp
+//     1,145 / 759 / 305 inverted; after untangling 0 each; L2 stretch 1.141 / 1.137 / 1.130 mean,
+//     87.2 / 45.4 / 7.1e7 max (the floor-0 spike is a source tet flattened to almost nothing);
+//   - hand -> bent hand (21 anchors, 1.03M tets; 200 sweeps, floor 0 with 400): neighbouring
+//     interior patch triangles more than 30 degrees apart 14 % / 10 % / 3.7 % (25 % before
+//     stretching); composed warp 120,601 / 103,362 / 64,502 inverted; the warp's local sweeps
+//     leave 16,413 / 15,885 / 18,628 (floor 0.05 with 400 sweeps, where the stretching converges
+//     after 354-368: 103,107 and 12,105).
+//   0.05 is the best of these after untangling on both; 0 leaves the most folds the sweeps
+//   cannot take out and the L2 spike. (vtkCrossVolStretcher::ShapeFloor sets it.)
 //
 // Measured (crossvol map, cube -> larger sphere, 8 corners + centre, 19.5k source tets, 94k after
 // the decomposition; 2026-12-21, untangling by groups): with the guard, stretching halves the
@@ -41,7 +56,7 @@ struct StretchingOptions
   double tolerance = 1e-5; ///< of the bounding-box diagonal
   /// A move may not leave a tet around the vertex with a shape (MeshQuality.h: 1 regular, 0
   /// flat) below min(its shape before, shapeFloor).
-  double shapeFloor = 0.1;
+  double shapeFloor = 0.05;
 };
 
 struct StretchingResult

@@ -18,7 +18,9 @@
 //   1.142 mean / 30.2 max, map stage 9.9 s. Without the shape sweeps 1.175 / 78.0.
 //   Since the refinement's fatter split points (SkeletonRefinement.h) the cube decomposes
 //   differently (91,628 tets, 1,145 composed folds): Local 0 inverted, L2 1.141 / 87.2, map stage
-//   6.5 s; Global 1.078 / 16.5, 29.6 s. The means stayed, both maxima rose.
+//   6.5 s; Global 1.078 / 16.5, 29.6 s. The means stayed, both maxima rose. With the
+//   stretching's lower shape floor (0.05 instead of 0.1, Stretching.h): 759 composed folds;
+//   Local 1.137 / 45.4 in 5.6 s; Global 1.078 / 5.5 in 48 s.
 //   Its sweeps run longer than the domain images' (1,500 at most, stall rule 200 instead of 300
 //   and 50): on the hand (below) 300 / 50 leave 18,374 folded tets in 33 s, 1,500 / 200 leave
 //   6,604 in 55 s; on the cube both leave the same 20 (the sweeps stall after 213).
@@ -54,15 +56,15 @@
 //   point (curve edges, patch faces) too, which keeps the C-poly correspondence exact but leaves
 //   the untangler less room; vtkCrossVolMVCWarp.h has the measured choice.
 // - First region (both methods): 4 vertex rings around the inverted tets instead of untangle's 2.
-//   The warp's folds lie along the whole skeleton, and a 2-ring region's held rim leaves too little room:
-//   on the centred sphere 2 rings took 15.8 s (79 eps updates), 4 rings 1.7 s (13), the same
+//   The warp's folds lie along the whole skeleton, and a 2-ring region's held rim leaves too little
+//   room: on the centred sphere 2 rings took 15.8 s (79 eps updates), 4 rings 1.7 s (13), the same
 //   result as every interior point at once; still a region, for large meshes with few folds.
 //   (The domain images keep 2 rings: there 4 rings and the whole image were slower, 6.7 and
 //   5.8 s against 4.0 s.) Single-threaded: at 1.7 s a split over this machine's 2 shared cores
 //   would save under a second.
 // - Global has no local sweeps (UntanglingOptions::localSweeps = 0; LocalUntangling.h): they make
-//   the warp valid fast but not like its source. Measured on cube -> larger sphere (8 corners + centre,
-//   94k source tets, 1,481 inverted after composing): with the sweeps the warp untangles in
+//   the warp valid fast but not like its source. Measured on cube -> larger sphere (8 corners +
+//   centre, 94k source tets, 1,481 inverted after composing): with the sweeps the warp untangles in
 //   1.7 s but its L2 stretch is 1.174 mean / 75.6 max; weighting each volume by its source
 //   volume gives 1.169 / 89.4; the global untangling alone takes 32 s for 1.0776 / 3.554. The
 //   warp is the product, so its shape wins here; the domain images keep the sweeps.

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // The Stretcher in a pipeline: the sphere with 4 anchors and its centre, decomposed by the
 // Peeler, then stretched. Same points in the same order and same cells; anchors do not move,
-// interior points do; no tet becomes non-positive; the full oracle still accepts the model. A model that is not decomposed into C-polys is refused.
+// interior points do; no tet becomes non-positive; the full oracle still accepts the model; the
+// ShapeFloor property reaches the shape guard. A model that is not decomposed into C-polys is
+// refused.
 #include "FilterTestSupport.h"
 
 #include "vtkCrossVolDecompositionValidator.h"
@@ -76,6 +78,21 @@ TEST(Stretcher, MovesOnlyInteriorPointsOfTheCentredSphere)
   validator->SetTemplateConnection(builder->GetOutputPort());
   validator->Update();
   EXPECT_EQ(validator->GetNumberOfViolations(), 0);
+
+  // ShapeFloor reaches the core's shape guard: without it (0) fewer moves are refused; with the
+  // strictest floor (1) fewer are taken (the sweeps then stop early, having nothing to move);
+  // each run stays positive.
+  const vtkIdType refusedByDefault = stretcher->GetRefused();
+  const vtkIdType movesByDefault = stretcher->GetMoves();
+  EXPECT_DOUBLE_EQ(stretcher->GetShapeFloor(), 0.05);
+  stretcher->SetShapeFloor(0.0);
+  ASSERT_TRUE(updateCollectingErrors(stretcher).empty());
+  EXPECT_LT(stretcher->GetRefused(), refusedByDefault);
+  EXPECT_EQ(countNonPositiveTets(stretcher->GetOutput()), 0);
+  stretcher->SetShapeFloor(1.0);
+  ASSERT_TRUE(updateCollectingErrors(stretcher).empty());
+  EXPECT_LT(stretcher->GetMoves(), movesByDefault);
+  EXPECT_EQ(countNonPositiveTets(stretcher->GetOutput()), 0);
 }
 
 TEST(Stretcher, AModelWithoutCPolysIsAnError)
