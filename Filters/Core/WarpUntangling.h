@@ -46,6 +46,14 @@
 //     shapes and the skeleton held: tets with f > 8 go 728,355 -> 724,486 in 10 sweeps (132 s).
 //     The slivers are made by the skeleton points (the decomposition's refinement), which is
 //     where the remedy belongs.
+//   Since the fatter split points (1,030,523 tets): 120,601 composed folds; the sweeps leave
+//   16,413 in 42 s, the three regions 5,459 after 31 minutes in all. With the stretching's shape
+//   floor 0.05 (Stretching.h) 103,362 and 15,885 after the sweeps. What the sweeps leave is
+//   mostly three clusters of 2.6k-8.4k tets next to the refinement's densest spots (Core
+//   README.md, "Where the hand's tets come from"). Also tried there, not adopted: the local
+//   shape pass on both domain images before composing (poor tets 672k -> 654k, composed folds
+//   120,601 -> 119,456, 260 s more), and one region of every free point within half a cluster's
+//   size around each cluster (90,500 points; not done after 15 minutes).
 //
 // Decisions:
 // - Reference shapes: the source tets (the warp should look like the identity on them, up to
