@@ -52,8 +52,10 @@
 //   mostly three clusters of 2.6k-8.4k tets next to the refinement's densest spots (Core
 //   README.md, "Where the hand's tets come from"). Also tried there, not adopted: the local
 //   shape pass on both domain images before composing (poor tets 672k -> 654k, composed folds
-//   120,601 -> 119,456, 260 s more), and one region of every free point within half a cluster's
-//   size around each cluster (90,500 points; not done after 15 minutes).
+//   120,601 -> 119,456, 260 s more); one region of every free point within half a cluster's
+//   size around each cluster (90,500 points; not done after 15 minutes; one cluster of 3,598
+//   alone, 60,880 points: not done after 10); alternating the shape pass (10 sweeps, the folds'
+//   points held) with the sweeps: 16,413 -> 16,107 -> 16,065 in two rounds of 80 s.
 //
 // Decisions:
 // - Reference shapes: the source tets (the warp should look like the identity on them, up to
