@@ -85,6 +85,7 @@ std::string prepareModels(vtkUnstructuredGrid* const grids[3],
 } // namespace
 
 vtkCrossVolMVCWarp::vtkCrossVolMVCWarp()
+  : MaximumUntanglingRegions(crossvol::WarpUntanglingRegionsDefault)
 {
   this->SetNumberOfInputPorts(3);
 }
@@ -204,12 +205,13 @@ int vtkCrossVolMVCWarp::RequestData(vtkInformation*,
     // The composed warp can fold where both domain images are valid (WarpUntangling.h).
     composed = warped;
     this->SetProgressText("untangling the composed warp");
-    const crossvol::WarpUntanglingReport report = crossvol::untangleWarp(source,
-      this->FixSkeleton,
-      this->GlobalUntangling ? crossvol::WarpUntanglingMethod::Global
-                             : crossvol::WarpUntanglingMethod::Local,
-      warped,
-      bridge::progressOf(this, 0.7, 0.95));
+    crossvol::WarpUntanglingOptions settings;
+    settings.fixSkeleton = this->FixSkeleton;
+    settings.method = this->GlobalUntangling ? crossvol::WarpUntanglingMethod::Global
+                                             : crossvol::WarpUntanglingMethod::Local;
+    settings.maxRegions = this->MaximumUntanglingRegions;
+    const crossvol::WarpUntanglingReport report =
+      crossvol::untangleWarp(source, settings, warped, bridge::progressOf(this, 0.7, 0.95));
     const crossvol::UntanglingReport& untangling = report.untangling;
     std::string text = "composed warp: " + bridge::describeUntangling(untangling);
     if (report.shape.sweeps > 0)
@@ -297,6 +299,7 @@ void vtkCrossVolMVCWarp::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "UntangleWarp: " << this->UntangleWarp << "\n";
   os << indent << "FixSkeleton: " << this->FixSkeleton << "\n";
   os << indent << "GlobalUntangling: " << this->GlobalUntangling << "\n";
+  os << indent << "MaximumUntanglingRegions: " << this->MaximumUntanglingRegions << "\n";
   os << indent << "InvertedTets: " << this->InvertedTets << "\n";
   os << indent << "InvertedTetsBefore: " << this->InvertedTetsBefore << "\n";
   os << indent << "WarpUntangleSeconds: " << this->WarpUntangleSeconds << "\n";

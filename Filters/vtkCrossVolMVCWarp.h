@@ -141,6 +141,16 @@ public:
   ///@}
 
   ///@{
+  /// At most this many of Garanzha's regions (4, 8, 16 rings around the folds) while untangling
+  /// the composed warp (default 3; 0: none, so the local method stops after its sweeps). Each
+  /// region costs more than the one before: on the hand with 21 anchors (1M tets) the sweeps
+  /// leave 16,413 folds in 42 s and three regions 5,459 after 31 minutes, while on the cube one
+  /// region takes the sweeps' last 20 in 3.5 s (crossvol::WarpUntanglingOptions).
+  vtkSetClampMacro(MaximumUntanglingRegions, int, 0, 8);
+  vtkGetMacro(MaximumUntanglingRegions, int);
+  ///@}
+
+  ///@{
   /// Figures of the last update (also in the output's field data).
   vtkGetMacro(InvertedTets, vtkIdType);
   vtkGetMacro(InvertedTetsBefore, vtkIdType);
@@ -178,6 +188,7 @@ protected:
   bool UntangleWarp = true;
   bool FixSkeleton = false;
   bool GlobalUntangling = false;
+  int MaximumUntanglingRegions; ///< from crossvol::WarpUntanglingRegionsDefault (constructor)
   vtkIdType InvertedTets = 0;
   vtkIdType InvertedTetsBefore = 0;
   double WarpUntangleSeconds = 0;

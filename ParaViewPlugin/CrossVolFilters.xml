@@ -237,6 +237,10 @@
         <BooleanDomain name="bool"/>
         <Documentation>Untangle with Garanzha et al. 2021 around every fold of the composed warp (and on what the sweeps leave in the domain images) instead of local sweeps, Garanzha's regions for what they leave and local shape improvement: lower stretch, but minutes to hours on 100k+ tets.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="MaximumUntanglingRegions" command="SetMaximumUntanglingRegions" number_of_elements="1" default_values="3" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="8"/>
+        <Documentation>At most this many of Garanzha's regions (4, 8, 16 rings around the folds) while untangling the composed warp; 0: none (the local method stops after its sweeps). Each costs more than the one before: minutes on 1M tets.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="FixSkeleton" command="SetFixSkeleton" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>While untangling the warp, keep the interior curves and patches fixed too: the C-poly correspondence stays exact, but the untangler has less room (slower, higher stretch).</Documentation>

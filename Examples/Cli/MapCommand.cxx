@@ -32,10 +32,11 @@
 
 namespace crossvol::cli
 {
-const char* const MapUsage = R"(usage: crossvol map --source S --source-anchors SA.csv --target T --target-anchors TA.csv
+const char* const MapUsage =
+  R"(usage: crossvol map --source S --source-anchors SA.csv --target T --target-anchors TA.csv
                     -o MAPPED.vtu [--template TPL.vtu] [--no-stretch] [--global-untangling]
-                    [--target-tets N] [--target-density F] [--report REPORT.json]
-                    [--png PICTURE.png]
+                    [--untangling-regions K] [--target-tets N] [--target-density F]
+                    [--report REPORT.json] [--png PICTURE.png]
 
 Warps the source solid S into the target solid T (the cross-parameterization of Kwok & Wang):
 both are decomposed consistently with one template, their curves and patches stretched, and
@@ -56,6 +57,9 @@ still written, naming the stage.
   --global-untangling      untangle with Garanzha et al.'s optimization around every fold
                            instead of local sweeps: lower stretch, but minutes on 100k tets
                            (vtkCrossVolMVCWarp::GlobalUntangling)
+  --untangling-regions K   at most K of Garanzha's regions (0-8, default 3) on what the sweeps
+                           leave of the composed warp's folds; 0: the sweeps only, fast but
+                           maybe not valid (vtkCrossVolMVCWarp::MaximumUntanglingRegions)
   --target-tets N          TetGen's size for a source surface: about N tets (default 3000)
   --target-density F       a target surface gets about F * N tets (default 2: the target's
                            domain image must resolve the source's tets, see the README)
@@ -268,6 +272,8 @@ void runMap(const Arguments& arguments, long long sourceTets, long long targetTe
   warp->SetTargetConnection(targetLast->GetOutputPort());
   warp->SetTemplateConnection(builder->GetOutputPort());
   warp->SetGlobalUntangling(arguments.has("--global-untangling"));
+  warp->SetMaximumUntanglingRegions(static_cast<int>(
+    arguments.integer("--untangling-regions", warp->GetMaximumUntanglingRegions()))); // checked
   {
     StageTimer timer(report, "map");
     ErrorCatcher errors(warp);
@@ -323,8 +329,17 @@ void printStageTimes(const MapReport& report)
 int mapCommand(const std::vector<std::string>& args)
 {
   const Arguments arguments(args,
-    { "--source", "--source-anchors", "--target", "--target-anchors", "--template", "-o", "--report",
-      "--target-tets", "--target-density", "--png" },
+    { "--source",
+      "--source-anchors",
+      "--target",
+      "--target-anchors",
+      "--template",
+      "-o",
+      "--report",
+      "--target-tets",
+      "--target-density",
+      "--png",
+      "--untangling-regions" },
     { "--no-stretch", "--global-untangling" });
   if (!arguments.positional().empty())
   {
@@ -345,10 +360,17 @@ int mapCommand(const std::vector<std::string>& args)
     throw CliError("--target-tets and --target-density must be positive", 2);
   }
   const long long targetTets = std::max(1LL, std::llround(density * static_cast<double>(sourceTets)));
+  const long long regions = arguments.integer(
+    "--untangling-regions", vtkNew<vtkCrossVolMVCWarp>()->GetMaximumUntanglingRegions());
+  if (regions < 0 || regions > 8)
+  {
+    throw CliError("--untangling-regions must be 0 to 8", 2);
+  }
 
   MapReport report;
   report.Stretch = !arguments.has("--no-stretch");
   report.Inputs.add("global_untangling", arguments.has("--global-untangling"));
+  report.Inputs.add("untangling_regions", regions);
   for (const char* option : { "--source", "--source-anchors", "--target", "--target-anchors", "--template" })
   {
     report.Inputs.add(std::string(option).substr(2), arguments.value(option));

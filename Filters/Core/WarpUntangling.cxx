@@ -52,19 +52,19 @@ std::vector<char> fixedWarpPoints(const ModelComplex& source, bool fixSkeleton)
 }
 
 WarpUntanglingReport untangleWarp(const ModelComplex& source,
-  bool fixSkeleton,
-  WarpUntanglingMethod method,
+  const WarpUntanglingOptions& settings,
   std::vector<Vec3>& warped,
   const ProgressCallback& progress)
 {
   const Stopwatch watch;
-  const std::vector<char> fixed = fixedWarpPoints(source, fixSkeleton);
-  const bool local = method == WarpUntanglingMethod::Local;
+  const std::vector<char> fixed = fixedWarpPoints(source, settings.fixSkeleton);
+  const bool local = settings.method == WarpUntanglingMethod::Local;
   UntanglingOptions options;
   options.rings = 4;                     // see the header
   options.localSweeps = local ? 1500 : 0; // the same
   options.localStallSweeps = 200;          // the same
-  options.maxRegions = 3;                // the same
+  // untangle's maxRegions: 0 means "until the region holds everything", < 0 "none".
+  options.maxRegions = settings.maxRegions > 0 ? settings.maxRegions : -1;
   // Local: the untangling reports over the first 80% of the progress, the shape sweeps the rest.
   const auto part = [&progress](double from, double to) -> ProgressCallback
   {

@@ -107,6 +107,21 @@ enum class WarpUntanglingMethod
   Global ///< Garanzha's regions around every fold (see above)
 };
 
+/// Garanzha's regions after the sweeps (4, 8, 16 rings) by default; see above.
+constexpr int WarpUntanglingRegionsDefault = 3;
+
+struct WarpUntanglingOptions
+{
+  bool fixSkeleton = false; ///< hold the interior skeleton points too (see above)
+  WarpUntanglingMethod method = WarpUntanglingMethod::Local;
+  /// At most this many of Garanzha's regions; 0: none (Local: the sweeps only, and the shape pass
+  /// when they leave no fold; Global: nothing is moved). Measured on the hand (21 anchors, 1.03M
+  /// tets, shape floor 0.1): 0 regions leave 16,413 of the 120,601 folds in 42 s, 3 regions
+  /// 5,459 after 31 minutes; on the cube, where one region takes the sweeps' last 20 folds in
+  /// 3.5 s, 0 regions leave the map invalid.
+  int maxRegions = WarpUntanglingRegionsDefault;
+};
+
 struct WarpUntanglingReport
 {
   UntanglingReport untangling; ///< invertedBefore: the composed warp's count
@@ -117,8 +132,7 @@ struct WarpUntanglingReport
 /// Untangles `warped` (per source point: its warped position) in place; a warp with no inverted
 /// tet is returned unchanged.
 WarpUntanglingReport untangleWarp(const ModelComplex& source,
-  bool fixSkeleton,
-  WarpUntanglingMethod method,
+  const WarpUntanglingOptions& settings,
   std::vector<Vec3>& warped,
   const ProgressCallback& progress = {});
 

@@ -135,17 +135,28 @@ INSTANTIATE_TEST_SUITE_P(WarpUntangling,
     return info.param == WarpUntanglingMethod::Local ? std::string("Local") : std::string("Global");
   });
 
+namespace
+{
+/// The grid's warp with 30 of the points untangleWarp may move (with the skeleton fixed or not)
+/// pushed into folds, listed in `pushed`.
+std::vector<Vec3> pushedWarp(bool fixSkeleton, std::vector<Id>& pushed)
+{
+  const std::vector<char> fixed = fixedWarpPoints(grid(), fixSkeleton);
+  std::vector<char> movable(fixed.size());
+  for (std::size_t v = 0; v < fixed.size(); ++v)
+  {
+    movable[v] = !fixed[v]; // without fixSkeleton skeleton points too: they are free then
+  }
+  return tangledWarp(movable, 30, pushed);
+}
+} // namespace
+
 TEST_P(WarpUntanglingMethods, PushedPointsComeBackWithTheBoundaryAndAnchorsFixed)
 {
   const ModelComplex& model = grid();
   const std::vector<char> fixed = fixedWarpPoints(model, false);
-  std::vector<char> movable(fixed.size());
-  for (std::size_t v = 0; v < fixed.size(); ++v)
-  {
-    movable[v] = !fixed[v]; // skeleton points too: they are free here
-  }
   std::vector<Id> pushed;
-  std::vector<Vec3> warped = tangledWarp(movable, 30, pushed);
+  std::vector<Vec3> warped = pushedWarp(false, pushed);
   const std::vector<Vec3> before = warped;
   const Id invertedBefore = countNonPositive(model.mesh, warped);
   ASSERT_GE(invertedBefore, 30) << pushed.size() << " pushed points";
@@ -153,7 +164,7 @@ TEST_P(WarpUntanglingMethods, PushedPointsComeBackWithTheBoundaryAndAnchorsFixed
   ASSERT_TRUE(std::any_of(pushed.begin(), pushed.end(), [&](Id v) { return skeleton[v] != 0; }))
     << "the test needs pushed skeleton points";
 
-  const WarpUntanglingReport both = untangleWarp(model, false, GetParam(), warped);
+  const WarpUntanglingReport both = untangleWarp(model, { false, GetParam() }, warped);
   const UntanglingReport& report = both.untangling;
   std::printf(
     "warp untangling, Kuhn grid: %d tets, %zu pushed points, inverted %d -> %d, %d regions, "
@@ -185,18 +196,13 @@ TEST_P(WarpUntanglingMethods, WithTheSkeletonFixedOnlyPointsOffItMove)
 {
   const ModelComplex& model = grid();
   const std::vector<char> fixed = fixedWarpPoints(model, true);
-  std::vector<char> movable(fixed.size());
-  for (std::size_t v = 0; v < fixed.size(); ++v)
-  {
-    movable[v] = !fixed[v];
-  }
   std::vector<Id> pushed;
-  std::vector<Vec3> warped = tangledWarp(movable, 30, pushed);
+  std::vector<Vec3> warped = pushedWarp(true, pushed);
   const std::vector<Vec3> before = warped;
   const Id invertedBefore = countNonPositive(model.mesh, warped);
   ASSERT_GE(invertedBefore, 10) << pushed.size() << " pushed points";
 
-  const UntanglingReport report = untangleWarp(model, true, GetParam(), warped).untangling;
+  const UntanglingReport report = untangleWarp(model, { true, GetParam() }, warped).untangling;
   expectUntangled(report, warped, invertedBefore);
   const std::vector<char> skeleton = curveAndPatchPoints(model);
   Id moved = 0;
@@ -218,7 +224,7 @@ TEST_P(WarpUntanglingMethods, AValidWarpIsKeptBitForBit)
   const ModelComplex& model = grid();
   std::vector<Vec3> warped = affineWarp(model.mesh);
   const std::vector<Vec3> before = warped;
-  const WarpUntanglingReport both = untangleWarp(model, false, GetParam(), warped);
+  const WarpUntanglingReport both = untangleWarp(model, { false, GetParam() }, warped);
   const UntanglingReport& report = both.untangling;
   EXPECT_EQ(both.shape.sweeps, 0);
   EXPECT_EQ(report.error, "");
@@ -226,4 +232,35 @@ TEST_P(WarpUntanglingMethods, AValidWarpIsKeptBitForBit)
   EXPECT_EQ(report.invertedAfter, 0);
   EXPECT_EQ(report.regions, 0);
   EXPECT_EQ(warped, before);
+}
+
+// maxRegions = 0: no Garanzha region runs. Local keeps its sweeps (which may leave folds: then no
+// shape pass either), Global has nothing else and leaves the warp as it is.
+TEST_P(WarpUntanglingMethods, NoRegionsMeansTheSweepsAtMost)
+{
+  const ModelComplex& model = grid();
+  std::vector<Id> pushed;
+  std::vector<Vec3> warped = pushedWarp(false, pushed);
+  const std::vector<Vec3> before = warped;
+  const Id invertedBefore = countNonPositive(model.mesh, warped);
+  ASSERT_GE(invertedBefore, 30);
+
+  WarpUntanglingOptions settings;
+  settings.method = GetParam();
+  settings.maxRegions = 0;
+  const WarpUntanglingReport both = untangleWarp(model, settings, warped);
+  EXPECT_EQ(both.untangling.error, "");
+  EXPECT_EQ(both.untangling.regions, 0);
+  EXPECT_EQ(both.untangling.invertedAfter, countNonPositive(model.mesh, warped));
+  if (GetParam() == WarpUntanglingMethod::Global)
+  {
+    EXPECT_EQ(warped, before);
+    EXPECT_EQ(both.untangling.invertedAfter, invertedBefore);
+  }
+  else
+  {
+    EXPECT_GT(both.untangling.localSweeps, 0);
+    EXPECT_LT(both.untangling.invertedAfter, invertedBefore);
+    EXPECT_EQ(both.shape.sweeps > 0, both.untangling.invertedAfter == 0);
+  }
 }

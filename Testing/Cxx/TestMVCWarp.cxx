@@ -377,6 +377,18 @@ TEST(MVCWarp, CentredSphereIntoACoarserCopy)
   EXPECT_LE(global->GetBoundaryFit(), 1e-9);
   EXPECT_LE(global->GetL2StretchMean(), warp->GetL2StretchMean());
   EXPECT_LE(global->GetL2StretchMax(), warp->GetL2StretchMax());
+
+  // MaximumUntanglingRegions reaches the warp's untangling: Global with no region has nothing
+  // left to run, so the composed warp stays as it was (and says so).
+  EXPECT_EQ(warp->GetMaximumUntanglingRegions(), 3);
+  vtkNew<vtkCrossVolMVCWarp> none;
+  none->GlobalUntanglingOn();
+  none->SetMaximumUntanglingRegions(0);
+  pair.connect(none);
+  ASSERT_TRUE(updateCollectingErrors(none).empty());
+  EXPECT_EQ(none->GetInvertedTetsBefore(), global->GetInvertedTetsBefore());
+  EXPECT_EQ(none->GetInvertedTets(), none->GetInvertedTetsBefore());
+  EXPECT_EQ(countNonPositiveTets(none->GetOutput()), none->GetInvertedTets());
 }
 
 // A measurement, not part of the suite (about 40 s): every untangling switched off and on, and
