@@ -360,11 +360,17 @@ int mapCommand(const std::vector<std::string>& args)
     throw CliError("--target-tets and --target-density must be positive", 2);
   }
   const long long targetTets = std::max(1LL, std::llround(density * static_cast<double>(sourceTets)));
-  const long long regions = arguments.integer(
-    "--untangling-regions", vtkNew<vtkCrossVolMVCWarp>()->GetMaximumUntanglingRegions());
-  if (regions < 0 || regions > 8)
+  // The filter's default and range (it would clamp; the command refuses instead).
+  const vtkNew<vtkCrossVolMVCWarp> defaults;
+  const long long regions =
+    arguments.integer("--untangling-regions", defaults->GetMaximumUntanglingRegions());
+  if (regions < defaults->GetMaximumUntanglingRegionsMinValue() ||
+      regions > defaults->GetMaximumUntanglingRegionsMaxValue())
   {
-    throw CliError("--untangling-regions must be 0 to 8", 2);
+    throw CliError("--untangling-regions must be " +
+                     std::to_string(defaults->GetMaximumUntanglingRegionsMinValue()) + " to " +
+                     std::to_string(defaults->GetMaximumUntanglingRegionsMaxValue()),
+      2);
   }
 
   MapReport report;
