@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// crossvol decompose: model + template -> decomposed model (boundary, interior curves or C-polys),
-// checked by the oracle in the scope of the last stage run.
+// crossvol decompose: model + template -> decomposed model (boundary, interior curves, C-polys or
+// stretched C-polys), checked by the oracle in the scope of the last stage run.
 #include "CliCommon.h"
 #include "Commands.h"
 #include "Stopwatch.h"
@@ -8,6 +8,7 @@
 #include "vtkCrossVolCurveTracer.h"
 #include "vtkCrossVolPatchDecomposition.h"
 #include "vtkCrossVolPeeler.h"
+#include "vtkCrossVolStretcher.h"
 
 #include <vtkDataArray.h>
 #include <vtkNew.h>
@@ -21,7 +22,8 @@
 
 namespace crossvol::cli
 {
-const char* const DecomposeUsage = R"(usage: crossvol decompose MODEL.vtu --template TEMPLATE.vtu -o OUT.vtu
+const char* const DecomposeUsage =
+  R"(usage: crossvol decompose MODEL.vtu --template TEMPLATE.vtu -o OUT.vtu
                           [--until boundary|curves|cpolys] [--anchors A.csv]
 
 Decomposes MODEL consistently with TEMPLATE up to the stage given by --until, writes the result
@@ -39,13 +41,14 @@ prints every violation and exits with 1 if there is any.
                                        only (it has no scope for curves)
                              cpolys    + interior patches and C-polys (sections 3.2-3.3);
                                        oracle: full. The default.
-                           Not available yet: stretch.
+                             stretch   + curve and patch stretching (section 4; points move,
+                                       cells and labels stay); oracle: full
   --anchors A.csv          attach these anchors (id,x,y,z) first, for a MODEL without anchors
 )";
 
 namespace
 {
-/// The stages of DESIGN.md section 4 after the template, in order; all but the last exist.
+/// The stages of DESIGN.md section 4 after the template, in order.
 const std::vector<std::string> Stages = { "boundary", "curves", "cpolys", "stretch" };
 const std::string DefaultStage = "cpolys";
 
@@ -57,15 +60,11 @@ std::string requestedStage(const Arguments& arguments)
   {
     throw CliError("unknown stage '" + stage + "' (stages: boundary, curves, cpolys, stretch)", 2);
   }
-  if (stage == "stretch")
-  {
-    throw CliError("--until stretch is not available yet; use --until cpolys", 2);
-  }
   return stage;
 }
 
-/// Runs the stage after the boundary decomposition (the curve tracer or the Peeler) and appends
-/// its figures to `figures`.
+/// Runs the stages after the boundary decomposition (the curve tracer, or the Peeler and with
+/// "stretch" the Stretcher) and appends their figures to `figures`.
 vtkSmartPointer<vtkUnstructuredGrid> runInteriorStage(const std::string& stage,
   vtkAlgorithm* boundary, vtkUnstructuredGrid* psi, std::ostringstream& figures)
 {
@@ -92,7 +91,17 @@ vtkSmartPointer<vtkUnstructuredGrid> runInteriorStage(const std::string& stage,
     figures << "; the curves traced cell by cell failed after " << peeler->GetFailedOrderSeconds()
             << " s, so all were traced first";
   }
-  return peeler->GetOutput();
+  if (stage != "stretch")
+  {
+    return peeler->GetOutput();
+  }
+  vtkNew<vtkCrossVolStretcher> stretcher;
+  stretcher->SetInputConnection(peeler->GetOutputPort());
+  stretcher->SetTemplateData(psi);
+  updateOrThrow(stretcher, "cannot stretch");
+  figures << "; stretched in " << stretcher->GetSweeps() << " sweeps (" << stretcher->GetMoves()
+          << " moves, " << stretcher->GetRefused() << " refused)";
+  return stretcher->GetOutput();
 }
 } // namespace
 
@@ -127,7 +136,7 @@ int decomposeCommand(const std::vector<std::string>& args)
             << stopwatch.seconds() << " s\n";
 
   // The oracle as `crossvol check` runs it, on the file just written, so both print alike.
-  const bool full = stage == "cpolys";
+  const bool full = stage == "cpolys" || stage == "stretch";
   std::cout << "oracle (" << (full ? "full" : "boundary") << "):\n";
   std::vector<std::string> check = { arguments.value("-o"), "--template",
     arguments.value("--template") };

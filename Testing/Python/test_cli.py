@@ -129,6 +129,7 @@ def tet_domains_of_file(path):
     (["--until", "curves"], "boundary", {-1}, "0 interior curves traced"),
     (["--until", "cpolys"], "full", {0}, "interior decomposed with 0 curves traced, 0 patches built"),
     ([], "full", {0}, "interior decomposed with"),  # the default is the full decomposition
+    (["--until", "stretch"], "full", {0}, "; stretched in "),
 ])
 def test_decompose_runs_the_stages_and_the_oracle_in_their_scope(cli, sphere_files, tmp_path, until, scope,
                                                                   tet_domains, figures):

@@ -166,8 +166,6 @@ def test_commands_refuse_bad_requests_in_one_line(cli, mesh_dir, tmp_path):
     model, user = tetrahedron_files(cli, mesh_dir, tmp_path)
     write_grid(one_tet_template([0, 1, 2, 9]), tmp_path / "other.vtu")
     cases = [
-        (["decompose", model, "--template", user, "-o", "x.vtu", "--until", "stretch"], 2,
-         "--until stretch is not available yet"),
         (["decompose", model, "--template", user, "-o", "x.vtu", "--until", "all"], 2, "unknown stage 'all'"),
         (["decompose", model, "--template", user, "-o", "x.vtu", "--until", "boundary", "--anchors",
           tmp_path / "anchors.csv"], 2, "already has anchors"),
