@@ -239,7 +239,7 @@
       </IntVectorProperty>
       <IntVectorProperty name="MaximumUntanglingRegions" command="SetMaximumUntanglingRegions" number_of_elements="1" default_values="3" panel_visibility="advanced">
         <IntRangeDomain name="range" min="0" max="8"/>
-        <Documentation>At most this many of Garanzha's regions (4, 8, 16 rings around the folds) while untangling the composed warp; 0: none (the local method stops after its sweeps). Each costs more than the one before: minutes on 1M tets.</Documentation>
+        <Documentation>At most this many of Garanzha's regions (4, 8, 16 rings around the folds) while untangling the composed warp; 0: none (the local method stops after its sweeps; with GlobalUntangling the composed warp then stays as it is). Each costs more than the one before: minutes on 1M tets.</Documentation>
       </IntVectorProperty>
       <IntVectorProperty name="FixSkeleton" command="SetFixSkeleton" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>

@@ -24,7 +24,7 @@ namespace crossvol::cli
 {
 const char* const DecomposeUsage =
   R"(usage: crossvol decompose MODEL.vtu --template TEMPLATE.vtu -o OUT.vtu
-                          [--until boundary|curves|cpolys] [--anchors A.csv]
+                          [--until boundary|curves|cpolys|stretch] [--anchors A.csv]
 
 Decomposes MODEL consistently with TEMPLATE up to the stage given by --until, writes the result
 and runs the decomposition oracle on it (as 'crossvol check' does, in the scope of that stage):

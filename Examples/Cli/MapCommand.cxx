@@ -59,7 +59,8 @@ still written, naming the stage.
                            (vtkCrossVolMVCWarp::GlobalUntangling)
   --untangling-regions K   at most K of Garanzha's regions (0-8, default 3) on what the sweeps
                            leave of the composed warp's folds; 0: the sweeps only, fast but
-                           maybe not valid (vtkCrossVolMVCWarp::MaximumUntanglingRegions)
+                           maybe not valid (with --global-untangling, which has no sweeps: no
+                           untangling at all; vtkCrossVolMVCWarp::MaximumUntanglingRegions)
   --target-tets N          TetGen's size for a source surface: about N tets (default 3000)
   --target-density F       a target surface gets about F * N tets (default 2: the target's
                            domain image must resolve the source's tets, see the README)

@@ -82,7 +82,8 @@
 //   50 L-BFGS iterations, 54.7 s, L2 1.0777 / 3.553 with the defaults), not adopted: 25
 //   iterations per eps 30.6 s but L2 max 4.13; 10 iterations 56 s and L2 1.233 / 278 (a retry);
 //   a first region of 2 rings 272 s with 9 tets left inverted, of 3 rings 45.6 s with L2 max 6.0.
-// - At most three regions (4, 8 and 16 rings; UntanglingOptions::maxRegions), as for the domain
+// - By default at most three regions (4, 8 and 16 rings; WarpUntanglingOptions::maxRegions), as for
+// the domain
 //   images: each doubling costs more than the one before, up to the whole mesh, and on the
 //   largest pairs that took longer than a session. The warp's field data report what is left.
 #pragma once
@@ -117,8 +118,9 @@ struct WarpUntanglingOptions
   /// At most this many of Garanzha's regions; 0: none (Local: the sweeps only, and the shape pass
   /// when they leave no fold; Global: nothing is moved). Measured on the hand (21 anchors, 1.03M
   /// tets, shape floor 0.1): 0 regions leave 16,413 of the 120,601 folds in 42 s, 3 regions
-  /// 5,459 after 31 minutes; on the cube, where one region takes the sweeps' last 20 folds in
-  /// 3.5 s, 0 regions leave the map invalid.
+  /// 5,459 after 31 minutes. On the cube (shape floor 0.05) the sweeps take all 759 folds, so no
+  /// region runs either way; on its older decomposition (2026-12-21, 1,487 folds) one region
+  /// took the sweeps' last 20 in 3.5 s.
   int maxRegions = WarpUntanglingRegionsDefault;
 };
 

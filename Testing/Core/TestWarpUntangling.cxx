@@ -235,7 +235,9 @@ TEST_P(WarpUntanglingMethods, AValidWarpIsKeptBitForBit)
 }
 
 // maxRegions = 0: no Garanzha region runs. Local keeps its sweeps (which may leave folds: then no
-// shape pass either), Global has nothing else and leaves the warp as it is.
+// shape pass either), Global has nothing else and leaves the warp as it is. On this grid the
+// sweeps take every fold, so only the Global half tells 0 regions from the default (Local's
+// half checks that the sweeps still run and the shape pass follows them).
 TEST_P(WarpUntanglingMethods, NoRegionsMeansTheSweepsAtMost)
 {
   const ModelComplex& model = grid();

@@ -261,6 +261,8 @@ def test_map_with_anchors_that_do_not_correspond_fails_with_its_stage(cli, bent_
     (["bend", "{sphere}", "-o", "x.off", "--anchors", "a.csv"], "go together"),
     (["map", "--source", "{sphere}", "--target", "{sphere}", "-o", "x.vtu", "--untangling-regions", "9"],
      "--untangling-regions must be 0 to 8"),
+    (["map", "--source", "{sphere}", "--target", "{sphere}", "-o", "x.vtu", "--untangling-regions", "-1"],
+     "--untangling-regions must be 0 to 8"),
 ])
 def test_map_and_bend_usage_errors(cli, mesh_dir, tmp_path, args, reason):
     values = dict(sphere=mesh_dir / "sphere.off")
