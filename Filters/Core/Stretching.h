@@ -33,8 +33,10 @@
 //     stretching); composed warp 120,601 / 103,362 / 64,502 inverted; the warp's local sweeps
 //     leave 16,413 / 15,885 / 18,628 (floor 0.05 with 400 sweeps, where the stretching converges
 //     after 354-368: 103,107 and 12,105).
-//   0.05 is the best of these after untangling on both; 0 leaves the most folds the sweeps
-//   cannot take out and the L2 spike. (vtkCrossVolStretcher::ShapeFloor sets it.)
+//   After the warp's three Garanzha regions the hand keeps 9,315 folds with 0.05 (2,086 s of
+//   untangling) and 5,459 with 0.1 (1,881 s): valid with neither. 0.05 because it is the
+//   better one on the cube in every figure and on the hand after the sweeps; 0 leaves the most
+//   folds the sweeps cannot take out and the L2 spike. (vtkCrossVolStretcher::ShapeFloor sets it.)
 //
 // Measured (crossvol map, cube -> larger sphere, 8 corners + centre, 19.5k source tets, 94k after
 // the decomposition; 2026-12-21, untangling by groups): with the guard, stretching halves the

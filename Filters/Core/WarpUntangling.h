@@ -48,7 +48,8 @@
 //     where the remedy belongs.
 //   Since the fatter split points (1,030,523 tets): 120,601 composed folds; the sweeps leave
 //   16,413 in 42 s, the three regions 5,459 after 31 minutes in all. With the stretching's shape
-//   floor 0.05 (Stretching.h) 103,362 and 15,885 after the sweeps. What the sweeps leave is
+//   floor 0.05 (Stretching.h) 103,362, 15,885 after the sweeps (31 s) and 9,315 after the three
+//   regions (2,086 s, so more than with 0.1 there). What the sweeps leave is
 //   mostly three clusters of 2.6k-8.4k tets next to the refinement's densest spots (Core
 //   README.md, "Where the hand's tets come from"). Also tried there, not adopted: the local
 //   shape pass on both domain images before composing (poor tets 672k -> 654k, composed folds
