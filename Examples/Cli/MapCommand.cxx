@@ -197,7 +197,11 @@ std::string figures(const char* name, vtkUnstructuredGrid* output, bool withOuts
   return text.str();
 }
 
-void runMap(const Arguments& arguments, long long sourceTets, long long targetTets, MapReport& report)
+void runMap(const Arguments& arguments,
+  long long sourceTets,
+  long long targetTets,
+  int untanglingRegions,
+  MapReport& report)
 {
   vtkSmartPointer<vtkUnstructuredGrid> sourceModel;
   vtkSmartPointer<vtkUnstructuredGrid> targetModel;
@@ -273,8 +277,7 @@ void runMap(const Arguments& arguments, long long sourceTets, long long targetTe
   warp->SetTargetConnection(targetLast->GetOutputPort());
   warp->SetTemplateConnection(builder->GetOutputPort());
   warp->SetGlobalUntangling(arguments.has("--global-untangling"));
-  warp->SetMaximumUntanglingRegions(static_cast<int>(
-    arguments.integer("--untangling-regions", warp->GetMaximumUntanglingRegions()))); // checked
+  warp->SetMaximumUntanglingRegions(untanglingRegions);
   {
     StageTimer timer(report, "map");
     ErrorCatcher errors(warp);
@@ -386,7 +389,7 @@ int mapCommand(const std::vector<std::string>& args)
   report.Inputs.add("target_density", density);
   try
   {
-    runMap(arguments, sourceTets, targetTets, report);
+    runMap(arguments, sourceTets, targetTets, static_cast<int>(regions), report);
   }
   catch (const std::exception& error)
   {
