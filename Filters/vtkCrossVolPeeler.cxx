@@ -19,8 +19,10 @@ std::string vtkCrossVolPeeler::RunStage(crossvol::ModelComplex& model, const cro
   // Counted from the mesh rather than taken from the result's newPoints, which are the curve
   // tracer's only: the patch step refines the mesh too.
   const crossvol::Id pointsBefore = model.mesh.numberOfPoints();
-  const crossvol::VolumeDecompositionResult result =
-    crossvol::decomposeVolume(model, psi, crossvol::vtkbridge::progressOf(this, 0.05, 0.95));
+  crossvol::VolumeDecompositionOptions options;
+  options.coarsen = this->CoarsenFreeVertices;
+  const crossvol::VolumeDecompositionResult result = crossvol::decomposeVolume(
+    model, psi, crossvol::vtkbridge::progressOf(this, 0.05, 0.95), options);
   this->NumberOfSplits = model.mesh.numberOfPoints() - pointsBefore;
   this->NumberOfCurves = result.curvesTraced;
   this->NumberOfPatches = result.patchesBuilt;
@@ -29,6 +31,9 @@ std::string vtkCrossVolPeeler::RunStage(crossvol::ModelComplex& model, const cro
   this->LabelSeconds = result.labelSeconds;
   this->CurvesTracedFirst = result.curveOrder == crossvol::CurveOrder::AllFirst;
   this->FailedOrderSeconds = result.failedOrderSeconds;
+  this->TetsBeforeCoarsening = result.tetsBeforeCoarsening;
+  this->NumberOfCollapses = result.coarseningCollapses;
+  this->CoarsenSeconds = result.coarsenSeconds;
   return result.error;
 }
 
@@ -42,6 +47,9 @@ void vtkCrossVolPeeler::AddFieldData(vtkFieldData* fieldData) const
   bridge::addFieldValue(fieldData, "LabelSeconds", this->LabelSeconds);
   bridge::addFieldValue(fieldData, "CurvesTracedFirst", static_cast<vtkIdType>(this->CurvesTracedFirst));
   bridge::addFieldValue(fieldData, "FailedOrderSeconds", this->FailedOrderSeconds);
+  bridge::addFieldValue(fieldData, "TetsBeforeCoarsening", this->TetsBeforeCoarsening);
+  bridge::addFieldValue(fieldData, "NumberOfCollapses", this->NumberOfCollapses);
+  bridge::addFieldValue(fieldData, "CoarsenSeconds", this->CoarsenSeconds);
 }
 
 void vtkCrossVolPeeler::PrintSelf(ostream& os, vtkIndent indent)
@@ -54,4 +62,8 @@ void vtkCrossVolPeeler::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LabelSeconds: " << this->LabelSeconds << "\n";
   os << indent << "CurvesTracedFirst: " << this->CurvesTracedFirst << "\n";
   os << indent << "FailedOrderSeconds: " << this->FailedOrderSeconds << "\n";
+  os << indent << "CoarsenFreeVertices: " << this->CoarsenFreeVertices << "\n";
+  os << indent << "TetsBeforeCoarsening: " << this->TetsBeforeCoarsening << "\n";
+  os << indent << "NumberOfCollapses: " << this->NumberOfCollapses << "\n";
+  os << indent << "CoarsenSeconds: " << this->CoarsenSeconds << "\n";
 }

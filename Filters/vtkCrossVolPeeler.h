@@ -20,7 +20,8 @@
  * `PatchSeconds`, `LabelSeconds` (wall-clock time of the three steps), `CurvesTracedFirst` (0
  * when the missing curves were traced cell by cell before each cell's patches, the paper's
  * order; 1 when that failed and the construction was redone with every curve traced first, see
- * Filters/Core/VolumeDecomposition.h) and `FailedOrderSeconds` (the time of that failed try).
+ * Filters/Core/VolumeDecomposition.h), `FailedOrderSeconds` (the time of that failed try), and
+ * the coarsening's `TetsBeforeCoarsening`, `NumberOfCollapses` and `CoarsenSeconds`.
  *
  * Errors (a model whose boundary is not decomposed, a curve or patch that cannot be built, a
  * C-poly that encloses a foreign anchor) are reported with the core's message, which names the
@@ -51,6 +52,22 @@ public:
   vtkGetMacro(FailedOrderSeconds, double);
   ///@}
 
+  ///@{
+  /// Collapse the short edges at free points the construction added, once every C-poly is
+  /// labelled (Filters/Core/FreeVertexCoarsening.h): fewer and fatter tets next to the patches,
+  /// which the MVC warp folds less. Input points are never removed. Default on.
+  vtkSetMacro(CoarsenFreeVertices, bool);
+  vtkGetMacro(CoarsenFreeVertices, bool);
+  vtkBooleanMacro(CoarsenFreeVertices, bool);
+  ///@}
+
+  ///@{
+  /// Figures of the last update's coarsening: tets before it, free points it removed, seconds.
+  vtkGetMacro(TetsBeforeCoarsening, vtkIdType);
+  vtkGetMacro(NumberOfCollapses, vtkIdType);
+  vtkGetMacro(CoarsenSeconds, double);
+  ///@}
+
 protected:
   vtkCrossVolPeeler() = default;
   ~vtkCrossVolPeeler() override = default;
@@ -65,6 +82,10 @@ protected:
   double LabelSeconds = 0;
   bool CurvesTracedFirst = false;
   double FailedOrderSeconds = 0;
+  bool CoarsenFreeVertices = true;
+  vtkIdType TetsBeforeCoarsening = 0;
+  vtkIdType NumberOfCollapses = 0;
+  double CoarsenSeconds = 0;
 
 private:
   vtkCrossVolPeeler(const vtkCrossVolPeeler&) = delete;

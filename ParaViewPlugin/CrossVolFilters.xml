@@ -138,7 +138,8 @@
         have no curve yet, builds every interior patch by growing a region around its loop and peeling it (DomainId =
         template face id), and labels every tet with its C-poly (DomainId = template cell id). Field data:
         NumberOfSplits (points added), NumberOfCurves, NumberOfPatches, CurveSeconds, PatchSeconds, LabelSeconds,
-        CurvesTracedFirst (1 when the paper's cell-by-cell curve order failed and every curve was traced first), FailedOrderSeconds.
+        CurvesTracedFirst (1 when the paper's cell-by-cell curve order failed and every curve was traced first), FailedOrderSeconds,
+        TetsBeforeCoarsening, NumberOfCollapses, CoarsenSeconds.
       </Documentation>
       <InputProperty name="Input" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
@@ -150,6 +151,10 @@
         <DataTypeDomain name="input_type"><DataType value="vtkUnstructuredGrid"/></DataTypeDomain>
         <Documentation>The template grid.</Documentation>
       </InputProperty>
+      <IntVectorProperty name="CoarsenFreeVertices" command="SetCoarsenFreeVertices" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>Once every C-poly is labelled, collapse the short edges at interior points the construction added (never an input point, never the skeleton): fewer and fatter tets next to the patches, which the MVC warp folds less.</Documentation>
+      </IntVectorProperty>
     </SourceProxy>
     <SourceProxy name="CrossVolStretcher" class="vtkCrossVolStretcher" label="CrossVol Stretcher">
       <Documentation short_help="Straightens interior curves and smooths interior patches of a decomposed model.">

@@ -142,9 +142,21 @@ bool runCase(const std::string& meshDir, const Case& c, bool boundaryOnly)
       verdict = found.empty() ? "" : "oracle: " + formatViolations(found).substr(0, 200);
     }
     allPassed = allPassed && verdict.empty();
-    std::printf("%-28s %4s %4zu %8d %6.2f %6.2f %6s %6.2f %6.2f %6.2f %5d %4d %4d %7.0f  %s\n", c.name.c_str(), names[index++],
-      c.anchors.size() + c.interiorAnchors.size(), model->mesh.numberOfTets(), tMesh, tLayout, convex ? "convex" : "-",
-      tBoundary, volume.curveSeconds, volume.patchSeconds + volume.labelSeconds + volume.failedOrderSeconds, volume.patchesBuilt, volume.patchesCut, volume.patchesSpanned, peakMegabytes(),
+    std::printf("%-28s %4s %4zu %8d %6.2f %6.2f %6s %6.2f %6.2f %6.2f %5d %4d %4d %7.0f  %s\n",
+      c.name.c_str(),
+      names[index++],
+      c.anchors.size() + c.interiorAnchors.size(),
+      model->mesh.numberOfTets(),
+      tMesh,
+      tLayout,
+      convex ? "convex" : "-",
+      tBoundary,
+      volume.curveSeconds,
+      volume.patchSeconds + volume.labelSeconds + volume.failedOrderSeconds + volume.coarsenSeconds,
+      volume.patchesBuilt,
+      volume.patchesCut,
+      volume.patchesSpanned,
+      peakMegabytes(),
       verdict.empty() ? "PASS" : ("FAIL " + verdict).c_str());
     if (!volume.failedOrderError.empty())
     {
@@ -160,6 +172,11 @@ bool runCase(const std::string& meshDir, const Case& c, bool boundaryOnly)
                   "closing %d, span room %d, contact room %d; seconds: cut %.2f, span %.2f, grow %.2f, refine %.2f\n",
         p.tetsAtStart, p.tetsFullSkeleton, p.tetsLoopTubes, p.tetsThinSectors, p.tetsClosing, p.tetsSpanRoom,
         p.tetsContactRoom, p.cutSeconds, p.spanSeconds, p.growSeconds, p.refineSeconds);
+      std::printf("    coarsening: %d -> %d tets by %d collapses in %.2f s (in the patch column)\n",
+        volume.tetsBeforeCoarsening,
+        model->mesh.numberOfTets(),
+        volume.coarseningCollapses,
+        volume.coarsenSeconds);
     }
     std::fflush(stdout);
   }

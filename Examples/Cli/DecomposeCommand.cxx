@@ -25,6 +25,7 @@ namespace crossvol::cli
 const char* const DecomposeUsage =
   R"(usage: crossvol decompose MODEL.vtu --template TEMPLATE.vtu -o OUT.vtu
                           [--until boundary|curves|cpolys|stretch] [--anchors A.csv]
+                          [--no-coarsen]
 
 Decomposes MODEL consistently with TEMPLATE up to the stage given by --until, writes the result
 and runs the decomposition oracle on it (as 'crossvol check' does, in the scope of that stage):
@@ -44,6 +45,8 @@ prints every violation and exits with 1 if there is any.
                              stretch   + curve and patch stretching (section 4; points move,
                                        cells and labels stay); oracle: full
   --anchors A.csv          attach these anchors (id,x,y,z) first, for a MODEL without anchors
+  --no-coarsen             keep the tets the construction made next to the patches
+                           (vtkCrossVolPeeler::CoarsenFreeVertices off)
 )";
 
 namespace
@@ -66,7 +69,10 @@ std::string requestedStage(const Arguments& arguments)
 /// Runs the stages after the boundary decomposition (the curve tracer, or the Peeler and with
 /// "stretch" the Stretcher) and appends their figures to `figures`.
 vtkSmartPointer<vtkUnstructuredGrid> runInteriorStage(const std::string& stage,
-  vtkAlgorithm* boundary, vtkUnstructuredGrid* psi, std::ostringstream& figures)
+  vtkAlgorithm* boundary,
+  vtkUnstructuredGrid* psi,
+  bool coarsen,
+  std::ostringstream& figures)
 {
   if (stage == "curves")
   {
@@ -81,11 +87,18 @@ vtkSmartPointer<vtkUnstructuredGrid> runInteriorStage(const std::string& stage,
   vtkNew<vtkCrossVolPeeler> peeler;
   peeler->SetInputConnection(boundary->GetOutputPort());
   peeler->SetTemplateData(psi);
+  peeler->SetCoarsenFreeVertices(coarsen);
   updateOrThrow(peeler, "cannot decompose");
   figures << "; interior decomposed with " << peeler->GetNumberOfCurves() << " curves traced, "
           << peeler->GetNumberOfPatches() << " patches built, " << peeler->GetNumberOfSplits()
           << " new points (curves " << peeler->GetCurveSeconds() << " s, patches "
           << peeler->GetPatchSeconds() << " s, C-polys " << peeler->GetLabelSeconds() << " s)";
+  if (coarsen)
+  {
+    figures << "; coarsened from " << peeler->GetTetsBeforeCoarsening() << " tets by "
+            << peeler->GetNumberOfCollapses() << " collapses in " << peeler->GetCoarsenSeconds()
+            << " s";
+  }
   if (peeler->GetCurvesTracedFirst())
   {
     figures << "; the curves traced cell by cell failed after " << peeler->GetFailedOrderSeconds()
@@ -107,7 +120,8 @@ vtkSmartPointer<vtkUnstructuredGrid> runInteriorStage(const std::string& stage,
 
 int decomposeCommand(const std::vector<std::string>& args)
 {
-  const Arguments arguments(args, { "--template", "-o", "--until", "--anchors" }, {});
+  const Arguments arguments(
+    args, { "--template", "-o", "--until", "--anchors" }, { "--no-coarsen" });
   if (arguments.positional().size() != 1 || !arguments.has("--template"))
   {
     throw CliError("expected MODEL.vtu and --template TEMPLATE.vtu", 2);
@@ -129,7 +143,7 @@ int decomposeCommand(const std::vector<std::string>& args)
   vtkSmartPointer<vtkUnstructuredGrid> model = boundary->GetOutput();
   if (stage != "boundary")
   {
-    model = runInteriorStage(stage, boundary, psi, figures);
+    model = runInteriorStage(stage, boundary, psi, !arguments.has("--no-coarsen"), figures);
   }
   writeGridFile(model, arguments.value("-o"));
   std::cout << "wrote " << arguments.value("-o") << ": " << figures.str() << " in "

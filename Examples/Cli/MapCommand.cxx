@@ -34,7 +34,8 @@ namespace crossvol::cli
 {
 const char* const MapUsage =
   R"(usage: crossvol map --source S --source-anchors SA.csv --target T --target-anchors TA.csv
-                    -o MAPPED.vtu [--template TPL.vtu] [--no-stretch] [--global-untangling]
+                    -o MAPPED.vtu [--template TPL.vtu] [--no-coarsen] [--no-stretch]
+                    [--global-untangling]
                     [--untangling-regions K] [--target-tets N] [--target-density F]
                     [--report REPORT.json] [--png PICTURE.png]
 
@@ -53,6 +54,8 @@ still written, naming the stage.
   -o MAPPED.vtu            the warped source: point data SourcePosition, cell data Inverted
                            and L2Stretch, field data of the warp (InvertedTets, AnchorError, ...)
   --template TPL.vtu       use (and verify) this template instead of building it from the source
+  --no-coarsen             keep the tets the construction made next to the patches
+                           (vtkCrossVolPeeler::CoarsenFreeVertices off)
   --no-stretch             skip the stretching of curves and patches on both models
   --global-untangling      untangle with Garanzha et al.'s optimization around every fold
                            instead of local sweeps: lower stretch, but minutes on 100k tets
@@ -233,6 +236,10 @@ void runMap(const Arguments& arguments,
 
   Decomposition source("source", sourceModel, builder);
   Decomposition target("target", targetModel, builder);
+  for (Decomposition* model : { &source, &target })
+  {
+    model->CPolys->SetCoarsenFreeVertices(!arguments.has("--no-coarsen"));
+  }
   const auto stage = [&](const std::string& name, auto member, const char* what) {
     StageTimer timer(report, name);
     for (Decomposition* model : { &source, &target })
@@ -344,7 +351,7 @@ int mapCommand(const std::vector<std::string>& args)
       "--target-density",
       "--png",
       "--untangling-regions" },
-    { "--no-stretch", "--global-untangling" });
+    { "--no-stretch", "--global-untangling", "--no-coarsen" });
   if (!arguments.positional().empty())
   {
     throw CliError("unexpected argument '" + arguments.positional()[0] + "' (inputs go with --source, --target)", 2);
@@ -380,6 +387,7 @@ int mapCommand(const std::vector<std::string>& args)
   MapReport report;
   report.Stretch = !arguments.has("--no-stretch");
   report.Inputs.add("global_untangling", arguments.has("--global-untangling"));
+  report.Inputs.add("coarsen", !arguments.has("--no-coarsen"));
   report.Inputs.add("untangling_regions", regions);
   for (const char* option : { "--source", "--source-anchors", "--target", "--target-anchors", "--template" })
   {

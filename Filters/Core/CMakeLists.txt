@@ -42,6 +42,7 @@ set(crossvol_core_sources
   UntanglingEnergy.cxx
   WarpUntangling.cxx
   VolumeDecomposition.cxx
+  FreeVertexCoarsening.cxx
   MinimumCut.cxx
   PatchCut.cxx
   PatchCutSetup.cxx

@@ -1,5 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "VolumeDecomposition.h"
+
+#include "FreeVertexCoarsening.h"
 #include "Stopwatch.h"
 
 #include "CPolyLabelling.h"
@@ -1096,8 +1098,12 @@ VolumeDecompositionResult decomposeInOrder(
 }
 } // namespace
 
-VolumeDecompositionResult decomposeVolume(ModelComplex& model, const TemplateComplex& psi, const ProgressCallback& progress)
+VolumeDecompositionResult decomposeVolume(ModelComplex& model,
+  const TemplateComplex& psi,
+  const ProgressCallback& progress,
+  const VolumeDecompositionOptions& options)
 {
+  const Id inputPoints = model.mesh.numberOfPoints();
   VolumeDecompositionResult result;
   Skeleton skeleton;
   result.error = buildSkeleton(model, psi, skeleton);
@@ -1138,6 +1144,17 @@ VolumeDecompositionResult decomposeVolume(ModelComplex& model, const TemplateCom
     {
       result.error = "with the curves traced cell by cell: " + result.error + "; with all curves traced first: " + second.error;
     }
+  }
+  result.tetsBeforeCoarsening = model.mesh.numberOfTets();
+  if (result.error.empty() && options.coarsen)
+  {
+    Stopwatch stopwatch;
+    FreeVertexCoarseningOptions coarsening;
+    coarsening.firstRemovablePoint = inputPoints;
+    const FreeVertexCoarseningResult coarsened = coarsenFreeVertices(model, coarsening);
+    result.error = coarsened.error;
+    result.coarseningCollapses = coarsened.collapses;
+    result.coarsenSeconds = stopwatch.seconds();
   }
   if (result.error.empty() && progress)
   {

@@ -132,12 +132,24 @@ struct VolumeDecompositionResult
   Id newPoints = 0; ///< points created by the curve tracer's refinements
   double curveSeconds = 0, patchSeconds = 0, labelSeconds = 0;
   ConstructionProfile profile;
+  Id tetsBeforeCoarsening = 0; ///< tets when every C-poly was labelled (FreeVertexCoarsening.h)
+  Id coarseningCollapses = 0;  ///< free vertices the coarsening removed
+  double coarsenSeconds = 0;
+};
+
+struct VolumeDecompositionOptions
+{
+  /// Collapse the short edges at free vertices the construction added, once every C-poly is
+  /// labelled (FreeVertexCoarsening.h). Off: the mesh as the construction left it.
+  bool coarsen = true;
 };
 
 /// Decomposes the interior of `model` after decomposeBoundary: interior curves and patches are
 /// appended to model.curveEdges / model.patchFaces, and model.tetDomain gets the C-poly ids.
-VolumeDecompositionResult decomposeVolume(
-  ModelComplex& model, const TemplateComplex& psi, const ProgressCallback& progress = {});
+VolumeDecompositionResult decomposeVolume(ModelComplex& model,
+  const TemplateComplex& psi,
+  const ProgressCallback& progress = {},
+  const VolumeDecompositionOptions& options = {});
 
 /// "face 17 (anchors 3,8,11)": how errors name a template face.
 std::string describeTemplateFace(const TemplateComplex& psi, Id templateFace);

@@ -57,6 +57,11 @@
 //   size around each cluster (90,500 points; not done after 15 minutes; one cluster of 3,598
 //   alone, 60,880 points: not done after 10); alternating the shape pass (10 sweeps, the folds'
 //   points held) with the sweeps: 16,413 -> 16,107 -> 16,065 in two rounds of 80 s.
+//   With the Peeler's coarsening (FreeVertexCoarsening.h; crossvol map, floor 0.05, regions 0):
+//   the source has 645,075 tets instead of 1,030,523; 59,278 composed folds, 10,779 after the
+//   sweeps (307 sweeps, 11.4 s), map stage 32.7 s, 741 MB peak for the whole run. The leftover
+//   folds are still clustered (5.4k, 2.5k and 1.7k in three 0.02 boxes), 86 % of them in tets
+//   over 100 times below the median volume, where the skeleton itself is dense.
 //
 // Decisions:
 // - Reference shapes: the source tets (the warp should look like the identity on them, up to

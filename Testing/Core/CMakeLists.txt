@@ -28,6 +28,7 @@ set(crossvol_core_tests
   TestMapQuality
   TestMeanValueInterpolation
   TestVolumeDecomposition
+  TestFreeVertexCoarsening
   TestMinimumCut
   TestPatchCut
   TestPatchSpan

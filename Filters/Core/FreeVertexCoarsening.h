@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// Coarsening after the Peeler: collapses short edges at free vertices that the decomposition's
+// refinements added, so that the C-polys keep their skeleton but lose the dense tet clusters that
+// keeping the skeleton full leaves next to the patches.
+//
+// Why: keeping the skeleton full (SkeletonRefinement.h) splits every chord between two patches,
+// and least-area patches are built one edge from earlier ones, so the same patch-vertex stars are
+// split again and again. On the hand with 21 anchors 19 % of the decomposed tets are over 100x
+// smaller than the median, 85 % of them in 8 spots 0.02 across (Filters/Core/README.md), and the
+// composed warp's folds that no untangling removes sit in those spots (WarpUntangling.h). Once
+// every patch is built the room is no longer needed, only the invariant itself (the map needs no
+// tet with four skeleton corners), and that is what each collapse keeps.
+//
+// One collapse moves a free vertex a onto a neighbour b (b keeps its place: a half-edge collapse)
+// and deletes the tets around the edge ab. It is done only when
+// - a is free (on no curve edge, patch face or anchor, hence interior and inside one C-poly) and
+//   was added by a refinement (id >= firstRemovablePoint: the input's points keep their ids);
+// - the edge is shorter than edgeLengthFactor x the median length of the input's edges;
+// - the link condition holds (Lk(a) n Lk(b) = Lk(ab): vertices, edges, no triangle), so the mesh
+//   stays a 3-manifold with the same boundary;
+// - every changed tet stays positive (exact orientation) and the smallest shape quality over the
+//   changed tets does not drop below the smallest one over a's star before;
+// - the skeleton stays full: no changed tet gets an edge between two skeleton vertices that is
+//   no curve or patch edge, or a face of three skeleton vertices that is no patch face.
+// Edges are taken shortest first, in passes over the candidates, until a pass collapses nothing
+// or maxPasses is reached. Points are renumbered at the end (the input's first
+// firstRemovablePoint ids stay), curve edges, patch faces, anchors and C-poly ids follow.
+#pragma once
+
+#include "CellComplex.h"
+
+#include <string>
+
+namespace crossvol
+{
+struct FreeVertexCoarseningOptions
+{
+  Id firstRemovablePoint = 0; ///< points below this id are never removed (the input's points)
+  double edgeLengthFactor =
+    0.5;              ///< collapse edges shorter than this x the input's median edge length
+  int maxPasses = 10; ///< passes over the candidate edges (each is O(candidates x star))
+};
+
+struct FreeVertexCoarseningResult
+{
+  std::string error; ///< empty on success; the model is unchanged otherwise
+  Id collapses = 0;
+  Id tetsBefore = 0, tetsAfter = 0;
+  int passes = 0;
+  double maximumEdgeLength = 0; ///< the length bound used
+  /// Collapse attempts refused, by the first rule that refused them (in the order checked).
+  Id refusedInverted = 0, refusedShape = 0, refusedSkeleton = 0, refusedLink = 0;
+};
+
+/// Coarsens `model` (a decomposed model: tetDomain set) in place, see above.
+FreeVertexCoarseningResult coarsenFreeVertices(ModelComplex& model,
+  const FreeVertexCoarseningOptions& options,
+  const ProgressCallback& progress = {});
+} // namespace crossvol

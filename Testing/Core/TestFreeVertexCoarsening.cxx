@@ -1,0 +1,206 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+// The coarsening after the Peeler (FreeVertexCoarsening.h): what it must keep (the input's
+// points, the skeleton and its fullness, every C-poly's volume, positive tets, the oracle) and
+// that it removes the refinements' free points.
+#include "TestMeshes.h"
+
+#include "BoundaryDecomposition.h"
+#include "DecompositionValidator.h"
+#include "ExactPredicates.h"
+#include "FreeVertexCoarsening.h"
+#include "MeshQuality.h"
+#include "SkeletonRefinement.h"
+#include "VolumeDecomposition.h"
+
+#include <gtest/gtest.h>
+
+#include <map>
+#include <set>
+
+using namespace crossvol;
+
+namespace
+{
+std::map<Id, double> volumePerDomain(const ModelComplex& model)
+{
+  std::map<Id, double> volumes;
+  for (Id t = 0; t < model.mesh.numberOfTets(); ++t)
+  {
+    const Tet& k = model.mesh.tet(t);
+    const TetMesh& m = model.mesh;
+    volumes[model.tetDomain[t]] +=
+      signedVolume(m.point(k[0]), m.point(k[1]), m.point(k[2]), m.point(k[3]));
+  }
+  return volumes;
+}
+
+double worstShape(const TetMesh& mesh)
+{
+  double worst = 1;
+  for (const Tet& k : mesh.tets())
+  {
+    worst = std::min(
+      worst, shapeQuality(mesh.point(k[0]), mesh.point(k[1]), mesh.point(k[2]), mesh.point(k[3])));
+  }
+  return worst;
+}
+
+/// Patch faces and curve edges by their corner positions (ids change in the renumbering).
+std::multiset<std::vector<double>> skeletonGeometry(const ModelComplex& model)
+{
+  std::multiset<std::vector<double>> simplices;
+  const auto add = [&](const Id* ids, int n, Id domain)
+  {
+    std::vector<std::vector<double>> corners;
+    for (int i = 0; i < n; ++i)
+    {
+      const Vec3& p = model.mesh.point(ids[i]);
+      corners.push_back({ p[0], p[1], p[2] });
+    }
+    std::sort(corners.begin(), corners.end());
+    std::vector<double> key{ static_cast<double>(n), static_cast<double>(domain) };
+    for (const auto& c : corners)
+    {
+      key.insert(key.end(), c.begin(), c.end());
+    }
+    simplices.insert(key);
+  };
+  for (const LabeledEdge& e : model.curveEdges)
+  {
+    add(e.vertices.data(), 2, e.domain);
+  }
+  for (const LabeledFace& f : model.patchFaces)
+  {
+    add(f.vertices.data(), 3, f.domain);
+  }
+  return simplices;
+}
+
+/// Everything the coarsening must keep, comparing `after` with `before`.
+void expectKept(const ModelComplex& before, const ModelComplex& after, Id firstRemovable)
+{
+  ASSERT_GE(after.mesh.numberOfPoints(), firstRemovable);
+  for (Id v = 0; v < firstRemovable; ++v)
+  {
+    ASSERT_EQ(after.mesh.point(v), before.mesh.point(v))
+      << "input point " << v << " moved or was renumbered";
+    EXPECT_EQ(after.anchorOfPoint[v], before.anchorOfPoint[v]);
+  }
+  EXPECT_TRUE(after.mesh.checkConsistency().empty());
+  EXPECT_EQ(measureQuality(after.mesh).nonPositiveTets, 0);
+  EXPECT_GE(worstShape(after.mesh), worstShape(before.mesh))
+    << "a collapse made the worst tet worse";
+  const std::map<Id, double> volumesBefore = volumePerDomain(before),
+                             volumesAfter = volumePerDomain(after);
+  ASSERT_EQ(volumesAfter.size(), volumesBefore.size());
+  for (const auto& [domain, volume] : volumesBefore)
+  {
+    EXPECT_NEAR(volumesAfter.at(domain), volume, 1e-9 * std::abs(volume)) << "C-poly " << domain;
+  }
+  EXPECT_EQ(skeletonGeometry(after), skeletonGeometry(before));
+  std::set<Id> anchorsBefore, anchorsAfter;
+  for (Id a : before.anchorOfPoint)
+  {
+    anchorsBefore.insert(a);
+  }
+  for (Id a : after.anchorOfPoint)
+  {
+    anchorsAfter.insert(a);
+  }
+  EXPECT_EQ(anchorsAfter, anchorsBefore);
+  // Still full: nothing to split (collapsing a chord's midpoint onto one of its ends would
+  // bring the chord back).
+  ModelComplex copy = after;
+  const SkeletonRefinementResult refined = makeSkeletonFull(copy);
+  EXPECT_EQ(refined.edgeSplits + refined.faceSplits, 0);
+}
+} // namespace
+
+// A template's own model refined at random (skeleton points from edge and face splits, free
+// points from tet splits), its skeleton made full (free chord midpoints), then coarsened without
+// a length bound: every rule is exercised many times.
+TEST(FreeVertexCoarsening, KeepsSkeletonVolumesAndFullnessOfARefinedTemplate)
+{
+  ModelComplex before = test::randomlyRefinedModel(test::kuhnGridTemplate(2), 3000, 7);
+  makeSkeletonFull(before);
+  const Id firstRemovable = static_cast<Id>(test::kuhnGridTemplate(2).positions.size());
+  ModelComplex after = before;
+  FreeVertexCoarseningOptions options;
+  options.firstRemovablePoint = firstRemovable;
+  options.edgeLengthFactor = 100; // every edge is a candidate
+  const FreeVertexCoarseningResult result = coarsenFreeVertices(after, options);
+  ASSERT_EQ(result.error, "");
+  std::printf("refined Kuhn grid: %d -> %d tets, %d collapses in %d passes\n",
+    result.tetsBefore,
+    result.tetsAfter,
+    result.collapses,
+    result.passes);
+  EXPECT_GT(result.collapses, 100);
+  EXPECT_EQ(result.tetsAfter, after.mesh.numberOfTets());
+  EXPECT_LT(result.tetsAfter, result.tetsBefore);
+  EXPECT_LE(result.passes, options.maxPasses);
+  expectKept(before, after, firstRemovable);
+}
+
+TEST(FreeVertexCoarsening, InputPointsAndShortBoundsRemoveNothing)
+{
+  const ModelComplex before = test::randomlyRefinedModel(test::kuhnGridTemplate(1), 500, 3);
+  for (const auto& [firstRemovable, factor] :
+    { std::pair<Id, double>{ before.mesh.numberOfPoints(), 100.0 },
+      std::pair<Id, double>{ 0, 0.0 } })
+  {
+    ModelComplex after = before;
+    FreeVertexCoarseningOptions options;
+    options.firstRemovablePoint = firstRemovable;
+    options.edgeLengthFactor = factor;
+    const FreeVertexCoarseningResult result = coarsenFreeVertices(after, options);
+    EXPECT_EQ(result.error, "");
+    EXPECT_EQ(result.collapses, 0);
+    EXPECT_EQ(after.mesh.tets(), before.mesh.tets());
+    EXPECT_EQ(after.mesh.points(), before.mesh.points());
+  }
+}
+
+TEST(FreeVertexCoarsening, AnUndecomposedModelIsAnError)
+{
+  ModelComplex model = test::randomlyRefinedModel(test::kuhnGridTemplate(1), 50, 1);
+  model.tetDomain.clear();
+  const FreeVertexCoarseningResult result = coarsenFreeVertices(model, {});
+  EXPECT_NE(result.error.find("decomposed model"), std::string::npos) << result.error;
+}
+
+// On a real decomposition (the cube with its corners and centre, 20k TetGen tets): the Peeler's
+// coarsening removes a large share of the tets it made, and the full oracle still passes.
+TEST(FreeVertexCoarsening, TheCubesDecompositionLosesItsRefinementsAndStaysValid)
+{
+  const SurfaceMesh cube = test::loadSurface("cube.off");
+  std::vector<Anchor> anchors;
+  for (size_t i = 0; i < cube.points.size(); ++i)
+  {
+    anchors.push_back({ static_cast<Id>(i), cube.points[i] });
+  }
+  anchors.push_back({ 8, { 0, 0, 0 } });
+  MeshingOptions meshing;
+  meshing.targetTets = 20000;
+  ModelComplex model = test::meshedModel(cube, anchors, meshing);
+  const TemplateComplex psi = buildTemplate(model).psi;
+  ASSERT_EQ(decomposeBoundary(model, psi).error, "");
+  const Id inputPoints = model.mesh.numberOfPoints();
+  VolumeDecompositionOptions uncoarsened;
+  uncoarsened.coarsen = false;
+  ModelComplex before = model;
+  ASSERT_EQ(decomposeVolume(before, psi, {}, uncoarsened).error, "");
+  const VolumeDecompositionResult result = decomposeVolume(model, psi);
+  ASSERT_EQ(result.error, "");
+  std::printf("cube: %d -> %d tets, %d collapses, %.2f s\n",
+    result.tetsBeforeCoarsening,
+    model.mesh.numberOfTets(),
+    result.coarseningCollapses,
+    result.coarsenSeconds);
+  EXPECT_EQ(
+    result.tetsBeforeCoarsening, before.mesh.numberOfTets()); // the construction is deterministic
+  EXPECT_LT(model.mesh.numberOfTets(), 0.8 * before.mesh.numberOfTets());
+  const auto violations = validateDecomposition(model, psi, ValidationScope::Full);
+  EXPECT_TRUE(violations.empty()) << formatViolations(violations);
+  expectKept(before, model, inputPoints);
+}
