@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <limits>
+#include <unordered_map>
 #include <unordered_set>
 
 namespace crossvol
@@ -36,6 +37,14 @@ struct TriangleHash
   }
 };
 
+/// A patch collapse's faces (indices into CollapsibleMesh::Faces) and its new edges and faces.
+struct PatchChange
+{
+  std::vector<Id> dying, moving;
+  std::vector<Triangle> newKeys;       ///< the moving faces with b for a, sorted ids
+  std::vector<std::uint64_t> newEdges; ///< edges b-x of the new faces, sorted
+};
+
 enum class Refusal
 {
   None,
@@ -47,16 +56,24 @@ enum class Refusal
 class CollapsibleMesh
 {
 public:
-  CollapsibleMesh(const ModelComplex& model, Id firstRemovablePoint)
+  CollapsibleMesh(const ModelComplex& model, Id firstRemovablePoint, bool patchPoints)
     : Points(model.mesh.points())
     , Tets(model.mesh.tets())
     , Alive(Tets.size(), 1)
     , VertexTets(Points.size())
     , OnSkeleton(Points.size(), 0)
+    , OnCurveOrAnchor(Points.size(), 0)
+    , OnBoundary(Points.size(), 0)
     , Removed(Points.size(), 0)
+    , VertexFaces(Points.size())
+    , Faces(model.patchFaces)
+    , FaceAlive(Faces.size(), 1)
+    , LastChange(Points.size(), -1)
+    , StarWorst(Points.size(), std::numeric_limits<double>::quiet_NaN())
     , StampB(Points.size(), 0)
     , StampShared(Points.size(), 0)
     , FirstRemovable(firstRemovablePoint)
+    , PatchPoints(patchPoints)
   {
     for (Id t = 0; t < static_cast<Id>(Tets.size()); ++t)
     {
@@ -67,58 +84,116 @@ public:
     }
     for (const LabeledEdge& e : model.curveEdges)
     {
-      SkeletonEdges.insert(edgeKey(e.vertices[0], e.vertices[1]));
-      OnSkeleton[e.vertices[0]] = OnSkeleton[e.vertices[1]] = 1;
-    }
-    for (const LabeledFace& f : model.patchFaces)
-    {
-      PatchFaces.insert(sortedIds(f.vertices));
-      for (int i = 0; i < 3; ++i)
+      CurveEdges.insert(edgeKey(e.vertices[0], e.vertices[1]));
+      for (Id v : e.vertices)
       {
-        OnSkeleton[f.vertices[i]] = 1;
-        SkeletonEdges.insert(edgeKey(f.vertices[i], f.vertices[(i + 1) % 3]));
+        OnSkeleton[v] = OnCurveOrAnchor[v] = 1;
       }
+    }
+    for (Id f = 0; f < static_cast<Id>(Faces.size()); ++f)
+    {
+      addFace(f);
     }
     for (Id v = 0;
          v < static_cast<Id>(Points.size()) && v < static_cast<Id>(model.anchorOfPoint.size());
          ++v)
     {
-      OnSkeleton[v] = OnSkeleton[v] || model.anchorOfPoint[v] != InvalidId;
+      if (model.anchorOfPoint[v] != InvalidId)
+      {
+        OnSkeleton[v] = OnCurveOrAnchor[v] = 1;
+      }
+    }
+    for (Id v : model.mesh.boundaryVertices())
+    {
+      OnBoundary[v] = 1;
     }
   }
 
   struct RefusalCounts
   {
-    Id inverted = 0, shape = 0, skeleton = 0, link = 0;
+    Id inverted = 0, shape = 0, skeleton = 0, link = 0, patch = 0;
   } Refused;
 
-  bool removable(Id v) const { return v >= FirstRemovable && !OnSkeleton[v] && !Removed[v]; }
-  bool removed(Id v) const { return Removed[v] != 0; }
-  const Vec3& point(Id v) const { return Points[v]; }
+  Id patchCollapses = 0;
+  int CurrentPass = 0;
 
-  /// The edges of the live tets shorter than maxLength with a removable end, shortest first.
-  std::vector<std::pair<double, EdgeVertices>> candidates(double maxLength) const
+  /// What may be collapsed at v (see the header).
+  enum class Kind
+  {
+    Kept,
+    Free,         ///< on no curve, patch or anchor: onto any neighbour
+    PatchInterior ///< inside one interior patch: onto a neighbour along a patch edge
+  };
+  Kind kind(Id v) const
+  {
+    if (v < FirstRemovable || Removed[v])
+    {
+      return Kind::Kept;
+    }
+    if (!OnSkeleton[v])
+    {
+      return Kind::Free;
+    }
+    if (!PatchPoints || OnCurveOrAnchor[v] || OnBoundary[v] || VertexFaces[v].empty())
+    {
+      return Kind::Kept;
+    }
+    for (Id f : VertexFaces[v])
+    {
+      if (Faces[f].domain != Faces[VertexFaces[v][0]].domain)
+      {
+        return Kind::Kept; // on two patches: a curve point in all but name; keep it
+      }
+    }
+    return Kind::PatchInterior;
+  }
+
+  /// The edges shorter than maxLength that some collapse could take (a free end and any other
+  /// end, or a patch-interior end and a patch edge), shortest first, as (smaller, larger) ids.
+  /// From the second pass on, only edges at a point whose star changed in the pass before or
+  /// this one: a refused collapse can only pass once its star has changed. (The hand: 19 -> 6 s,
+  /// about the same collapses.)
+  std::vector<std::pair<double, EdgeVertices>> candidates(double maxLength, int pass) const
   {
     std::vector<std::pair<double, EdgeVertices>> edges;
+    const auto consider = [&](Id v, Id w)
+    {
+      if (pass > 0 && LastChange[v] < pass - 1 && LastChange[w] < pass - 1)
+      {
+        return;
+      }
+      const double length = distance(Points[v], Points[w]);
+      if (length < maxLength)
+      {
+        edges.push_back({ length, { std::min(v, w), std::max(v, w) } });
+      }
+    };
     for (Id v = FirstRemovable; v < static_cast<Id>(Points.size()); ++v)
     {
-      if (!removable(v))
+      const Kind k = kind(v);
+      if (k == Kind::Free)
       {
-        continue;
-      }
-      for (Id t : VertexTets[v])
-      {
-        for (Id w : Tets[t])
+        for (Id t : VertexTets[v])
         {
-          // Each edge once: from its smaller removable end, or from its only removable end.
-          if (w == v || (removable(w) && w < v))
+          for (Id w : Tets[t])
           {
-            continue;
+            if (w != v)
+            {
+              consider(v, w);
+            }
           }
-          const double length = distance(Points[v], Points[w]);
-          if (length < maxLength)
+        }
+      }
+      else if (k == Kind::PatchInterior)
+      {
+        for (Id f : VertexFaces[v])
+        {
+          for (Id w : Faces[f].vertices)
           {
-            edges.push_back({ length, { v, w } });
+            if (w != v)
+            {
+              consider(v, w);
+            }
           }
         }
       }
@@ -131,8 +206,15 @@ public:
   /// Collapses a onto b when every rule of the header holds; returns whether it did.
   bool tryCollapse(Id a, Id b)
   {
-    if (!removable(a) || Removed[b])
+    const Kind k = kind(a);
+    if (k == Kind::Kept || Removed[b])
     {
+      return false;
+    }
+    PatchChange patch;
+    if (k == Kind::PatchInterior && !planPatchCollapse(a, b, patch))
+    {
+      ++Refused.patch;
       return false;
     }
     std::vector<Id> shared, changed;
@@ -151,13 +233,21 @@ public:
     const Refusal geometry = geometryAllows(a, b, changed);
     Id* const refusal = geometry == Refusal::Inverted                ? &Refused.inverted
                         : geometry == Refusal::Shape                 ? &Refused.shape
-                        : !skeletonStaysFull(a, b, changed)          ? &Refused.skeleton
+                        : !skeletonStaysFull(a, b, changed, patch)   ? &Refused.skeleton
                         : !linkConditionHolds(a, b, shared, changed) ? &Refused.link
                                                                      : nullptr;
     if (refusal)
     {
       ++*refusal;
       return false;
+    }
+    for (Id t : VertexTets[a])
+    {
+      for (Id v : Tets[t])
+      {
+        LastChange[v] = CurrentPass;
+        StarWorst[v] = std::numeric_limits<double>::quiet_NaN();
+      }
     }
     for (Id t : shared)
     {
@@ -177,6 +267,11 @@ public:
       VertexTets[b].push_back(t);
     }
     VertexTets[a].clear();
+    if (k == Kind::PatchInterior)
+    {
+      applyPatchCollapse(a, b, patch);
+      ++patchCollapses;
+    }
     Removed[a] = 1;
     return true;
   }
@@ -220,10 +315,14 @@ public:
     {
       e.vertices = { newId[e.vertices[0]], newId[e.vertices[1]] };
     }
-    out.patchFaces = model.patchFaces;
-    for (LabeledFace& f : out.patchFaces)
+    out.patchFaces.clear();
+    for (Id f = 0; f < static_cast<Id>(Faces.size()); ++f)
     {
-      f.vertices = { newId[f.vertices[0]], newId[f.vertices[1]], newId[f.vertices[2]] };
+      if (FaceAlive[f])
+      {
+        const Triangle& v = Faces[f].vertices; // in its order: orientation as it came
+        out.patchFaces.push_back({ { newId[v[0]], newId[v[1]], newId[v[2]] }, Faces[f].domain });
+      }
     }
     return out.mesh.build(std::move(points), std::move(tets));
   }
@@ -341,15 +440,10 @@ private:
   }
 
   /// Every changed tet positive, and their worst shape no worse than the worst of a's star.
-  Refusal geometryAllows(Id a, Id b, const std::vector<Id>& changed) const
+  Refusal geometryAllows(Id a, Id b, const std::vector<Id>& changed)
   {
-    double worstBefore = std::numeric_limits<double>::max();
-    for (Id t : VertexTets[a])
-    {
-      const Tet& k = Tets[t];
-      worstBefore =
-        std::min(worstBefore, shapeQuality(Points[k[0]], Points[k[1]], Points[k[2]], Points[k[3]]));
-    }
+    // Inversions first (most refusals, and they need no shapes), then the new tets' worst
+    // shape against the star's, which is cached per point until its star changes.
     for (Id t : changed)
     {
       Tet k = Tets[t];
@@ -358,7 +452,23 @@ private:
       {
         return Refusal::Inverted;
       }
-      if (shapeQuality(Points[k[0]], Points[k[1]], Points[k[2]], Points[k[3]]) < worstBefore)
+    }
+    if (std::isnan(StarWorst[a]))
+    {
+      double worst = std::numeric_limits<double>::max();
+      for (Id t : VertexTets[a])
+      {
+        const Tet& k = Tets[t];
+        worst =
+          std::min(worst, shapeQuality(Points[k[0]], Points[k[1]], Points[k[2]], Points[k[3]]));
+      }
+      StarWorst[a] = worst;
+    }
+    for (Id t : changed)
+    {
+      Tet k = Tets[t];
+      std::replace(k.begin(), k.end(), a, b);
+      if (shapeQuality(Points[k[0]], Points[k[1]], Points[k[2]], Points[k[3]]) < StarWorst[a])
       {
         return Refusal::Shape;
       }
@@ -368,7 +478,7 @@ private:
 
   /// No new edge or face of skeleton vertices that the skeleton does not hold. Only edges and
   /// faces at b are new, and only when b is on the skeleton can they join skeleton vertices.
-  bool skeletonStaysFull(Id a, Id b, const std::vector<Id>& changed) const
+  bool skeletonStaysFull(Id a, Id b, const std::vector<Id>& changed, const PatchChange& patch) const
   {
     if (!OnSkeleton[b])
     {
@@ -388,11 +498,14 @@ private:
       for (int i = 0; i < 3; ++i)
       {
         const Id x = others[i], y = others[(i + 1) % 3];
-        if (OnSkeleton[x] && SkeletonEdges.count(edgeKey(b, x)) == 0)
+        if (OnSkeleton[x] && !isSkeletonEdge(edgeKey(b, x)) &&
+            !std::binary_search(patch.newEdges.begin(), patch.newEdges.end(), edgeKey(b, x)))
         {
           return false;
         }
-        if (OnSkeleton[x] && OnSkeleton[y] && PatchFaces.count(sortedIds(Triangle{ b, x, y })) == 0)
+        const Triangle bxy = sortedIds(Triangle{ b, x, y });
+        if (OnSkeleton[x] && OnSkeleton[y] && FaceIndex.count(bxy) == 0 &&
+            std::find(patch.newKeys.begin(), patch.newKeys.end(), bxy) == patch.newKeys.end())
         {
           return false;
         }
@@ -410,8 +523,135 @@ private:
   std::vector<int> StampB, StampShared;
   int Stamp = 0;
   Id FirstRemovable;
-  std::unordered_set<std::uint64_t> SkeletonEdges;
-  std::unordered_set<Triangle, TriangleHash> PatchFaces;
+  bool isSkeletonEdge(std::uint64_t e) const
+  {
+    if (CurveEdges.count(e) != 0)
+    {
+      return true;
+    }
+    const auto uses = PatchEdgeUses.find(e);
+    return uses != PatchEdgeUses.end() && uses->second > 0;
+  }
+
+  void addFace(Id f)
+  {
+    const Triangle& v = Faces[f].vertices;
+    FaceIndex[sortedIds(v)] = f;
+    for (int i = 0; i < 3; ++i)
+    {
+      OnSkeleton[v[i]] = 1;
+      VertexFaces[v[i]].push_back(f);
+      ++PatchEdgeUses[edgeKey(v[i], v[(i + 1) % 3])];
+    }
+  }
+
+  void removeFace(Id f)
+  {
+    const Triangle& v = Faces[f].vertices;
+    FaceIndex.erase(sortedIds(v));
+    for (int i = 0; i < 3; ++i)
+    {
+      std::vector<Id>& around = VertexFaces[v[i]];
+      around.erase(std::remove(around.begin(), around.end(), f), around.end());
+      --PatchEdgeUses[edgeKey(v[i], v[(i + 1) % 3])];
+    }
+  }
+
+  /// Moving a patch-interior a onto b: the two patch faces at ab go, the others get b for a.
+  /// The patch stays a disk when ab is a patch edge, no new face is a patch face already and no
+  /// new edge is a patch or curve edge already (the surface's link condition); returns whether
+  /// all of that holds, with the faces and the new edges and faces in `change`.
+  bool planPatchCollapse(Id a, Id b, PatchChange& change) const
+  {
+    const auto hasB = [&](Id f)
+    {
+      const Triangle& v = Faces[f].vertices;
+      return v[0] == b || v[1] == b || v[2] == b;
+    };
+    if (std::count_if(VertexFaces[a].begin(), VertexFaces[a].end(), hasB) != 2)
+    {
+      return false; // ab is no edge inside the patch (most candidates of a patch point's other end)
+    }
+    for (Id f : VertexFaces[a])
+    {
+      const Triangle& v = Faces[f].vertices;
+      if (v[0] == b || v[1] == b || v[2] == b)
+      {
+        change.dying.push_back(f);
+        continue;
+      }
+      change.moving.push_back(f);
+      Triangle moved = v;
+      std::replace(moved.begin(), moved.end(), a, b);
+      change.newKeys.push_back(sortedIds(moved));
+      if (FaceIndex.count(change.newKeys.back()) != 0)
+      {
+        return false;
+      }
+    }
+    if (change.dying.size() != 2)
+    {
+      return false;
+    }
+    for (const Triangle& key : change.newKeys)
+    {
+      for (Id x : key)
+      {
+        if (x != b)
+        {
+          change.newEdges.push_back(edgeKey(b, x));
+        }
+      }
+    }
+    std::sort(change.newEdges.begin(), change.newEdges.end());
+    change.newEdges.erase(
+      std::unique(change.newEdges.begin(), change.newEdges.end()), change.newEdges.end());
+    std::vector<std::uint64_t> kept; // edges b-x that stay from the two dying faces
+    for (Id f : change.dying)
+    {
+      for (Id x : Faces[f].vertices)
+      {
+        if (x != a && x != b)
+        {
+          kept.push_back(edgeKey(b, x));
+        }
+      }
+    }
+    for (std::uint64_t e : change.newEdges)
+    {
+      if (std::find(kept.begin(), kept.end(), e) == kept.end() && isSkeletonEdge(e))
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  void applyPatchCollapse(Id a, Id b, const PatchChange& change)
+  {
+    for (Id f : change.dying)
+    {
+      removeFace(f);
+      FaceAlive[f] = 0;
+    }
+    for (Id f : change.moving)
+    {
+      removeFace(f);
+      std::replace(Faces[f].vertices.begin(), Faces[f].vertices.end(), a, b);
+      addFace(f);
+    }
+  }
+
+  std::unordered_set<std::uint64_t> CurveEdges;
+  std::vector<char> OnCurveOrAnchor, OnBoundary;
+  std::vector<std::vector<Id>> VertexFaces; ///< per point: its patch faces (indices into Faces)
+  std::vector<LabeledFace> Faces;           ///< the model's patch faces, edited in place
+  std::vector<char> FaceAlive;
+  std::unordered_map<Triangle, Id, TriangleHash> FaceIndex;
+  std::unordered_map<std::uint64_t, int> PatchEdgeUses;
+  std::vector<int> LastChange;   ///< per point: the last pass that changed its star (-1: none)
+  std::vector<double> StarWorst; ///< per point: the worst shape of its star, NaN until measured
+  bool PatchPoints;
 };
 
 /// Median length of the edges between points below firstRemovable (all edges when there are none).
@@ -451,7 +691,7 @@ FreeVertexCoarseningResult coarsenFreeVertices(ModelComplex& model,
   }
   result.maximumEdgeLength =
     options.edgeLengthFactor * medianInputEdgeLength(model.mesh, options.firstRemovablePoint);
-  CollapsibleMesh mesh(model, std::max<Id>(0, options.firstRemovablePoint));
+  CollapsibleMesh mesh(model, std::max<Id>(0, options.firstRemovablePoint), options.patchPoints);
   for (int pass = 0; pass < options.maxPasses; ++pass)
   {
     if (progress && !progress(static_cast<double>(pass) / options.maxPasses))
@@ -460,7 +700,8 @@ FreeVertexCoarseningResult coarsenFreeVertices(ModelComplex& model,
       return result;
     }
     Id collapsed = 0;
-    for (const auto& [length, ends] : mesh.candidates(result.maximumEdgeLength))
+    mesh.CurrentPass = pass;
+    for (const auto& [length, ends] : mesh.candidates(result.maximumEdgeLength, pass))
     {
       (void)length;
       // A collapse elsewhere may have removed either end or joined them through another edge.
@@ -480,6 +721,8 @@ FreeVertexCoarseningResult coarsenFreeVertices(ModelComplex& model,
   result.refusedShape = mesh.Refused.shape;
   result.refusedSkeleton = mesh.Refused.skeleton;
   result.refusedLink = mesh.Refused.link;
+  result.refusedPatch = mesh.Refused.patch;
+  result.patchCollapses = mesh.patchCollapses;
   if (result.collapses == 0)
   {
     return result;

@@ -11,10 +11,14 @@
 // every patch is built the room is no longer needed, only the invariant itself (the map needs no
 // tet with four skeleton corners), and that is what each collapse keeps.
 //
-// One collapse moves a free vertex a onto a neighbour b (b keeps its place: a half-edge collapse)
-// and deletes the tets around the edge ab. It is done only when
-// - a is free (on no curve edge, patch face or anchor, hence interior and inside one C-poly) and
-//   was added by a refinement (id >= firstRemovablePoint: the input's points keep their ids);
+// One collapse moves a point a onto a neighbour b (b keeps its place: a half-edge collapse) and
+// deletes the tets around the edge ab. It is done only when
+// - a was added by a refinement (id >= firstRemovablePoint: the input's points keep their ids)
+//   and is either free (on no curve edge, patch face or anchor, hence interior and inside one
+//   C-poly) or, with patchPoints, inside one interior patch (on no curve, anchor or boundary
+//   face, its patch faces all of one template face) with ab a patch edge: the two patch faces at
+//   ab go, the others take b for a, so the patch stays a disk of the same template face (no new
+//   face or edge may be a patch or curve one already) and only its shape changes;
 // - the edge is shorter than edgeLengthFactor x the median length of the input's edges;
 // - the link condition holds (Lk(a) n Lk(b) = Lk(ab): vertices, edges, no triangle), so the mesh
 //   stays a 3-manifold with the same boundary;
@@ -25,6 +29,12 @@
 // Edges are taken shortest first, in passes over the candidates, until a pass collapses nothing
 // or maxPasses is reached. Points are renumbered at the end (the input's first
 // firstRemovablePoint ids stay), curve edges, patch faces, anchors and C-poly ids follow.
+//
+// Why patch points too: after the free points alone 22 % of the hand's tets are still over 100x
+// below the median volume, and 63 % of those have a tiny skeleton edge (patch triangles split
+// again and again); 38k of the hand's 115k interior patch edges are under a tenth of the input's
+// median edge. Curve points stay (59 short interior curve edges on the hand: not worth the
+// curve's own rules).
 #pragma once
 
 #include "CellComplex.h"
@@ -39,6 +49,7 @@ struct FreeVertexCoarseningOptions
   double edgeLengthFactor =
     0.5;              ///< collapse edges shorter than this x the input's median edge length
   int maxPasses = 10; ///< passes over the candidate edges (each is O(candidates x star))
+  bool patchPoints = true; ///< also collapse patch-interior points along their patch (see above)
 };
 
 struct FreeVertexCoarseningResult
@@ -49,7 +60,8 @@ struct FreeVertexCoarseningResult
   int passes = 0;
   double maximumEdgeLength = 0; ///< the length bound used
   /// Collapse attempts refused, by the first rule that refused them (in the order checked).
-  Id refusedInverted = 0, refusedShape = 0, refusedSkeleton = 0, refusedLink = 0;
+  Id refusedPatch = 0, refusedInverted = 0, refusedShape = 0, refusedSkeleton = 0, refusedLink = 0;
+  Id patchCollapses = 0; ///< of the collapses, those of patch-interior points
 };
 
 /// Coarsens `model` (a decomposed model: tetDomain set) in place, see above.

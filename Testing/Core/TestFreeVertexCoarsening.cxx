@@ -76,8 +76,23 @@ std::multiset<std::vector<double>> skeletonGeometry(const ModelComplex& model)
   return simplices;
 }
 
-/// Everything the coarsening must keep, comparing `after` with `before`.
-void expectKept(const ModelComplex& before, const ModelComplex& after, Id firstRemovable)
+/// Curve edges by their corner positions.
+std::multiset<std::vector<double>> curveGeometry(const ModelComplex& model)
+{
+  ModelComplex curves;
+  curves.mesh = model.mesh;
+  curves.curveEdges = model.curveEdges;
+  return skeletonGeometry(curves);
+}
+
+/// Everything the coarsening must keep, comparing `after` with `before`. With `patchesMoved`
+/// (patch points collapsed) the C-polys' boundaries move, so only the total volume, the curves
+/// and the template faces present are compared; otherwise every C-poly's volume and the whole
+/// skeleton.
+void expectKept(const ModelComplex& before,
+  const ModelComplex& after,
+  Id firstRemovable,
+  bool patchesMoved)
 {
   ASSERT_GE(after.mesh.numberOfPoints(), firstRemovable);
   for (Id v = 0; v < firstRemovable; ++v)
@@ -93,20 +108,37 @@ void expectKept(const ModelComplex& before, const ModelComplex& after, Id firstR
   const std::map<Id, double> volumesBefore = volumePerDomain(before),
                              volumesAfter = volumePerDomain(after);
   ASSERT_EQ(volumesAfter.size(), volumesBefore.size());
+  double totalBefore = 0, totalAfter = 0;
   for (const auto& [domain, volume] : volumesBefore)
   {
-    EXPECT_NEAR(volumesAfter.at(domain), volume, 1e-9 * std::abs(volume)) << "C-poly " << domain;
+    totalBefore += volume;
+    totalAfter += volumesAfter.at(domain);
+    if (!patchesMoved)
+    {
+      EXPECT_NEAR(volumesAfter.at(domain), volume, 1e-9 * std::abs(volume)) << "C-poly " << domain;
+    }
   }
-  EXPECT_EQ(skeletonGeometry(after), skeletonGeometry(before));
-  std::set<Id> anchorsBefore, anchorsAfter;
-  for (Id a : before.anchorOfPoint)
+  EXPECT_NEAR(totalAfter, totalBefore, 1e-9 * totalBefore);
+  if (patchesMoved)
   {
-    anchorsBefore.insert(a);
+    EXPECT_EQ(curveGeometry(after), curveGeometry(before));
+    std::set<Id> facesBefore, facesAfter;
+    for (const LabeledFace& f : before.patchFaces)
+    {
+      facesBefore.insert(f.domain);
+    }
+    for (const LabeledFace& f : after.patchFaces)
+    {
+      facesAfter.insert(f.domain);
+    }
+    EXPECT_EQ(facesAfter, facesBefore);
   }
-  for (Id a : after.anchorOfPoint)
+  else
   {
-    anchorsAfter.insert(a);
+    EXPECT_EQ(skeletonGeometry(after), skeletonGeometry(before));
   }
+  std::set<Id> anchorsBefore(before.anchorOfPoint.begin(), before.anchorOfPoint.end());
+  std::set<Id> anchorsAfter(after.anchorOfPoint.begin(), after.anchorOfPoint.end());
   EXPECT_EQ(anchorsAfter, anchorsBefore);
   // Still full: nothing to split (collapsing a chord's midpoint onto one of its ends would
   // bring the chord back).
@@ -118,28 +150,49 @@ void expectKept(const ModelComplex& before, const ModelComplex& after, Id firstR
 
 // A template's own model refined at random (skeleton points from edge and face splits, free
 // points from tet splits), its skeleton made full (free chord midpoints), then coarsened without
-// a length bound: every rule is exercised many times.
+// a length bound: every rule is exercised many times. Free points only, then with patch points.
 TEST(FreeVertexCoarsening, KeepsSkeletonVolumesAndFullnessOfARefinedTemplate)
 {
-  ModelComplex before = test::randomlyRefinedModel(test::kuhnGridTemplate(2), 3000, 7);
+  const TemplateComplex psi = test::kuhnGridTemplate(2);
+  ModelComplex before = test::randomlyRefinedModel(psi, 3000, 7);
   makeSkeletonFull(before);
-  const Id firstRemovable = static_cast<Id>(test::kuhnGridTemplate(2).positions.size());
-  ModelComplex after = before;
-  FreeVertexCoarseningOptions options;
-  options.firstRemovablePoint = firstRemovable;
-  options.edgeLengthFactor = 100; // every edge is a candidate
-  const FreeVertexCoarseningResult result = coarsenFreeVertices(after, options);
-  ASSERT_EQ(result.error, "");
-  std::printf("refined Kuhn grid: %d -> %d tets, %d collapses in %d passes\n",
-    result.tetsBefore,
-    result.tetsAfter,
-    result.collapses,
-    result.passes);
-  EXPECT_GT(result.collapses, 100);
-  EXPECT_EQ(result.tetsAfter, after.mesh.numberOfTets());
-  EXPECT_LT(result.tetsAfter, result.tetsBefore);
-  EXPECT_LE(result.passes, options.maxPasses);
-  expectKept(before, after, firstRemovable);
+  const Id firstRemovable = static_cast<Id>(psi.positions.size());
+  Id tetsWithFreeOnly = 0;
+  for (bool patchPoints : { false, true })
+  {
+    ModelComplex after = before;
+    FreeVertexCoarseningOptions options;
+    options.firstRemovablePoint = firstRemovable;
+    options.edgeLengthFactor = 100; // every edge is a candidate
+    options.patchPoints = patchPoints;
+    const FreeVertexCoarseningResult result = coarsenFreeVertices(after, options);
+    ASSERT_EQ(result.error, "");
+    std::printf(
+      "refined Kuhn grid, %s: %d -> %d tets, %d collapses (%d of patch points) in %d passes\n",
+      patchPoints ? "free and patch points" : "free points",
+      result.tetsBefore,
+      result.tetsAfter,
+      result.collapses,
+      result.patchCollapses,
+      result.passes);
+    EXPECT_GT(result.collapses, 100);
+    EXPECT_EQ(result.tetsAfter, after.mesh.numberOfTets());
+    EXPECT_LT(result.tetsAfter, result.tetsBefore);
+    EXPECT_LE(result.passes, options.maxPasses);
+    expectKept(before, after, firstRemovable, patchPoints);
+    const auto violations = validateDecomposition(after, psi, ValidationScope::Full);
+    EXPECT_TRUE(violations.empty()) << formatViolations(violations);
+    if (patchPoints)
+    {
+      EXPECT_GT(result.patchCollapses, 50);
+      EXPECT_LT(result.tetsAfter, tetsWithFreeOnly);
+    }
+    else
+    {
+      EXPECT_EQ(result.patchCollapses, 0);
+      tetsWithFreeOnly = result.tetsAfter;
+    }
+  }
 }
 
 TEST(FreeVertexCoarsening, InputPointsAndShortBoundsRemoveNothing)
@@ -202,5 +255,5 @@ TEST(FreeVertexCoarsening, TheCubesDecompositionLosesItsRefinementsAndStaysValid
   EXPECT_LT(model.mesh.numberOfTets(), 0.8 * before.mesh.numberOfTets());
   const auto violations = validateDecomposition(model, psi, ValidationScope::Full);
   EXPECT_TRUE(violations.empty()) << formatViolations(violations);
-  expectKept(before, model, inputPoints);
+  expectKept(before, model, inputPoints, true);
 }
