@@ -144,9 +144,9 @@ public:
   /// At most this many of Garanzha's regions (4, 8, 16 rings around the folds) while untangling
   /// the composed warp (default 3; 0: none, so the local method stops after its sweeps, and with
   /// GlobalUntangling, which has no sweeps, the composed warp stays as it is). Each region costs
-  /// more than the one before: on the hand with 21 anchors (1M tets, shape floor 0.1) the sweeps
-  /// leave 16,413 folds in 42 s and three regions 5,459 after 31 minutes; on the cube the sweeps
-  /// take all 759 and no region runs (crossvol::WarpUntanglingOptions).
+  /// more than the one before: on the hand with 21 anchors (557k tets after the Peeler's
+  /// coarsening) the sweeps leave 9,950 folds in 15 s and three regions 2,396 after 575 s; on the
+  /// cube the sweeps take all 110 and no region runs (crossvol::WarpUntanglingOptions).
   vtkSetClampMacro(MaximumUntanglingRegions, int, 0, 8);
   vtkGetMacro(MaximumUntanglingRegions, int);
   ///@}

@@ -61,7 +61,11 @@
 //   the source has 645,075 tets instead of 1,030,523; 59,278 composed folds, 10,779 after the
 //   sweeps (307 sweeps, 11.4 s), map stage 32.7 s, 741 MB peak for the whole run. The leftover
 //   folds are still clustered (5.4k, 2.5k and 1.7k in three 0.02 boxes), 86 % of them in tets
-//   over 100 times below the median volume, where the skeleton itself is dense.
+//   over 100 times below the median volume, where the skeleton itself is dense. Collapsing patch
+//   points too (the default): 556,689 tets, 48,305 composed folds, 9,950 after the sweeps (15 s),
+//   **2,396 after the three regions** (575 s of untangling, map stage 591 s, 848 MB peak for the
+//   whole run), against 9,315 after 2,086 s without coarsening. 1,952 of them lie in one box
+//   0.02 across, 0.02-0.03 from anchor 18, 441 near anchor 0.
 //
 // Decisions:
 // - Reference shapes: the source tets (the warp should look like the identity on them, up to
