@@ -12,7 +12,8 @@ vtkStandardNewMacro(vtkCrossVolStretcher);
 
 // The core's default, in one place (Stretching.h has its reason).
 vtkCrossVolStretcher::vtkCrossVolStretcher()
-  : ShapeFloor(crossvol::StretchingOptions{}.shapeFloor)
+  : MaximumSweeps(crossvol::StretchingOptions{}.maxSweeps)
+  , ShapeFloor(crossvol::StretchingOptions{}.shapeFloor)
 {
 }
 

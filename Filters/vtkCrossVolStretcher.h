@@ -31,8 +31,8 @@ public:
   vtkGetMacro(Lambda, double);
   ///@}
   ///@{
-  /// Upper bound on the sweeps (default 200); sweeps stop earlier once the largest move is below
-  /// 1e-5 of the bounding-box diagonal.
+  /// Upper bound on the sweeps (default 1000); sweeps stop earlier once the largest move is below
+  /// 1e-5 of the bounding-box diagonal (the hand with 21 anchors: after 324).
   vtkSetClampMacro(MaximumSweeps, int, 0, 100000);
   vtkGetMacro(MaximumSweeps, int);
   ///@}
@@ -59,7 +59,7 @@ protected:
   void AddFieldData(vtkFieldData* fieldData) const override;
 
   double Lambda = 0.25;
-  int MaximumSweeps = 200;
+  int MaximumSweeps; ///< set from crossvol::StretchingOptions by the constructor
   double ShapeFloor; ///< set from crossvol::StretchingOptions by the constructor
   int Sweeps = 0;
   vtkIdType Moves = 0;

@@ -176,7 +176,7 @@
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>Relaxation factor of eq. 2 and 3.</Documentation>
       </DoubleVectorProperty>
-      <IntVectorProperty name="MaximumSweeps" command="SetMaximumSweeps" number_of_elements="1" default_values="200">
+      <IntVectorProperty name="MaximumSweeps" command="SetMaximumSweeps" number_of_elements="1" default_values="1000">
         <IntRangeDomain name="range" min="0" max="100000"/>
         <Documentation>Upper bound on the sweeps (they stop earlier once the moves are trivial).</Documentation>
       </IntVectorProperty>

@@ -33,6 +33,9 @@
 //     stretching); composed warp 120,601 / 103,362 / 64,502 inverted; the warp's local sweeps
 //     leave 16,413 / 15,885 / 18,628 (floor 0.05 with 400 sweeps, where the stretching converges
 //     after 354-368: 103,107 and 12,105).
+//   With the Peeler's coarsening (FreeVertexCoarsening.h, 556k tets) and the sweeps run until
+//   they converge (324): composed 48,379, the local sweeps leave 5,320 (9,492 after 200 sweeps),
+//   the three regions 799 (2,396).
 //   After the warp's three Garanzha regions the hand keeps 9,315 folds with 0.05 (2,086 s of
 //   untangling) and 5,459 with 0.1 (1,881 s): valid with neither. 0.05 because it is the
 //   better one on the cube in every figure and on the hand after the sweeps; 0 leaves the most
@@ -54,7 +57,11 @@ struct StretchingOptions
 {
   double lambda = 0.25;
   int rings = 3;          ///< free vertices within this many rings of the skeleton move too
-  int maxSweeps = 200;
+  /// A bound, not a budget: the sweeps stop once the moves are trivial. 1000 since 2026-12-22:
+  /// the coarsened hand (556k tets) converges after 324 sweeps (46 s), and its composed warp
+  /// keeps 799 folds after the untangling instead of 2,396 with 200 sweeps (9,492 -> 5,320
+  /// after the local sweeps).
+  int maxSweeps = 1000;
   double tolerance = 1e-5; ///< of the bounding-box diagonal
   /// A move may not leave a tet around the vertex with a shape (MeshQuality.h: 1 regular, 0
   /// flat) below min(its shape before, shapeFloor).
