@@ -9,7 +9,8 @@ from test_template import farthest_points, mesh, run_filter
 from vtkmodules.vtkCommonDataModel import VTK_TETRA
 
 FIGURES = ("NumberOfSplits", "NumberOfCurves", "NumberOfPatches", "CurveSeconds", "PatchSeconds",
-           "LabelSeconds", "CurvesTracedFirst", "FailedOrderSeconds")
+           "LabelSeconds", "CurvesTracedFirst", "FailedOrderSeconds", "TetsBeforeCoarsening",
+           "NumberOfCollapses", "CoarsenSeconds")
 
 
 @pytest.fixture
@@ -58,6 +59,33 @@ def test_sphere_with_four_anchors_is_one_cpoly(sphere, after_curve_tracer):
     for name in FIGURES:
         assert output.GetFieldData().GetArray(name) is not None, name
     assert peeler.GetNumberOfCurves() == 0 and peeler.GetNumberOfPatches() == 0  # all on the boundary
+
+
+def count_tets(grid):
+    return sum(1 for i in range(grid.GetNumberOfCells()) if grid.GetCellType(i) == VTK_TETRA)
+
+
+def test_coarsening_is_on_by_default_and_can_be_switched_off(sphere):
+    """The switch and its figures from Python (the collapses themselves are tested in C++,
+    Testing/Core/TestFreeVertexCoarsening.cxx): without the coarsening the output has exactly the
+    tets the construction made, with it at most those, fewer by what the collapses removed."""
+    _, psi, decomposed = sphere
+    counts = {}
+    for coarsen in (True, False):
+        peeler = crossvol.vtkCrossVolPeeler()
+        assert peeler.GetCoarsenFreeVertices()  # the default
+        peeler.SetCoarsenFreeVertices(coarsen)
+        peeler.SetInputData(decomposed)
+        peeler.SetTemplateData(psi)
+        assert run_collecting_errors(peeler) == []
+        output = peeler.GetOutput()
+        assert full_oracle_violations(output, psi) == []
+        counts[coarsen] = (count_tets(output), peeler.GetTetsBeforeCoarsening(), peeler.GetNumberOfCollapses())
+    tets_on, before_on, collapses_on = counts[True]
+    tets_off, before_off, collapses_off = counts[False]
+    assert before_on == before_off == tets_off
+    assert collapses_off == 0
+    assert tets_on <= tets_off and (tets_on < tets_off) == (collapses_on > 0)
 
 
 def test_undecomposed_boundary_is_an_error_with_empty_output(sphere):
