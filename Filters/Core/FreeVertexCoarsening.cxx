@@ -278,8 +278,14 @@ public:
 
   /// The coarsened model: the first FirstRemovable points keep their ids, the others that remain
   /// are renumbered in order.
-  std::string write(const ModelComplex& model, ModelComplex& out) const
+  std::string write(const ModelComplex& model, ModelComplex& out)
   {
+    // The adjacency is not needed any more: freed before the new mesh derives its own (peak
+    // memory, with the model's old mesh freed by the caller).
+    std::vector<std::vector<Id>>().swap(VertexTets);
+    std::vector<std::vector<Id>>().swap(VertexFaces);
+    decltype(FaceIndex)().swap(FaceIndex);
+    decltype(PatchEdgeUses)().swap(PatchEdgeUses);
     std::vector<Id> newId(Points.size(), InvalidId);
     std::vector<Vec3> points;
     for (Id v = 0; v < static_cast<Id>(Points.size()); ++v)
@@ -692,12 +698,15 @@ FreeVertexCoarseningResult coarsenFreeVertices(ModelComplex& model,
   result.maximumEdgeLength =
     options.edgeLengthFactor * medianInputEdgeLength(model.mesh, options.firstRemovablePoint);
   CollapsibleMesh mesh(model, std::max<Id>(0, options.firstRemovablePoint), options.patchPoints);
+  // The mesh holds copies of the points and tets: the model's adjacency (the largest part of the
+  // peak memory) is freed now and derived again for the result, even when nothing collapsed.
+  model.mesh = TetMesh();
   for (int pass = 0; pass < options.maxPasses; ++pass)
   {
     if (progress && !progress(static_cast<double>(pass) / options.maxPasses))
     {
-      result.error = "aborted";
-      return result;
+      result.error = "aborted"; // the model is written as far as it got (it is valid)
+      break;
     }
     Id collapsed = 0;
     mesh.CurrentPass = pass;
@@ -723,19 +732,17 @@ FreeVertexCoarseningResult coarsenFreeVertices(ModelComplex& model,
   result.refusedLink = mesh.Refused.link;
   result.refusedPatch = mesh.Refused.patch;
   result.patchCollapses = mesh.patchCollapses;
-  if (result.collapses == 0)
-  {
-    return result;
-  }
   ModelComplex coarse;
   const std::string error = mesh.write(model, coarse);
   if (!error.empty())
   {
+    model = ModelComplex(); // half rebuilt: nothing to hand on
     result.error = "coarsening broke the mesh (a bug): " + error;
     return result;
   }
   model = std::move(coarse);
   result.tetsAfter = model.mesh.numberOfTets();
+  // (result.error may be "aborted": the model is then coarsened as far as the passes got.)
   return result;
 }
 } // namespace crossvol

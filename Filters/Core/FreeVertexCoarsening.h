@@ -54,7 +54,10 @@ struct FreeVertexCoarseningOptions
 
 struct FreeVertexCoarseningResult
 {
-  std::string error; ///< empty on success; the model is unchanged otherwise
+  /// Empty on success. "aborted" (progress returned false): the model is valid, coarsened as far
+  /// as the passes got. A model that is not decomposed: unchanged. "coarsening broke the mesh" (a
+  /// bug: the rebuilt mesh was refused): the model is empty.
+  std::string error;
   Id collapses = 0;
   Id tetsBefore = 0, tetsAfter = 0;
   int passes = 0;

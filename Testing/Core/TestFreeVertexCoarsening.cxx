@@ -257,3 +257,33 @@ TEST(FreeVertexCoarsening, TheCubesDecompositionLosesItsRefinementsAndStaysValid
   EXPECT_TRUE(violations.empty()) << formatViolations(violations);
   expectKept(before, model, inputPoints, true);
 }
+
+TEST(FreeVertexCoarsening, AbortingLeavesAValidModel)
+{
+  const TemplateComplex psi = test::kuhnGridTemplate(1);
+  ModelComplex before = test::randomlyRefinedModel(psi, 800, 5);
+  makeSkeletonFull(before);
+  FreeVertexCoarseningOptions options;
+  options.firstRemovablePoint = static_cast<Id>(psi.positions.size());
+  options.edgeLengthFactor = 100;
+  for (int passesAllowed : { 0, 1 })
+  {
+    ModelComplex after = before;
+    int calls = 0;
+    const FreeVertexCoarseningResult result =
+      coarsenFreeVertices(after, options, [&](double) { return calls++ < passesAllowed; });
+    EXPECT_EQ(result.error, "aborted");
+    EXPECT_EQ(result.passes, passesAllowed);
+    EXPECT_EQ(after.mesh.numberOfTets(), result.tetsAfter);
+    expectKept(before, after, options.firstRemovablePoint, true);
+    EXPECT_TRUE(validateDecomposition(after, psi, ValidationScope::Full).empty());
+    if (passesAllowed == 0)
+    {
+      EXPECT_EQ(after.mesh.tets(), before.mesh.tets());
+    }
+    else
+    {
+      EXPECT_LT(after.mesh.numberOfTets(), before.mesh.numberOfTets());
+    }
+  }
+}
