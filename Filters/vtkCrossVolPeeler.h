@@ -53,7 +53,8 @@ public:
   ///@}
 
   ///@{
-  /// Collapse the short edges at free points the construction added, once every C-poly is
+  /// Collapse the short edges at free and patch-interior points the construction added (never an
+  /// input point, a curve point or an anchor), once every C-poly is
   /// labelled (Filters/Core/FreeVertexCoarsening.h): fewer and fatter tets next to the patches,
   /// which the MVC warp folds less. Input points are never removed. Default on.
   vtkSetMacro(CoarsenFreeVertices, bool);
@@ -62,7 +63,7 @@ public:
   ///@}
 
   ///@{
-  /// Figures of the last update's coarsening: tets before it, free points it removed, seconds.
+  /// Figures of the last update's coarsening: tets before it, points it removed, seconds.
   vtkGetMacro(TetsBeforeCoarsening, vtkIdType);
   vtkGetMacro(NumberOfCollapses, vtkIdType);
   vtkGetMacro(CoarsenSeconds, double);

@@ -153,7 +153,7 @@
       </InputProperty>
       <IntVectorProperty name="CoarsenFreeVertices" command="SetCoarsenFreeVertices" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
-        <Documentation>Once every C-poly is labelled, collapse the short edges at interior points the construction added (never an input point, never the skeleton): fewer and fatter tets next to the patches, which the MVC warp folds less.</Documentation>
+        <Documentation>Once every C-poly is labelled, collapse the short edges at free and patch-interior points the construction added (never an input point, a curve point or an anchor; a patch keeps its template face): fewer and fatter tets next to the patches, which the MVC warp folds less.</Documentation>
       </IntVectorProperty>
     </SourceProxy>
     <SourceProxy name="CrossVolStretcher" class="vtkCrossVolStretcher" label="CrossVol Stretcher">

@@ -62,17 +62,17 @@ public:
     , Alive(Tets.size(), 1)
     , VertexTets(Points.size())
     , OnSkeleton(Points.size(), 0)
+    , Removed(Points.size(), 0)
+    , StampB(Points.size(), 0)
+    , StampShared(Points.size(), 0)
+    , FirstRemovable(firstRemovablePoint)
     , OnCurveOrAnchor(Points.size(), 0)
     , OnBoundary(Points.size(), 0)
-    , Removed(Points.size(), 0)
     , VertexFaces(Points.size())
     , Faces(model.patchFaces)
     , FaceAlive(Faces.size(), 1)
     , LastChange(Points.size(), -1)
     , StarWorst(Points.size(), std::numeric_limits<double>::quiet_NaN())
-    , StampB(Points.size(), 0)
-    , StampShared(Points.size(), 0)
-    , FirstRemovable(firstRemovablePoint)
     , PatchPoints(patchPoints)
   {
     for (Id t = 0; t < static_cast<Id>(Tets.size()); ++t)
@@ -132,7 +132,9 @@ public:
     }
     if (!OnSkeleton[v])
     {
-      return Kind::Free;
+      // Off the skeleton is interior when every boundary face is a patch face (a decomposed
+      // model); a surface point off it (a model that is not) stays.
+      return OnBoundary[v] ? Kind::Kept : Kind::Free;
     }
     if (!PatchPoints || OnCurveOrAnchor[v] || OnBoundary[v] || VertexFaces[v].empty())
     {
@@ -150,8 +152,8 @@ public:
 
   /// The edges shorter than maxLength that some collapse could take (a free end and any other
   /// end, or a patch-interior end and a patch edge), shortest first, as (smaller, larger) ids.
-  /// From the second pass on, only edges at a point whose star changed in the pass before or
-  /// this one: a refused collapse can only pass once its star has changed. (The hand: 19 -> 6 s,
+  /// From the second pass on, only edges at a point whose star changed in the pass before: a
+  /// refused collapse can only pass once a's or b's star has changed. (The hand: 19 -> 6 s,
   /// about the same collapses.)
   std::vector<std::pair<double, EdgeVertices>> candidates(double maxLength, int pass) const
   {
@@ -212,10 +214,17 @@ public:
       return false;
     }
     PatchChange patch;
-    if (k == Kind::PatchInterior && !planPatchCollapse(a, b, patch))
+    if (k == Kind::PatchInterior)
     {
-      ++Refused.patch;
-      return false;
+      if (!insidePatchEdge(a, b))
+      {
+        return false; // not a move this point can make (the candidate came from b's side)
+      }
+      if (!planPatchCollapse(a, b, patch))
+      {
+        ++Refused.patch;
+        return false;
+      }
     }
     std::vector<Id> shared, changed;
     for (Id t : VertexTets[a])
@@ -304,8 +313,7 @@ public:
       {
         tets.push_back(
           { newId[Tets[t][0]], newId[Tets[t][1]], newId[Tets[t][2]], newId[Tets[t][3]] });
-        out.tetDomain.push_back(
-          t < static_cast<Id>(model.tetDomain.size()) ? model.tetDomain[t] : InvalidId);
+        out.tetDomain.push_back(model.tetDomain[t]); // sized like the tets (checked on entry)
       }
     }
     out.anchorOfPoint.assign(points.size(), InvalidId);
@@ -339,8 +347,9 @@ private:
     return t[0] == v || t[1] == v || t[2] == v || t[3] == v;
   }
 
-  /// Lk(a) n Lk(b) = Lk(ab). a is interior (free vertices are), so the cone over the boundary
-  /// that the condition needs at boundary vertices never meets Lk(a) and can be left out.
+  /// Lk(a) n Lk(b) = Lk(ab). a is interior (free and patch-interior points are), so the cone over
+  /// the boundary that the condition needs at boundary vertices never meets Lk(a) and can be left
+  /// out.
   bool linkConditionHolds(Id a, Id b, const std::vector<Id>& shared, const std::vector<Id>& changed)
   {
     ++Stamp;
@@ -567,6 +576,18 @@ private:
   /// The patch stays a disk when ab is a patch edge, no new face is a patch face already and no
   /// new edge is a patch or curve edge already (the surface's link condition); returns whether
   /// all of that holds, with the faces and the new edges and faces in `change`.
+  /// Whether ab is an edge inside a's patch: exactly two of a's patch faces contain b.
+  bool insidePatchEdge(Id a, Id b) const
+  {
+    const auto hasB = [&](Id f)
+    {
+      const Triangle& v = Faces[f].vertices;
+      return v[0] == b || v[1] == b || v[2] == b;
+    };
+    return std::count_if(VertexFaces[a].begin(), VertexFaces[a].end(), hasB) == 2;
+  }
+
+  /// Requires insidePatchEdge(a, b).
   bool planPatchCollapse(Id a, Id b, PatchChange& change) const
   {
     const auto hasB = [&](Id f)
@@ -574,30 +595,21 @@ private:
       const Triangle& v = Faces[f].vertices;
       return v[0] == b || v[1] == b || v[2] == b;
     };
-    if (std::count_if(VertexFaces[a].begin(), VertexFaces[a].end(), hasB) != 2)
-    {
-      return false; // ab is no edge inside the patch (most candidates of a patch point's other end)
-    }
     for (Id f : VertexFaces[a])
     {
-      const Triangle& v = Faces[f].vertices;
-      if (v[0] == b || v[1] == b || v[2] == b)
+      if (hasB(f))
       {
         change.dying.push_back(f);
         continue;
       }
       change.moving.push_back(f);
-      Triangle moved = v;
+      Triangle moved = Faces[f].vertices;
       std::replace(moved.begin(), moved.end(), a, b);
       change.newKeys.push_back(sortedIds(moved));
       if (FaceIndex.count(change.newKeys.back()) != 0)
       {
         return false;
       }
-    }
-    if (change.dying.size() != 2)
-    {
-      return false;
     }
     for (const Triangle& key : change.newKeys)
     {
@@ -710,9 +722,9 @@ FreeVertexCoarseningResult coarsenFreeVertices(ModelComplex& model,
     }
     Id collapsed = 0;
     mesh.CurrentPass = pass;
-    for (const auto& [length, ends] : mesh.candidates(result.maximumEdgeLength, pass))
+    for (const auto& candidate : mesh.candidates(result.maximumEdgeLength, pass))
     {
-      (void)length;
+      const EdgeVertices& ends = candidate.second;
       // A collapse elsewhere may have removed either end or joined them through another edge.
       if (mesh.tryCollapse(ends[0], ends[1]) || mesh.tryCollapse(ends[1], ends[0]))
       {

@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
-// Coarsening after the Peeler: collapses short edges at free vertices that the decomposition's
-// refinements added, so that the C-polys keep their skeleton but lose the dense tet clusters that
-// keeping the skeleton full leaves next to the patches.
+// Coarsening after the Peeler: collapses short edges at free and patch-interior points that the
+// decomposition's refinements added, so that the C-polys keep their curves, anchors and template
+// faces but lose the dense tet clusters that keeping the skeleton full leaves next to the patches.
+// Precondition: a decomposed model whose skeleton is full (SkeletonRefinement.h), as the Peeler
+// leaves it; the rules below keep it full.
 //
 // Why: keeping the skeleton full (SkeletonRefinement.h) splits every chord between two patches,
 // and least-area patches are built one edge from earlier ones, so the same patch-vertex stars are
@@ -19,7 +21,8 @@
 //   face, its patch faces all of one template face) with ab a patch edge: the two patch faces at
 //   ab go, the others take b for a, so the patch stays a disk of the same template face (no new
 //   face or edge may be a patch or curve one already) and only its shape changes;
-// - the edge is shorter than edgeLengthFactor x the median length of the input's edges;
+// - the edge is shorter than edgeLengthFactor x the median length of the edges between input
+//   points (those the refinements left unsplit);
 // - the link condition holds (Lk(a) n Lk(b) = Lk(ab): vertices, edges, no triangle), so the mesh
 //   stays a 3-manifold with the same boundary;
 // - every changed tet stays positive (exact orientation) and the smallest shape quality over the

@@ -1123,15 +1123,21 @@ VolumeDecompositionResult decomposeVolume(ModelComplex& model,
   }
   ModelComplex input = curvesMissing ? model : ModelComplex{};
   double reached = 0; // the first order's progress; a second order goes on from there
+  double lastReported = 0;
   const ProgressCallback firstProgress = [&](double x) {
     reached = std::max(reached, x);
+    lastReported = x;
     return !progress || progress(x);
   };
   result = decomposeInOrder(model, psi, CurveOrder::WithTheirCells, firstProgress);
   if (curvesMissing && !result.error.empty() && result.error != "aborted")
   {
     ModelComplex retry = std::move(input);
-    const ProgressCallback secondProgress = [&](double x) { return !progress || progress(reached + (1.0 - reached) * x); };
+    const ProgressCallback secondProgress = [&](double x)
+    {
+      lastReported = reached + (1.0 - reached) * x;
+      return !progress || progress(lastReported);
+    };
     VolumeDecompositionResult second = decomposeInOrder(retry, psi, CurveOrder::AllFirst, secondProgress);
     second.failedOrderSeconds = result.curveSeconds + result.patchSeconds + result.labelSeconds;
     second.failedOrderError = result.error;
@@ -1151,7 +1157,12 @@ VolumeDecompositionResult decomposeVolume(ModelComplex& model,
     Stopwatch stopwatch;
     FreeVertexCoarseningOptions coarsening;
     coarsening.firstRemovablePoint = inputPoints;
-    const FreeVertexCoarseningResult coarsened = coarsenFreeVertices(model, coarsening);
+    // The construction's progress is where it stopped (its last step); the coarsening only
+    // keeps the stage abortable, its passes are too uneven to advance a fraction by.
+    const ProgressCallback keepAbortable = [&](double)
+    { return !progress || progress(lastReported); };
+    const FreeVertexCoarseningResult coarsened =
+      coarsenFreeVertices(model, coarsening, keepAbortable);
     result.error = coarsened.error;
     result.coarseningCollapses = coarsened.collapses;
     result.coarsenSeconds = stopwatch.seconds();

@@ -133,14 +133,14 @@ struct VolumeDecompositionResult
   double curveSeconds = 0, patchSeconds = 0, labelSeconds = 0;
   ConstructionProfile profile;
   Id tetsBeforeCoarsening = 0; ///< tets when every C-poly was labelled (FreeVertexCoarsening.h)
-  Id coarseningCollapses = 0;  ///< free vertices the coarsening removed
+  Id coarseningCollapses = 0;  ///< points (free and patch-interior) the coarsening removed
   double coarsenSeconds = 0;
 };
 
 struct VolumeDecompositionOptions
 {
-  /// Collapse the short edges at free vertices the construction added, once every C-poly is
-  /// labelled (FreeVertexCoarsening.h). Off: the mesh as the construction left it.
+  /// Collapse the short edges at free and patch-interior points the construction added, once every
+  /// C-poly is labelled (FreeVertexCoarsening.h). Off: the mesh as the construction left it.
   bool coarsen = true;
 };
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // The coarsening after the Peeler (FreeVertexCoarsening.h): what it must keep (the input's
-// points, the skeleton and its fullness, every C-poly's volume, positive tets, the oracle) and
-// that it removes the refinements' free points.
+// points, the curves and anchors, the skeleton's fullness, positive tets, the oracle; with free
+// points only also every patch and C-poly volume) and that it removes the refinements' points.
 #include "TestMeshes.h"
 
 #include "BoundaryDecomposition.h"
