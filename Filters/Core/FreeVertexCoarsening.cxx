@@ -73,6 +73,7 @@ public:
     , FaceAlive(Faces.size(), 1)
     , LastChange(Points.size(), -1)
     , StarWorst(Points.size(), std::numeric_limits<double>::quiet_NaN())
+    , Seen(Points.size(), InvalidId)
     , PatchPoints(patchPoints)
   {
     for (Id t = 0; t < static_cast<Id>(Tets.size()); ++t)
@@ -155,11 +156,18 @@ public:
   /// From the second pass on, only edges at a point whose star changed in the pass before: a
   /// refused collapse can only pass once a's or b's star has changed. (The hand: 19 -> 6 s,
   /// about the same collapses.)
-  std::vector<std::pair<double, EdgeVertices>> candidates(double maxLength, int pass) const
+  std::vector<std::pair<double, EdgeVertices>> candidates(double maxLength, int pass)
   {
     std::vector<std::pair<double, EdgeVertices>> edges;
+    std::fill(Seen.begin(), Seen.end(), InvalidId);
     const auto consider = [&](Id v, Id w)
     {
+      // Each neighbour once per point (a star lists it once per tet around the edge).
+      if (Seen[w] == v)
+      {
+        return;
+      }
+      Seen[w] = v;
       if (pass > 0 && LastChange[v] < pass - 1 && LastChange[w] < pass - 1)
       {
         return;
@@ -669,6 +677,7 @@ private:
   std::unordered_map<std::uint64_t, int> PatchEdgeUses;
   std::vector<int> LastChange;   ///< per point: the last pass that changed its star (-1: none)
   std::vector<double> StarWorst; ///< per point: the worst shape of its star, NaN until measured
+  std::vector<Id> Seen; ///< per point: the last point whose candidates listed it (candidates())
   bool PatchPoints;
 };
 
