@@ -66,6 +66,11 @@
 //   **2,396 after the three regions** (575 s of untangling, map stage 591 s, 848 MB peak for the
 //   whole run), against 9,315 after 2,086 s without coarsening. 1,952 of them lie in one box
 //   0.02 across, 0.02-0.03 from anchor 18, 441 near anchor 0.
+//   The genus-2 eight with 48 anchors into its copy bent by 2 rad (crossvol map, 12k source
+//   tets, 273,848 after the coarsened decomposition, stretched to convergence): 48,624 composed
+//   folds, 12,746 after the sweeps (40 s), 4,569 after the three regions (610 s); its boundary
+//   fit is 0.0063 of the diagonal, because the target's domain image keeps 1,720 of its 5,761
+//   inverted tets after its sweeps and a source boundary point was located in one of them.
 //
 // Decisions:
 // - Reference shapes: the source tets (the warp should look like the identity on them, up to
