@@ -1,12 +1,13 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "vtkCrossVolMVCWarp.h"
 
+#include "BoundarySkeletonLocation.h"
 #include "CrossVolDomainImage.h"
 #include "CrossVolDomainLocation.h"
 #include "CrossVolFieldData.h"
 #include "CrossVolGridConversion.h"
-#include "CrossVolMapScores.h"
 #include "CrossVolMapFit.h"
+#include "CrossVolMapScores.h"
 #include "CrossVolProgress.h"
 #include "Stopwatch.h"
 #include "WarpUntangling.h"
@@ -36,6 +37,7 @@ using crossvol::vtkbridge::DomainImage;
 std::string prepareModels(vtkUnstructuredGrid* const grids[3],
   crossvol::ModelComplex& source,
   crossvol::ModelComplex& target,
+  crossvol::TemplateComplex& psi,
   DomainImage& sourceImage,
   DomainImage& targetImage,
   crossvol::vtkbridge::ImageUntangling untangling,
@@ -51,7 +53,6 @@ std::string prepareModels(vtkUnstructuredGrid* const grids[3],
       return std::string("the ") + portNames[port] + " is missing or empty";
     }
   }
-  crossvol::TemplateComplex psi;
   crossvol::ModelComplex* models[2] = { &source, &target };
   DomainImage* images[2] = { &sourceImage, &targetImage };
   const char* names[2] = { "the source model: ", "the target model: " };
@@ -129,11 +130,13 @@ int vtkCrossVolMVCWarp::RequestData(vtkInformation*,
     vtkUnstructuredGrid::GetData(inputVector[2]) };
   crossvol::ModelComplex source;
   crossvol::ModelComplex target;
+  crossvol::TemplateComplex psi;
   DomainImage sourceImage;
   DomainImage targetImage;
   const std::string error = prepareModels(grids,
     source,
     target,
+    psi,
     sourceImage,
     targetImage,
     !this->Untangle          ? bridge::ImageUntangling::None
@@ -196,6 +199,28 @@ int vtkCrossVolMVCWarp::RequestData(vtkInformation*,
     {
       ++this->ClampedPoints;
       this->LargestClampedMiss = std::max(this->LargestClampedMiss, miss);
+    }
+  }
+
+  // Surface points through the target's boundary patches and curves, so that no fold of the
+  // target's image takes one off the target surface (BoundarySkeletonLocation.h).
+  {
+    const std::vector<crossvol::BoundaryPlace> places = crossvol::boundaryPlaces(source, psi);
+    const crossvol::BoundarySkeletonLocator surface(target, targetImage.domain, psi);
+    for (Id v = 0; v < n; ++v)
+    {
+      double miss = 0;
+      const crossvol::BoundaryPlace& place = places[v];
+      const bool placed =
+        place.face != crossvol::InvalidId
+          ? surface.mapOnFace(place.face, sourceImage.domain[v], warped[v], miss)
+          : place.edge != crossvol::InvalidId &&
+              surface.mapOnEdge(place.edge, sourceImage.domain[v], warped[v], miss);
+      if (placed && miss > this->LocationTolerance)
+      {
+        ++this->ClampedPoints;
+        this->LargestClampedMiss = std::max(this->LargestClampedMiss, miss);
+      }
     }
   }
 

@@ -26,6 +26,10 @@
  * of the same C-poly (CrossVolDomainLocation.h: a vtkStaticCellLocator; the candidate with the
  * largest smallest barycentric coordinate wins, accepted down to -LocationTolerance), and mapped
  * back with the located tet's barycentric coordinates applied to the target's own positions.
+ * Source surface points (other than anchors) go through the target's boundary patch of the same
+ * template face, or its boundary curve of the same template edge, instead
+ * (Filters/Core/BoundarySkeletonLocation.h), so that they land on the target surface even where
+ * the target's domain image keeps folds next to it.
  *
  * The composed warp can still fold where both domain images are valid (a source tet whose
  * points land in different target tets), mostly next to the skeleton. So with UntangleWarp on

@@ -43,6 +43,7 @@ set(crossvol_core_sources
   WarpUntangling.cxx
   VolumeDecomposition.cxx
   FreeVertexCoarsening.cxx
+  BoundarySkeletonLocation.cxx
   MinimumCut.cxx
   PatchCut.cxx
   PatchCutSetup.cxx

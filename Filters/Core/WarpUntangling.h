@@ -69,8 +69,10 @@
 //   The genus-2 eight with 48 anchors into its copy bent by 2 rad (crossvol map, 12k source
 //   tets, 273,848 after the coarsened decomposition, stretched to convergence): 48,624 composed
 //   folds, 12,746 after the sweeps (40 s), 4,569 after the three regions (610 s); its boundary
-//   fit is 0.0063 of the diagonal, because the target's domain image keeps 1,720 of its 5,761
-//   inverted tets after its sweeps and a source boundary point was located in one of them.
+//   fit was 0.0063 of the diagonal, because the target's domain image keeps 1,720 of its 5,761
+//   inverted tets after its sweeps and source surface points were located in them. With the
+//   surface points mapped through the target's boundary patches (BoundarySkeletonLocation.h):
+//   fit 6.7e-17, and the sweeps leave 9,555 folds instead of 12,746 (regions 0).
 //
 // Decisions:
 // - Reference shapes: the source tets (the warp should look like the identity on them, up to

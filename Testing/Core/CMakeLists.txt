@@ -29,6 +29,7 @@ set(crossvol_core_tests
   TestMeanValueInterpolation
   TestVolumeDecomposition
   TestFreeVertexCoarsening
+  TestBoundarySkeletonLocation
   TestMinimumCut
   TestPatchCut
   TestPatchSpan
