@@ -72,7 +72,11 @@
 //   fit was 0.0063 of the diagonal, because the target's domain image keeps 1,720 of its 5,761
 //   inverted tets after its sweeps and source surface points were located in them. With the
 //   surface points mapped through the target's boundary patches (BoundarySkeletonLocation.h):
-//   fit 6.7e-17, and the sweeps leave 9,555 folds instead of 12,746 (regions 0).
+//   fit 6.7e-17, and the sweeps leave 9,555 folds instead of 12,746 (regions 0). On the hand the
+//   same change gives fit 8.1e-17 (7.1e-15 before) but 5,642 folds after the sweeps instead of
+//   5,320 and 1,799 after the three regions instead of 799 (706 s): the surface points near the
+//   target image's 38 leftover folds land elsewhere. Kept, because the boundary fit is a
+//   guarantee the acceptance asks for and the folds are not gone either way.
 //
 // Decisions:
 // - Reference shapes: the source tets (the warp should look like the identity on them, up to
