@@ -167,9 +167,13 @@ int vtkCrossVolMVCWarp::RequestData(vtkInformation*,
       << " before untangling" << why << "): locations near them are ambiguous");
   }
 
-  // Locate every source point in the target's domain image, within its C-polys.
+  // Locate every source point in the target's domain image, within its C-polys; surface points
+  // through the target's boundary patches and curves instead, so that no fold of the target's
+  // image takes one off the target surface (BoundarySkeletonLocation.h).
   this->SetProgressText("locating the source points in the target's domain image");
   bridge::DomainImageLocator locator(target, targetImage.domain, this->LocationTolerance);
+  const std::vector<crossvol::BoundaryPlace> places = crossvol::boundaryPlaces(source, psi);
+  const crossvol::BoundarySkeletonLocator surface(target, targetImage.domain, psi);
   const crossvol::TetMesh& sourceMesh = source.mesh;
   const Id n = sourceMesh.numberOfPoints();
   std::vector<Vec3> warped(sourceMesh.points());
@@ -184,14 +188,22 @@ int vtkCrossVolMVCWarp::RequestData(vtkInformation*,
         return 1;
       }
     }
+    double miss = 0;
+    const crossvol::BoundaryPlace& place = places[v];
+    const bool onSurface =
+      sourceImage.mapped[v] &&
+      (place.face != crossvol::InvalidId
+          ? surface.mapOnFace(place.face, sourceImage.domain[v], warped[v], miss)
+          : place.edge != crossvol::InvalidId &&
+              surface.mapOnEdge(place.edge, sourceImage.domain[v], warped[v], miss));
     std::set<Id> cpolys;
     for (Id t : sourceMesh.vertexTets(v))
     {
       cpolys.insert(source.tetDomain[t]);
     }
     // A point of no tet has no template position.
-    double miss = 0;
-    if (!sourceImage.mapped[v] || !locator.map(sourceImage.domain[v], cpolys, warped[v], miss))
+    if (!onSurface &&
+        (!sourceImage.mapped[v] || !locator.map(sourceImage.domain[v], cpolys, warped[v], miss)))
     {
       ++this->UnlocatedPoints;
     }
@@ -199,28 +211,6 @@ int vtkCrossVolMVCWarp::RequestData(vtkInformation*,
     {
       ++this->ClampedPoints;
       this->LargestClampedMiss = std::max(this->LargestClampedMiss, miss);
-    }
-  }
-
-  // Surface points through the target's boundary patches and curves, so that no fold of the
-  // target's image takes one off the target surface (BoundarySkeletonLocation.h).
-  {
-    const std::vector<crossvol::BoundaryPlace> places = crossvol::boundaryPlaces(source, psi);
-    const crossvol::BoundarySkeletonLocator surface(target, targetImage.domain, psi);
-    for (Id v = 0; v < n; ++v)
-    {
-      double miss = 0;
-      const crossvol::BoundaryPlace& place = places[v];
-      const bool placed =
-        place.face != crossvol::InvalidId
-          ? surface.mapOnFace(place.face, sourceImage.domain[v], warped[v], miss)
-          : place.edge != crossvol::InvalidId &&
-              surface.mapOnEdge(place.edge, sourceImage.domain[v], warped[v], miss);
-      if (placed && miss > this->LocationTolerance)
-      {
-        ++this->ClampedPoints;
-        this->LargestClampedMiss = std::max(this->LargestClampedMiss, miss);
-      }
     }
   }
 

@@ -354,6 +354,20 @@ private:
   {
     return t[0] == v || t[1] == v || t[2] == v || t[3] == v;
   }
+  /// The three vertices of tet t other than its vertex v, in the tet's order.
+  static Triangle othersOf(const Tet& t, Id v)
+  {
+    Triangle others{};
+    int n = 0;
+    for (Id w : t)
+    {
+      if (w != v)
+      {
+        others[n++] = w;
+      }
+    }
+    return others;
+  }
 
   /// Lk(a) n Lk(b) = Lk(ab). a is interior (free and patch-interior points are), so the cone over
   /// the boundary that the condition needs at boundary vertices never meets Lk(a) and can be left
@@ -435,15 +449,7 @@ private:
   {
     for (Id t : VertexTets[v])
     {
-      Triangle opposite{};
-      int n = 0;
-      for (Id w : Tets[t])
-      {
-        if (w != v)
-        {
-          opposite[n++] = w;
-        }
-      }
+      const Triangle opposite = othersOf(Tets[t], v);
       for (int i = 0; i < 3; ++i)
       {
         const Id x = opposite[i], y = opposite[(i + 1) % 3];
@@ -509,15 +515,7 @@ private:
     }
     for (Id t : changed)
     {
-      std::array<Id, 3> others{};
-      int n = 0;
-      for (Id v : Tets[t])
-      {
-        if (v != a)
-        {
-          others[n++] = v;
-        }
-      }
+      const Triangle others = othersOf(Tets[t], a);
       for (int i = 0; i < 3; ++i)
       {
         const Id x = others[i], y = others[(i + 1) % 3];
