@@ -28,8 +28,8 @@ std::string describeEdge(const TemplateComplex& psi, Id e)
   return out.str();
 }
 
-/// Boundary edges: a spanning tree (Kruskal on anchor distance) first, then the rest; each group
-/// shortest first.
+/// Boundary edges: a spanning tree (Kruskal on the template's anchor distances) first, then the
+/// rest; each group shortest first.
 std::vector<Id> tracingOrder(const TemplateComplex& psi, const std::vector<double>& length)
 {
   std::vector<Id> edges;
@@ -256,7 +256,10 @@ BoundaryDecompositionResult decomposeBoundary(
       result.error = describeEdge(psi, e) + ": its anchors must be vertices on the model's boundary surface";
       return result;
     }
-    length[e] = distance(model.mesh.point(a), model.mesh.point(b));
+    // The template's geometry, not the model's: every model must trace its curves in one order
+    // (the order decides which curve has to bend around which), and a deformed model's anchor
+    // distances sort differently (the hand and its bent copy differ from the first edge on).
+    length[e] = distance(psi.anchorPosition(psi.edges[e][0]), psi.anchorPosition(psi.edges[e][1]));
   }
 
   ConsistentTracer tracer(network, psi);
