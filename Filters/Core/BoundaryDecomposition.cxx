@@ -28,42 +28,6 @@ std::string describeEdge(const TemplateComplex& psi, Id e)
   return out.str();
 }
 
-/// Boundary edges: a spanning tree (Kruskal on the template's anchor distances) first, then the
-/// rest; each group shortest first.
-std::vector<Id> tracingOrder(const TemplateComplex& psi, const std::vector<double>& length)
-{
-  std::vector<Id> edges;
-  for (Id e = 0; e < static_cast<Id>(psi.edges.size()); ++e)
-  {
-    if (psi.isBoundaryEdge(e))
-    {
-      edges.push_back(e);
-    }
-  }
-  std::sort(edges.begin(), edges.end(), [&](Id a, Id b) { return length[a] < length[b]; });
-  std::vector<Id> parent(psi.anchorIds.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  std::function<Id(Id)> root = [&](Id x) { return parent[x] == x ? x : parent[x] = root(parent[x]); };
-  std::vector<Id> tree;
-  std::vector<Id> rest;
-  for (Id e : edges)
-  {
-    const Id a = root(psi.pointOfAnchor(psi.edges[e][0]));
-    const Id b = root(psi.pointOfAnchor(psi.edges[e][1]));
-    if (a != b)
-    {
-      parent[a] = b;
-      tree.push_back(e);
-    }
-    else
-    {
-      rest.push_back(e);
-    }
-  }
-  tree.insert(tree.end(), rest.begin(), rest.end());
-  return tree;
-}
-
 /// Traces the template's boundary edges consistently on one model.
 class ConsistentTracer
 {
@@ -231,6 +195,48 @@ void clearBoundarySkeleton(ModelComplex& model, const TemplateComplex& psi)
 }
 } // namespace
 
+std::vector<Id> boundaryTracingOrder(const TemplateComplex& psi)
+{
+  // The template's geometry, not the model's: every model must trace its curves in one order
+  // (the order decides which curve has to bend around which), and a deformed model's anchor
+  // distances sort differently (the hand and its bent copy differ from the first edge on).
+  std::vector<double> length(psi.edges.size(), 0.0);
+  std::vector<Id> edges;
+  for (Id e = 0; e < static_cast<Id>(psi.edges.size()); ++e)
+  {
+    if (psi.isBoundaryEdge(e))
+    {
+      edges.push_back(e);
+      length[e] =
+        distance(psi.anchorPosition(psi.edges[e][0]), psi.anchorPosition(psi.edges[e][1]));
+    }
+  }
+  std::sort(edges.begin(), edges.end(), [&](Id a, Id b) { return length[a] < length[b]; });
+  // Kruskal: an edge joining two trees of the forest so far goes into the spanning tree.
+  std::vector<Id> parent(psi.anchorIds.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  std::function<Id(Id)> root = [&](Id x)
+  { return parent[x] == x ? x : parent[x] = root(parent[x]); };
+  std::vector<Id> tree;
+  std::vector<Id> rest;
+  for (Id e : edges)
+  {
+    const Id a = root(psi.pointOfAnchor(psi.edges[e][0]));
+    const Id b = root(psi.pointOfAnchor(psi.edges[e][1]));
+    if (a != b)
+    {
+      parent[a] = b;
+      tree.push_back(e);
+    }
+    else
+    {
+      rest.push_back(e);
+    }
+  }
+  tree.insert(tree.end(), rest.begin(), rest.end());
+  return tree;
+}
+
 BoundaryDecompositionResult decomposeBoundary(
   ModelComplex& model, const TemplateComplex& psi, const ProgressCallback& progress)
 {
@@ -242,7 +248,6 @@ BoundaryDecompositionResult decomposeBoundary(
     return result;
   }
   SurfacePathNetwork network(model);
-  std::vector<double> length(psi.edges.size(), 0.0);
   for (Id e = 0; e < static_cast<Id>(psi.edges.size()); ++e)
   {
     if (!psi.isBoundaryEdge(e))
@@ -256,14 +261,10 @@ BoundaryDecompositionResult decomposeBoundary(
       result.error = describeEdge(psi, e) + ": its anchors must be vertices on the model's boundary surface";
       return result;
     }
-    // The template's geometry, not the model's: every model must trace its curves in one order
-    // (the order decides which curve has to bend around which), and a deformed model's anchor
-    // distances sort differently (the hand and its bent copy differ from the first edge on).
-    length[e] = distance(psi.anchorPosition(psi.edges[e][0]), psi.anchorPosition(psi.edges[e][1]));
   }
 
   ConsistentTracer tracer(network, psi);
-  std::vector<Id> pending = tracingOrder(psi, length);
+  std::vector<Id> pending = boundaryTracingOrder(psi);
   const size_t total = pending.size();
   // Each round traces one edge or fails: at most `total` rounds of at most `total` attempts.
   while (!pending.empty())

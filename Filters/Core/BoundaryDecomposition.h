@@ -9,6 +9,7 @@
 #include "TemplateBuilder.h"
 
 #include <string>
+#include <vector>
 
 namespace crossvol
 {
@@ -17,6 +18,12 @@ struct BoundaryDecompositionResult
   std::string error; ///< empty on success; else which template edge / face failed and why
   Id splits = 0;     ///< mesh refinements made to give paths room
 };
+
+/// The order in which decomposeBoundary traces the template's boundary edges, the same for every
+/// model: a spanning tree of the surface anchors first (Kruskal; a tree cannot cut the surface
+/// into pieces, so it cannot block), then the other edges; each group shortest first by the
+/// template's anchor distances.
+std::vector<Id> boundaryTracingOrder(const TemplateComplex& psi);
 
 /// Traces every boundary edge of psi on the model's boundary surface and labels every boundary
 /// face with its patch (model.curveEdges / model.patchFaces for boundary entities are replaced).

@@ -14,8 +14,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <map>
 #include <cmath>
+#include <functional>
+#include <map>
+#include <numeric>
 
 using namespace crossvol;
 
@@ -243,9 +245,60 @@ TemplateComplex expectPairDecomposesConsistently(const std::string& mesh, size_t
 }
 } // namespace
 
+namespace
+{
+/// boundaryTracingOrder's contract: every boundary edge once, a spanning tree of the surface
+/// anchors first (each of its edges joins two trees, the rest each close a cycle), each group
+/// sorted by the template's anchor distances.
+void expectTracingOrderContract(const TemplateComplex& psi)
+{
+  const std::vector<Id> order = boundaryTracingOrder(psi);
+  std::vector<Id> boundary;
+  std::vector<char> surfaceAnchor(psi.anchorIds.size(), 0);
+  for (Id e = 0; e < static_cast<Id>(psi.edges.size()); ++e)
+  {
+    if (psi.isBoundaryEdge(e))
+    {
+      boundary.push_back(e);
+      surfaceAnchor[psi.pointOfAnchor(psi.edges[e][0])] = 1;
+      surfaceAnchor[psi.pointOfAnchor(psi.edges[e][1])] = 1;
+    }
+  }
+  std::vector<Id> sorted = order;
+  std::sort(sorted.begin(), sorted.end());
+  ASSERT_EQ(sorted, boundary);
+  const size_t treeSize =
+    static_cast<size_t>(std::count(surfaceAnchor.begin(), surfaceAnchor.end(), 1)) - 1;
+  std::vector<Id> parent(psi.anchorIds.size());
+  std::iota(parent.begin(), parent.end(), 0);
+  std::function<Id(Id)> root = [&](Id x)
+  { return parent[x] == x ? x : parent[x] = root(parent[x]); };
+  auto length = [&](Id e)
+  { return distance(psi.anchorPosition(psi.edges[e][0]), psi.anchorPosition(psi.edges[e][1])); };
+  for (size_t i = 0; i < order.size(); ++i)
+  {
+    const Id a = root(psi.pointOfAnchor(psi.edges[order[i]][0]));
+    const Id b = root(psi.pointOfAnchor(psi.edges[order[i]][1]));
+    EXPECT_EQ(a != b, i < treeSize) << "edge " << i << " of the order";
+    parent[a] = b;
+    if (i > 0 && i != treeSize)
+    {
+      EXPECT_LE(length(order[i - 1]), length(order[i])) << "edge " << i << " of the order";
+    }
+  }
+}
+} // namespace
+
+TEST(BoundaryDecomposition, TracingOrderIsTheTemplatesOwn)
+{
+  expectTracingOrderContract(test::kuhnGridTemplate(3));
+  expectTracingOrderContract(test::octahedronTemplate());
+}
+
 TEST(BoundaryDecomposition, HandAndItsBentCopyShareTheTemplate)
 {
-  expectPairDecomposesConsistently("hand.off", 21);
+  // Both models are traced in this order (the bent copy's own anchor distances sort differently).
+  expectTracingOrderContract(expectPairDecomposesConsistently("hand.off", 21));
 }
 
 TEST(BoundaryDecomposition, GenusTwoPairShareTheTemplate)
