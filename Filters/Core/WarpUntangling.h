@@ -77,6 +77,13 @@
 //   5,320 and 1,799 after the three regions instead of 799 (706 s): the surface points near the
 //   target image's 38 leftover folds land elsewhere. Kept, because the boundary fit is a
 //   guarantee the acceptance asks for and the folds are not gone either way.
+//   With one boundary tracing order for both models (BoundaryDecomposition.h, 2026-12-23): the
+//   hand's composed warp folds 50,231 tets, the sweeps leave 12,092 (644 sweeps, 14.6 s) and
+//   the three regions 945 (1,350 s with two other jobs on the machine), 924 of them within 0.04
+//   of anchor 18. The eight with 48 anchors into its copy bent by 0.6 rad (the benchmark's
+//   pair; 273,848 source tets): 38,675 composed, 234 after the sweeps, 22 after the three
+//   regions (447 s) and still 22 after a fourth (787 s); 10 of the 22 have two or three
+//   boundary points. Bent by 2 rad, its copy no longer decomposes (a span with a handle, issue 4).
 //
 // Decisions:
 // - Reference shapes: the source tets (the warp should look like the identity on them, up to
