@@ -10,11 +10,10 @@
 #include "BoundaryDecomposition.h"
 
 #include "CyclicOrder.h"
+#include "DisjointSets.h"
 #include "SurfacePathNetwork.h"
 
 #include <algorithm>
-#include <functional>
-#include <numeric>
 #include <sstream>
 
 namespace crossvol
@@ -213,25 +212,15 @@ std::vector<Id> boundaryTracingOrder(const TemplateComplex& psi)
   }
   std::sort(edges.begin(), edges.end(), [&](Id a, Id b) { return length[a] < length[b]; });
   // Kruskal: an edge joining two trees of the forest so far goes into the spanning tree.
-  std::vector<Id> parent(psi.anchorIds.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  std::function<Id(Id)> root = [&](Id x)
-  { return parent[x] == x ? x : parent[x] = root(parent[x]); };
+  DisjointSets forest(psi.anchorIds.size());
   std::vector<Id> tree;
   std::vector<Id> rest;
   for (Id e : edges)
   {
-    const Id a = root(psi.pointOfAnchor(psi.edges[e][0]));
-    const Id b = root(psi.pointOfAnchor(psi.edges[e][1]));
-    if (a != b)
-    {
-      parent[a] = b;
-      tree.push_back(e);
-    }
-    else
-    {
-      rest.push_back(e);
-    }
+    const size_t a = forest.find(static_cast<size_t>(psi.pointOfAnchor(psi.edges[e][0])));
+    const size_t b = forest.find(static_cast<size_t>(psi.pointOfAnchor(psi.edges[e][1])));
+    (a != b ? tree : rest).push_back(e);
+    forest.unite(a, b);
   }
   tree.insert(tree.end(), rest.begin(), rest.end());
   return tree;

@@ -6,18 +6,17 @@
 #include "AnchorSampling.h"
 #include "BoundaryDecomposition.h"
 #include "DecompositionValidator.h"
+#include "DisjointSets.h"
 #include "ExactPredicates.h"
-#include "SurfaceMesh.h"
 #include "MeshQuality.h"
+#include "SurfaceMesh.h"
 #include "TetGenMeshing.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
-#include <functional>
 #include <map>
-#include <numeric>
 
 using namespace crossvol;
 
@@ -269,18 +268,15 @@ void expectTracingOrderContract(const TemplateComplex& psi)
   ASSERT_EQ(sorted, boundary);
   const size_t treeSize =
     static_cast<size_t>(std::count(surfaceAnchor.begin(), surfaceAnchor.end(), 1)) - 1;
-  std::vector<Id> parent(psi.anchorIds.size());
-  std::iota(parent.begin(), parent.end(), 0);
-  std::function<Id(Id)> root = [&](Id x)
-  { return parent[x] == x ? x : parent[x] = root(parent[x]); };
+  DisjointSets forest(psi.anchorIds.size());
   auto length = [&](Id e)
   { return distance(psi.anchorPosition(psi.edges[e][0]), psi.anchorPosition(psi.edges[e][1])); };
   for (size_t i = 0; i < order.size(); ++i)
   {
-    const Id a = root(psi.pointOfAnchor(psi.edges[order[i]][0]));
-    const Id b = root(psi.pointOfAnchor(psi.edges[order[i]][1]));
+    const size_t a = forest.find(static_cast<size_t>(psi.pointOfAnchor(psi.edges[order[i]][0])));
+    const size_t b = forest.find(static_cast<size_t>(psi.pointOfAnchor(psi.edges[order[i]][1])));
     EXPECT_EQ(a != b, i < treeSize) << "edge " << i << " of the order";
-    parent[a] = b;
+    forest.unite(a, b);
     if (i > 0 && i != treeSize)
     {
       EXPECT_LE(length(order[i - 1]), length(order[i])) << "edge " << i << " of the order";
