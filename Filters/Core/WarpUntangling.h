@@ -80,7 +80,7 @@
 //   With one boundary tracing order for both models (BoundaryDecomposition.h, 2026-12-23): the
 //   hand's composed warp folds 50,231 tets, the sweeps leave 12,092 (644 sweeps, 14.6 s) and
 //   the three regions 945 (1,350 s with two other jobs on the machine), 924 of them within 0.04
-//   of anchor 18. The eight with 48 anchors into its copy bent by 0.6 rad (the benchmark's
+//   of anchor 18; allowed five regions, it stops after four with 380 (2,820 s). The eight with 48 anchors into its copy bent by 0.6 rad (the benchmark's
 //   pair; 273,848 source tets): 38,675 composed, 234 after the sweeps, 22 after the three
 //   regions (447 s) and still 22 after a fourth (787 s); 10 of the 22 have two or three
 //   boundary points. Bent by 2 rad, its copy no longer decomposes (a span with a handle, issue 4).
