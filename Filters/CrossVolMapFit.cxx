@@ -61,6 +61,31 @@ double TargetSolid::distanceToBoundary(const Vec3& p) const
   return std::sqrt(distance2);
 }
 
+Vec3 TargetSolid::closestBoundaryPoint(const Vec3& p, Vec3& normal) const
+{
+  Vec3 closest{ 0, 0, 0 };
+  vtkIdType cell = -1;
+  int subId = 0;
+  double distance2 = 0;
+  this->Locator->FindClosestPoint(p.data(), closest.data(), cell, subId, distance2);
+  normal = { 0, 0, 0 };
+  if (cell >= 0)
+  {
+    const vtkIdType* ids = nullptr;
+    vtkIdType count = 0;
+    this->Surface->GetCellPoints(cell, count, ids);
+    Vec3 corner[3];
+    for (int k = 0; k < 3; ++k)
+    {
+      this->Surface->GetPoint(ids[k], corner[k].data());
+    }
+    const Vec3 n = cross(corner[1] - corner[0], corner[2] - corner[0]);
+    const double length = std::sqrt(dot(n, n));
+    normal = length > 0 ? (1.0 / length) * n : normal;
+  }
+  return closest;
+}
+
 bool TargetSolid::isOutside(const Vec3& p, double tolerance) const
 {
   double x[3] = { p[0], p[1], p[2] };

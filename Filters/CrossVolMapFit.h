@@ -30,6 +30,9 @@ public:
   double diagonal() const { return Diagonal; }
   /// Distance from p to the boundary surface.
   double distanceToBoundary(const Vec3& p) const;
+  /// The boundary surface's point closest to p, and the unit outward normal of its triangle
+  /// there (crossvol::SurfaceProjection, for untangling with the surface points sliding).
+  Vec3 closestBoundaryPoint(const Vec3& p, Vec3& normal) const;
   /// True when p is not enclosed by the boundary and farther than `tolerance` from it: points on
   /// the surface (a warp that fits the boundary puts them there) count as inside, whatever the
   /// ray casting of the inside test says about them.

@@ -214,6 +214,7 @@ int vtkCrossVolMVCWarp::RequestData(vtkInformation*,
     }
   }
 
+  const bridge::TargetSolid solid(target.mesh);
   std::vector<Vec3> composed;
   if (this->UntangleWarp)
   {
@@ -222,6 +223,11 @@ int vtkCrossVolMVCWarp::RequestData(vtkInformation*,
     this->SetProgressText("untangling the composed warp");
     crossvol::WarpUntanglingOptions settings;
     settings.fixSkeleton = this->FixSkeleton;
+    if (this->SlideSurface)
+    {
+      settings.targetSurface = [&solid](const Vec3& x, Vec3& normal)
+      { return solid.closestBoundaryPoint(x, normal); };
+    }
     settings.method = this->GlobalUntangling ? crossvol::WarpUntanglingMethod::Global
                                              : crossvol::WarpUntanglingMethod::Local;
     settings.maxRegions = this->MaximumUntanglingRegions;
@@ -258,7 +264,6 @@ int vtkCrossVolMVCWarp::RequestData(vtkInformation*,
   }
   this->L2StretchMean = scores.l2StretchMean;
   this->L2StretchMax = scores.l2StretchMax;
-  const bridge::TargetSolid solid(target.mesh);
   this->AnchorError = bridge::largestAnchorGap(source, target, warped) / solid.diagonal();
   this->BoundaryFit = bridge::largestBoundaryGap(sourceMesh, solid, warped) / solid.diagonal();
   this->SkeletonDrift =
@@ -313,6 +318,7 @@ void vtkCrossVolMVCWarp::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Untangle: " << this->Untangle << "\n";
   os << indent << "UntangleWarp: " << this->UntangleWarp << "\n";
   os << indent << "FixSkeleton: " << this->FixSkeleton << "\n";
+  os << indent << "SlideSurface: " << this->SlideSurface << "\n";
   os << indent << "GlobalUntangling: " << this->GlobalUntangling << "\n";
   os << indent << "MaximumUntanglingRegions: " << this->MaximumUntanglingRegions << "\n";
   os << indent << "InvertedTets: " << this->InvertedTets << "\n";

@@ -37,10 +37,12 @@
  * Filters/Core/WarpUntangling.h): by default local sweeps, Garanzha et al.'s regions for what they
  * leave, then local shape improvement of the worst tets (LocalShapeImprovement.h); with
  * GlobalUntangling, Garanzha et al.'s optimization around every fold (lower stretch, much
- * slower: WarpUntangling.h has the measurements). The source tets are the reference shapes,
- * every source boundary point (already on the target surface) and every anchor stay fixed, so
- * anchors stay exact and the boundary fit unchanged. Interior skeleton points (curves, patches)
- * are free by default:
+ * slower: WarpUntangling.h has the measurements). The source tets are the reference shapes and
+ * every anchor stays fixed, so anchors stay exact. The other source boundary points (already on
+ * the target surface) slide on the target surface in the local sweeps (SlideSurface, default
+ * on: each step is projected back onto it, so the boundary fit stays at rounding level; on the
+ * hand the sweeps then leave 132 of 50,231 folds instead of 12,092) and are held by Garanzha's
+ * regions. Interior skeleton points (curves, patches) are free by default:
  * measured (before the local method, so with what GlobalUntangling does) on the centred sphere
  * (sphere-4+centre, 26735 source tets into 12373, four C-polys),
  * the composed warp has 251 inverted tets; untangling with the skeleton free takes them to 0 in
@@ -119,7 +121,8 @@ public:
 
   ///@{
   /// Untangle the composed warp when it has inverted tets (default on): the last step, with the
-  /// source boundary and the anchors fixed (see above); off keeps the composed warp.
+  /// anchors fixed and the source boundary on the target surface (see above); off keeps the
+  /// composed warp.
   vtkSetMacro(UntangleWarp, bool);
   vtkGetMacro(UntangleWarp, bool);
   vtkBooleanMacro(UntangleWarp, bool);
@@ -131,6 +134,18 @@ public:
   vtkSetMacro(FixSkeleton, bool);
   vtkGetMacro(FixSkeleton, bool);
   vtkBooleanMacro(FixSkeleton, bool);
+  ///@}
+
+  ///@{
+  /// While untangling the warp, let the local sweeps slide the source's boundary points (other
+  /// than anchors) on the target surface, each step in the tangent plane and then onto the
+  /// surface (default on; crossvol::WarpUntanglingOptions::targetSurface). The boundary fit
+  /// stays (a projected point is on the surface), but the boundary patches' correspondence is no
+  /// longer exact where they moved (SkeletonDrift). Off, or with FixSkeleton, the boundary
+  /// stays where the composed warp put it. See WarpUntangling.h for the measurements.
+  vtkSetMacro(SlideSurface, bool);
+  vtkGetMacro(SlideSurface, bool);
+  vtkBooleanMacro(SlideSurface, bool);
   ///@}
 
   ///@{
@@ -192,6 +207,7 @@ protected:
   bool Untangle = true;
   bool UntangleWarp = true;
   bool FixSkeleton = false;
+  bool SlideSurface = true;
   bool GlobalUntangling = false;
   int MaximumUntanglingRegions; ///< from crossvol::WarpUntanglingRegionsDefault (constructor)
   vtkIdType InvertedTets = 0;

@@ -246,6 +246,10 @@
         <IntRangeDomain name="range" min="0" max="8"/>
         <Documentation>At most this many of Garanzha's regions (4, 8, 16 rings around the folds) while untangling the composed warp; 0: none (the local method stops after its sweeps; with GlobalUntangling the composed warp then stays as it is). Each costs more than the one before: minutes on 1M tets.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="SlideSurface" command="SetSlideSurface" number_of_elements="1" default_values="1" panel_visibility="advanced">
+        <BooleanDomain name="bool"/>
+        <Documentation>While untangling the warp, let the local sweeps slide the source's boundary points (not the anchors) on the target surface: the boundary fit stays, and the folds under the surface get room. Off (or with FixSkeleton) the boundary stays where the composed warp put it.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="FixSkeleton" command="SetFixSkeleton" number_of_elements="1" default_values="0" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>While untangling the warp, keep the interior curves and patches fixed too: the C-poly correspondence stays exact, but the untangler has less room (slower, higher stretch).</Documentation>

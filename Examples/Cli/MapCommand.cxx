@@ -35,7 +35,7 @@ namespace crossvol::cli
 const char* const MapUsage =
   R"(usage: crossvol map --source S --source-anchors SA.csv --target T --target-anchors TA.csv
                     -o MAPPED.vtu [--template TPL.vtu] [--no-coarsen] [--no-stretch]
-                    [--global-untangling]
+                    [--global-untangling] [--fixed-surface]
                     [--untangling-regions K] [--target-tets N] [--target-density F]
                     [--report REPORT.json] [--png PICTURE.png]
 
@@ -60,6 +60,9 @@ still written, naming the stage.
   --global-untangling      untangle with Garanzha et al.'s optimization around every fold
                            instead of local sweeps: lower stretch, but minutes on 100k tets
                            (vtkCrossVolMVCWarp::GlobalUntangling)
+  --fixed-surface          untangle the warp with the source's boundary points held where the
+                           composed warp put them, instead of sliding on the target surface
+                           (vtkCrossVolMVCWarp::SlideSurface off)
   --untangling-regions K   at most K of Garanzha's regions (0-8, default 3) on what the sweeps
                            leave of the composed warp's folds; 0: the sweeps only, fast but
                            maybe not valid (with --global-untangling, which has no sweeps: no
@@ -284,6 +287,7 @@ void runMap(const Arguments& arguments,
   warp->SetTargetConnection(targetLast->GetOutputPort());
   warp->SetTemplateConnection(builder->GetOutputPort());
   warp->SetGlobalUntangling(arguments.has("--global-untangling"));
+  warp->SetSlideSurface(!arguments.has("--fixed-surface"));
   warp->SetMaximumUntanglingRegions(untanglingRegions);
   {
     StageTimer timer(report, "map");
@@ -351,7 +355,7 @@ int mapCommand(const std::vector<std::string>& args)
       "--target-density",
       "--png",
       "--untangling-regions" },
-    { "--no-stretch", "--global-untangling", "--no-coarsen" });
+    { "--no-stretch", "--global-untangling", "--no-coarsen", "--fixed-surface" });
   if (!arguments.positional().empty())
   {
     throw CliError("unexpected argument '" + arguments.positional()[0] + "' (inputs go with --source, --target)", 2);
@@ -387,6 +391,7 @@ int mapCommand(const std::vector<std::string>& args)
   MapReport report;
   report.Stretch = !arguments.has("--no-stretch");
   report.Inputs.add("global_untangling", arguments.has("--global-untangling"));
+  report.Inputs.add("slide_surface", !arguments.has("--fixed-surface"));
   report.Inputs.add("coarsen", !arguments.has("--no-coarsen"));
   report.Inputs.add("untangling_regions", regions);
   for (const char* option : { "--source", "--source-anchors", "--target", "--target-anchors", "--template" })

@@ -35,6 +35,7 @@ std::vector<Vec3> directionsOf(const PointFreedom& freedom)
     case PointFreedom::Line:
       return { normalized(freedom.axis) };
     case PointFreedom::Plane:
+    case PointFreedom::Surface:
     {
       const Vec3 n = normalized(freedom.axis);
       // Any unit vector not parallel to n, then Gram-Schmidt.
@@ -77,9 +78,33 @@ int slotOf(const Tet& t, Id v)
   return slot;
 }
 
+/// 6 x the smallest signed volume of v's star with v at x.
+double smallestStarVolume(Id v,
+  const Vec3& x,
+  const std::vector<Tet>& tets,
+  const TetStars& stars,
+  const std::vector<Vec3>& positions)
+{
+  double smallest = std::numeric_limits<double>::infinity();
+  for (Id i = stars.Offsets[v]; i < stars.Offsets[v + 1]; ++i)
+  {
+    const Tet& t = tets[stars.Tets[i]];
+    const VolumeFunction f = volumeOf(t, slotOf(t, v), positions);
+    smallest = std::min(smallest, dot(f.gradient, x - f.base));
+  }
+  return smallest;
+}
+
 /// One local step at v: the max-min position in its box, or v's own when that is no better.
-/// Returns whether v moved.
-bool step(Id v, const std::vector<Tet>& tets, const TetStars& stars, const std::vector<Vec3>& directions, double box,
+/// A Surface point's position is then projected onto its surface (`project` set), and `normal`
+/// receives the surface's normal there. Returns whether v moved.
+bool step(Id v,
+  const std::vector<Tet>& tets,
+  const TetStars& stars,
+  const std::vector<Vec3>& directions,
+  double box,
+  const SurfaceProjection* project,
+  Vec3& normal,
   std::vector<Vec3>& positions)
 {
   const Vec3 x0 = positions[v];
@@ -136,6 +161,16 @@ bool step(Id v, const std::vector<Tet>& tets, const TetStars& stars, const std::
   {
     x = x + (h * best.s[j]) * directions[j];
   }
+  if (project)
+  {
+    Vec3 n{ 0, 0, 0 };
+    x = (*project)(x, n);
+    if (!(dot(n, n) > 0) || !(smallestStarVolume(v, x, tets, stars, positions) > current))
+    {
+      return false;
+    }
+    normal = n;
+  }
   positions[v] = x;
   return true;
 }
@@ -164,6 +199,17 @@ LocalUntanglingReport untangleLocally(const std::vector<Tet>& tets,
         report.error = "tet " + std::to_string(k) + " has point " + std::to_string(v) + ", out of range";
         return report;
       }
+    }
+  }
+  for (std::size_t v = 0; v < freedom.size(); ++v)
+  {
+    if (freedom[v].kind == PointFreedom::Surface &&
+        (!options.surface || !(dot(freedom[v].axis, freedom[v].axis) > 0)))
+    {
+      report.error = "point " + std::to_string(v) +
+                     (options.surface ? " slides on a surface with a zero normal"
+                                      : " slides on a surface but no projection is given");
+      return report;
     }
   }
   const TetStars stars(tets, positions.size());
@@ -222,9 +268,22 @@ LocalUntanglingReport untangleLocally(const std::vector<Tet>& tets,
     std::vector<Id> touched = invertedTets;
     for (Id v : sweep)
     {
-      if (!step(v, tets, stars, directions[v], options.box, positions))
+      const bool onSurface = freedom[v].kind == PointFreedom::Surface;
+      Vec3 normal{ 0, 0, 0 };
+      if (!step(v,
+            tets,
+            stars,
+            directions[v],
+            options.box,
+            onSurface ? &options.surface : nullptr,
+            normal,
+            positions))
       {
         continue;
+      }
+      if (onSurface)
+      {
+        directions[v] = directionsOf({ PointFreedom::Surface, normal });
       }
       ++report.steps;
       for (Id i = stars.Offsets[v]; i < stars.Offsets[v + 1]; ++i)

@@ -31,6 +31,13 @@
 //   count of inverted tets (orientation <= 0, ExactPredicates.h) is kept up to date per step; it
 //   is not monotone over a sweep (a step may flip a neighbour's tet), so the positions with the
 //   fewest inverted tets seen after any sweep are the result (never worse than the input).
+// - Surface points (PointFreedom::Surface, a warp's boundary points on the target surface) step
+//   in their tangent plane like Plane points, then onto the surface (`surface`); the step is
+//   taken only when the star's smallest volume at the projected point is still higher, and the
+//   tangent plane of the next step is the surface's at the new point. Measured on the eight
+//   with 48 anchors into its copy bent by 0.6 rad (the composed warp, 273,848 tets, 38,675
+//   inverted): with the boundary held the sweeps leave 234; see WarpUntangling.h for the
+//   figures with it sliding.
 // - Bounded: `maxSweeps` sweeps, and it stops after `stallSweeps` sweeps without a new best.
 #pragma once
 
@@ -46,6 +53,8 @@ struct LocalUntanglingOptions
   /// stop after this many sweeps without fewer inverted tets than the best
   int stallSweeps = LocalStallSweepsDefault;
   double box = 0.2;     ///< half width of the box, over the mean distance to the star's points
+  /// Where a Surface point's step ends (required when there are Surface points).
+  SurfaceProjection surface;
 };
 
 struct LocalUntanglingReport

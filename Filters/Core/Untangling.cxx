@@ -357,7 +357,8 @@ std::string checkUntanglingInput(const std::vector<Tet>& tets,
   }
   for (std::size_t v = 0; v < n; ++v)
   {
-    if (isSliding(freedom[v]) && !(dot(freedom[v].axis, freedom[v].axis) > 0))
+    if ((isSliding(freedom[v]) || freedom[v].kind == PointFreedom::Surface) &&
+        !(dot(freedom[v].axis, freedom[v].axis) > 0))
     {
       return "point " + std::to_string(v) + " slides along a zero axis";
     }
@@ -418,12 +419,19 @@ UntanglingReport untangle(const std::vector<Tet>& tets,
   const Stopwatch watch;
   UntanglingReport report;
   report.error = checkUntanglingInput(tets, reference, positions, freedom);
+  const bool onSurface = std::any_of(freedom.begin(),
+    freedom.end(),
+    [](const PointFreedom& f) { return f.kind == PointFreedom::Surface; });
+  if (report.error.empty() && onSurface && !options.surface)
+  {
+    report.error = "points slide on a surface but no projection is given";
+  }
   if (!report.error.empty())
   {
     return report;
   }
-  // Held by the regions: fixed or sliding. Sliding points move only in the local sweeps and in a
-  // group's retry (see the header).
+  // Held by the regions: fixed, sliding or on a surface. Sliding points move only in the local
+  // sweeps and in a group's retry (see the header), surface points only in the local sweeps.
   std::vector<char> fixed(freedom.size(), 0);
   for (std::size_t v = 0; v < freedom.size(); ++v)
   {
@@ -444,6 +452,7 @@ UntanglingReport untangle(const std::vector<Tet>& tets,
     LocalUntanglingOptions localOptions;
     localOptions.maxSweeps = options.localSweeps;
     localOptions.stallSweeps = options.localStallSweeps;
+    localOptions.surface = options.surface;
     const ProgressCallback localProgress = [&](double) { return !progress || progress(progressSoFar); };
     const LocalUntanglingReport local = untangleLocally(tets, positions, freedom, localOptions, localProgress);
     report.localSweeps += local.sweeps;

@@ -100,25 +100,35 @@
 
 #include "TetMesh.h"
 
+#include <functional>
 #include <string>
 #include <vector>
 
 namespace crossvol
 {
 /// How a point may move while untangling. Sliding points stay on the line or plane through their
-/// input position: skeleton points of a domain image on their template edge or face.
+/// input position: skeleton points of a domain image on their template edge or face. Surface
+/// points stay on a curved surface (a warp's boundary points on the target surface): only the
+/// local sweeps move them, each step in the tangent plane and then onto the surface by a
+/// SurfaceProjection; Garanzha's regions and their retries hold them, because an L-BFGS step
+/// cannot be projected without losing its descent.
 struct PointFreedom
 {
   enum Kind : char
   {
     Fixed,
     Free,
-    Line, ///< along `axis`
-    Plane ///< perpendicular to `axis`
+    Line,   ///< along `axis`
+    Plane,  ///< perpendicular to `axis`
+    Surface ///< on the projection's surface; `axis`: its normal at the input position
   };
   Kind kind = Free;
-  Vec3 axis{ 0, 0, 0 }; ///< Line: the direction, Plane: the normal (any length > 0)
+  Vec3 axis{ 0, 0, 0 }; ///< Line: the direction, Plane and Surface: the normal (any length > 0)
 };
+
+/// The point of the surface that Surface points slide on closest to `x`, and the surface's
+/// normal there (any length > 0; the direction of the next step's tangent plane).
+using SurfaceProjection = std::function<Vec3(const Vec3& x, Vec3& normal)>;
 
 /// The input checks of untangle (sizes alike, sliding axes non-zero, tet points in range,
 /// reference tets positive, positions finite): a message naming the first problem, or empty.
@@ -152,6 +162,8 @@ struct UntanglingOptions
   /// At most this many regions (2, 4, 8, ... `rings`; 0: until the region holds everything;
   /// < 0: none, the local sweeps only).
   int maxRegions = 0;
+  /// Where the local sweeps put PointFreedom::Surface points (required when there are any).
+  SurfaceProjection surface;
 };
 
 struct UntanglingReport

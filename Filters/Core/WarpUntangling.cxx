@@ -51,6 +51,29 @@ std::vector<char> fixedWarpPoints(const ModelComplex& source, bool fixSkeleton)
   return fixed;
 }
 
+std::vector<PointFreedom> warpPointFreedom(const ModelComplex& source,
+  const WarpUntanglingOptions& settings,
+  const std::vector<Vec3>& warped)
+{
+  std::vector<PointFreedom> freedom = freedomOfFlags(fixedWarpPoints(source, settings.fixSkeleton));
+  if (!settings.targetSurface || settings.fixSkeleton)
+  {
+    return freedom;
+  }
+  for (Id v : source.mesh.boundaryVertices())
+  {
+    const bool anchor =
+      v < static_cast<Id>(source.anchorOfPoint.size()) && source.anchorOfPoint[v] != InvalidId;
+    Vec3 normal{ 0, 0, 0 };
+    settings.targetSurface(warped[v], normal);
+    if (!anchor && !source.mesh.vertexTets(v).empty() && dot(normal, normal) > 0)
+    {
+      freedom[v] = { PointFreedom::Surface, normal };
+    }
+  }
+  return freedom;
+}
+
 WarpUntanglingReport untangleWarp(const ModelComplex& source,
   const WarpUntanglingOptions& settings,
   std::vector<Vec3>& warped,
@@ -72,7 +95,13 @@ WarpUntanglingReport untangleWarp(const ModelComplex& source,
     { return !progress || progress(from + f * (to - from)); };
   };
   WarpUntanglingReport report;
-  report.untangling = untangle(source.mesh, warped, fixed, options, part(0.0, local ? 0.8 : 1.0));
+  options.surface = settings.targetSurface;
+  report.untangling = untangle(source.mesh.tets(),
+    source.mesh.points(),
+    warped,
+    warpPointFreedom(source, settings, warped),
+    options,
+    part(0.0, local ? 0.8 : 1.0));
   const UntanglingReport& untangling = report.untangling;
   if (local && untangling.error.empty() && untangling.invertedBefore > 0 &&
       untangling.invertedAfter == 0)

@@ -80,19 +80,36 @@
 //   With one boundary tracing order for both models (BoundaryDecomposition.h, 2026-12-23): the
 //   hand's composed warp folds 50,231 tets, the sweeps leave 12,092 (644 sweeps, 14.6 s) and
 //   the three regions 945 (1,350 s with two other jobs on the machine), 924 of them within 0.04
-//   of anchor 18; allowed five regions, it stops after four with 380 (2,820 s). The eight with 48 anchors into its copy bent by 0.6 rad (the benchmark's
-//   pair; 273,848 source tets): 38,675 composed, 234 after the sweeps, 22 after the three
-//   regions (447 s) and still 22 after a fourth (787 s); 10 of the 22 have two or three
-//   boundary points. Bent by 2 rad, its copy no longer decomposes (a span with a handle, issue 4).
+//   of anchor 18; allowed five regions, it stops after four with 380 (2,820 s). The eight with 48
+//   anchors into its copy bent by 0.6 rad (the benchmark's pair; 273,848 source tets): 38,675
+//   composed, 234 after the sweeps, 22 after the three regions (447 s) and still 22 after a fourth
+//   (787 s); 10 of the 22 have two or three boundary points. Bent by 2 rad, its copy no longer
+//   decomposes (a span with a handle, issue 4).
 //
 // Decisions:
 // - Reference shapes: the source tets (the warp should look like the identity on them, up to
 //   scale).
-// - Fixed: every source boundary point (the composed warp put it on the target surface: the
-//   boundary fit must not change), every anchor (interpolated exactly, surface or interior),
-//   points of no tet (no shape to untangle), and with `fixSkeleton` every interior skeleton
-//   point (curve edges, patch faces) too, which keeps the C-poly correspondence exact but leaves
-//   the untangler less room; vtkCrossVolMVCWarp.h has the measured choice.
+// - Fixed: every anchor (interpolated exactly, surface or interior), points of no tet (no shape
+//   to untangle), every source boundary point unless a target surface is given (the composed
+//   warp put it on the target surface: the boundary fit must not change), and with
+//   `fixSkeleton` every interior skeleton point (curve edges, patch faces) and the boundary
+//   too, which keeps the C-poly correspondence exact but leaves the untangler less room;
+//   vtkCrossVolMVCWarp.h has the measured choice.
+// - With a target surface (`targetSurface`, vtkCrossVolMVCWarp's SlideSurface, on by default)
+//   the boundary points other than anchors slide on it in the local sweeps: each step in the
+//   tangent plane, then onto the surface (PointFreedom::Surface, LocalUntangling.h), so the
+//   boundary fit stays at rounding level. Garanzha's regions still hold them (an L-BFGS step
+//   cannot be projected). Why: the composed surface map turns the surface around some anchors
+//   within about one edge ring (the two models' curves leave them in different directions,
+//   Core README.md), flips a few surface triangles (hand 46 of 33,166, eight 4 of 5,954), and
+//   no interior move unfolds a tet on a flipped triangle or under a turned surface. Measured
+//   (crossvol map, 2026-12-23, sweeps only, `--untangling-regions 0`): the hand with 21 anchors
+//   into its bent copy (556,846 tets, 50,231 composed folds) 12,092 -> **132** after the
+//   sweeps (14.6 s -> 5.0 s), boundary fit 1.0e-16 either way; the eight with 48 anchors into
+//   its copy bent by 0.6 rad (273,848 tets, 38,675) 234 -> 60 (4.5 s). Sliding in the tangent
+//   plane without projecting left 125 and 29 but a boundary fit of 1,007 and 0.0035 of the
+//   diagonal. The boundary patches' correspondence is no longer exact where points slid
+//   (largestSkeletonMove counts the boundary patches' points too).
 // - First region (both methods): 4 vertex rings around the inverted tets instead of untangle's 2.
 //   The warp's folds lie along the whole skeleton, and a 2-ring region's held rim leaves too little
 //   room: on the centred sphere 2 rings took 15.8 s (79 eps updates), 4 rings 1.7 s (13), the same
@@ -150,7 +167,17 @@ struct WarpUntanglingOptions
   /// region runs either way; on its older decomposition (2026-12-21, 1,487 folds) one region
   /// took the sweeps' last 20 in 3.5 s.
   int maxRegions = WarpUntanglingRegionsDefault;
+  /// The target surface: when set (and the skeleton is not held), the local sweeps let the
+  /// source's boundary points other than anchors slide on it (PointFreedom::Surface; see above).
+  SurfaceProjection targetSurface;
 };
+
+/// Per source point, how the untangling may move it: fixedWarpPoints() held, the others free,
+/// except that with `targetSurface` set (and the skeleton free) the boundary points other than
+/// anchors slide on the target surface.
+std::vector<PointFreedom> warpPointFreedom(const ModelComplex& source,
+  const WarpUntanglingOptions& settings,
+  const std::vector<Vec3>& warped);
 
 struct WarpUntanglingReport
 {

@@ -2,8 +2,9 @@
 // The local untangling (LocalUntangling.h) and its linear program (MaxMinProgram.h): the program's
 // maximizer against hand-solved cases and a brute-force search; the sweeps on the pushed ball
 // (untangled, fixed points bit-identical), with sliding points (they stay on their line or
-// plane), on the mirrored boundary (stops by its stall rule, never worse), on bad input (refused),
-// on a valid map (left as it is) and when asked to stop.
+// plane), with surface points (they undo flipped surface triangles and stay on the sphere), on the
+// mirrored boundary (stops by its stall rule, never worse), on bad input (refused), on a valid map
+// (left as it is) and when asked to stop.
 #include "LocalUntangling.h"
 #include "MaxMinProgram.h"
 
@@ -178,6 +179,109 @@ TEST(LocalUntangling, SlidingPointsStayOnTheirLineOrPlane)
   }
   EXPECT_GT(movedLines, 0);
   EXPECT_GT(movedPlanes, 0);
+}
+
+namespace
+{
+/// The closest point of the unit sphere and its normal there (a SurfaceProjection).
+Vec3 ontoUnitSphere(const Vec3& x, Vec3& normal)
+{
+  normal = x;
+  return (1.0 / std::sqrt(dot(x, x))) * x;
+}
+
+/// The ball with its boundary points on the unit sphere, and `count` of them (no two sharing a
+/// tet) pushed along the sphere past a neighbour by half their edge: their surface triangles
+/// flip, so tets under them invert whatever the interior does.
+std::vector<Vec3> boundaryPushedAlongTheSphere(const TetMesh& mesh,
+  int count,
+  std::vector<Id>& pushed)
+{
+  std::vector<Vec3> points = mesh.points();
+  Vec3 normal;
+  for (Id v : mesh.boundaryVertices())
+  {
+    points[v] = ontoUnitSphere(points[v], normal);
+  }
+  std::vector<char> near(static_cast<std::size_t>(mesh.numberOfPoints()), 0);
+  for (Id v : mesh.boundaryVertices())
+  {
+    if (static_cast<int>(pushed.size()) == count || near[v])
+    {
+      continue;
+    }
+    Id neighbour = InvalidId;
+    for (Id t : mesh.vertexTets(v))
+    {
+      for (Id u : mesh.tets()[t])
+      {
+        neighbour = u != v && mesh.isBoundaryVertex(u) ? u : neighbour;
+        near[u] = 1;
+      }
+    }
+    // Also keep the next pushed point off this one's neighbours' stars.
+    for (Id t : mesh.vertexTets(neighbour))
+    {
+      for (Id u : mesh.tets()[t])
+      {
+        near[u] = 1;
+      }
+    }
+    points[v] = ontoUnitSphere(points[neighbour] + 0.5 * (points[neighbour] - points[v]), normal);
+    pushed.push_back(v);
+  }
+  return points;
+}
+} // namespace
+
+TEST(LocalUntangling, SurfacePointsSlideOnTheirSurfaceAndStayOnIt)
+{
+  // The boundary held, the flipped surface triangles keep tets inverted; sliding on the sphere
+  // (each step in the tangent plane, then onto the sphere), the sweeps take them out, and every
+  // surface point stays on the sphere.
+  const TetMesh mesh = ball();
+  std::vector<Id> pushed;
+  const std::vector<Vec3> start = boundaryPushedAlongTheSphere(mesh, 5, pushed);
+  ASSERT_EQ(pushed.size(), 5u);
+  const Id inverted = countNonPositive(mesh.tets(), start);
+  ASSERT_GE(inverted, 5);
+
+  std::vector<Vec3> held = start;
+  const LocalUntanglingReport fixedReport =
+    untangleLocally(mesh.tets(), held, freedomOfFlags(boundaryFlags(mesh)));
+  EXPECT_GT(fixedReport.invertedAfter, 0) << "the test needs folds that only the surface can undo";
+
+  std::vector<PointFreedom> freedom = freedomOfFlags(std::vector<char>(start.size(), 0));
+  for (Id v : mesh.boundaryVertices())
+  {
+    freedom[v] = { PointFreedom::Surface, start[v] };
+  }
+  LocalUntanglingOptions options;
+  options.surface = ontoUnitSphere;
+  std::vector<Vec3> points = start;
+  const LocalUntanglingReport report = untangleLocally(mesh.tets(), points, freedom, options);
+  std::printf("surface sliding: inverted %d -> %d (boundary held: %d), %d sweeps, %d steps\n",
+    report.invertedBefore,
+    report.invertedAfter,
+    fixedReport.invertedAfter,
+    report.sweeps,
+    report.steps);
+  EXPECT_EQ(report.error, "");
+  EXPECT_EQ(report.invertedAfter, 0);
+  EXPECT_EQ(countNonPositive(mesh.tets(), points), 0);
+  Id movedOnSurface = 0;
+  for (Id v : mesh.boundaryVertices())
+  {
+    ASSERT_NEAR(norm(points[v]), 1.0, 1e-15) << "surface point " << v << " left the sphere";
+    movedOnSurface += points[v] != start[v] ? 1 : 0;
+  }
+  EXPECT_GE(movedOnSurface, static_cast<Id>(pushed.size()));
+
+  // Without a projection the surface points cannot move: refused, nothing moved.
+  std::vector<Vec3> unmoved = start;
+  EXPECT_TRUE(
+    test::contains(untangleLocally(mesh.tets(), unmoved, freedom).error, "no projection"));
+  EXPECT_EQ(unmoved, start);
 }
 
 TEST(LocalUntangling, AMirroredBoundaryStopsByTheStallRuleAndIsNeverWorse)

@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <limits>
 
 using namespace crossvol;
 
@@ -264,5 +265,171 @@ TEST_P(WarpUntanglingMethods, NoRegionsMeansTheSweepsAtMost)
     EXPECT_GT(both.untangling.localSweeps, 0);
     EXPECT_LT(both.untangling.invertedAfter, invertedBefore);
     EXPECT_EQ(both.shape.sweeps > 0, both.untangling.invertedAfter == 0);
+  }
+}
+
+namespace
+{
+/// The closest point of the surface of the cube [0, 2]^3 to x, and the normal of its face there
+/// (a SurfaceProjection for the grid's identity warp).
+Vec3 ontoCubeSurface(const Vec3& x, Vec3& normal)
+{
+  Vec3 closest = x;
+  bool inside = true;
+  for (int k = 0; k < 3; ++k)
+  {
+    closest[k] = std::clamp(x[k], 0.0, 2.0);
+    inside = inside && closest[k] == x[k];
+  }
+  int axis = 0;
+  double gap = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < 3; ++k)
+  {
+    const double toFace = std::min(closest[k], 2.0 - closest[k]);
+    if (toFace < gap)
+    {
+      gap = toFace;
+      axis = k;
+    }
+  }
+  if (inside)
+  {
+    closest[axis] = closest[axis] < 1.0 ? 0.0 : 2.0;
+  }
+  normal = { 0, 0, 0 };
+  normal[axis] = 1;
+  return closest;
+}
+
+/// The grid's identity warp with `count` points of its top face (z = 2, off its edges, no
+/// anchor, no two near each other) pushed along the face past a neighbour by half their edge.
+std::vector<Vec3> topFacePushedAlongIt(int count, std::vector<Id>& pushed)
+{
+  const ModelComplex& model = grid();
+  const TetMesh& mesh = model.mesh;
+  std::vector<Vec3> warped = mesh.points();
+  const auto onTopFace = [&](Id u)
+  {
+    const Vec3& p = mesh.point(u);
+    return mesh.isBoundaryVertex(u) && p[2] == 2.0 && p[0] > 0 && p[0] < 2 && p[1] > 0 && p[1] < 2;
+  };
+  std::vector<char> near(static_cast<std::size_t>(mesh.numberOfPoints()), 0);
+  for (Id v : mesh.boundaryVertices())
+  {
+    if (static_cast<int>(pushed.size()) == count || near[v] || !onTopFace(v) ||
+        model.anchorOfPoint[v] != InvalidId)
+    {
+      continue;
+    }
+    Id neighbour = InvalidId;
+    for (Id t : mesh.vertexTets(v))
+    {
+      for (Id u : mesh.tets()[t])
+      {
+        neighbour = u != v && onTopFace(u) ? u : neighbour;
+      }
+    }
+    const Vec3 place = mesh.point(neighbour) + 0.5 * (mesh.point(neighbour) - mesh.point(v));
+    if (neighbour == InvalidId || !(place[0] > 0 && place[0] < 2 && place[1] > 0 && place[1] < 2))
+    {
+      continue;
+    }
+    for (Id w : { v, neighbour })
+    {
+      for (Id t : mesh.vertexTets(w))
+      {
+        for (Id u : mesh.tets()[t])
+        {
+          near[u] = 1;
+        }
+      }
+    }
+    warped[v] = place;
+    pushed.push_back(v);
+  }
+  return warped;
+}
+} // namespace
+
+// The boundary's freedom: held without a target surface or with the skeleton fixed; with a
+// target surface every boundary point but the anchors slides on it (the local sweeps only).
+TEST(WarpUntangling, WithATargetSurfaceTheBoundaryButTheAnchorsSlidesOnIt)
+{
+  const ModelComplex& model = grid();
+  const TetMesh& mesh = model.mesh;
+  const std::vector<Vec3> warped = mesh.points();
+  WarpUntanglingOptions settings;
+  EXPECT_EQ(warpPointFreedom(model, settings, warped).size(),
+    static_cast<std::size_t>(mesh.numberOfPoints()));
+  for (const PointFreedom& f : warpPointFreedom(model, settings, warped))
+  {
+    ASSERT_NE(f.kind, PointFreedom::Surface);
+  }
+  settings.targetSurface = ontoCubeSurface;
+  const std::vector<PointFreedom> sliding = warpPointFreedom(model, settings, warped);
+  const std::vector<char> fixed = fixedWarpPoints(model, false);
+  Id onSurface = 0;
+  for (Id v = 0; v < mesh.numberOfPoints(); ++v)
+  {
+    const bool anchor = model.anchorOfPoint[v] != InvalidId;
+    const PointFreedom::Kind expected = mesh.isBoundaryVertex(v) && !anchor ? PointFreedom::Surface
+                                        : fixed[v]                          ? PointFreedom::Fixed
+                                                                            : PointFreedom::Free;
+    ASSERT_EQ(sliding[v].kind, expected) << "point " << v;
+    onSurface += expected == PointFreedom::Surface ? 1 : 0;
+  }
+  EXPECT_GT(onSurface, 0);
+  settings.fixSkeleton = true;
+  for (const PointFreedom& f : warpPointFreedom(model, settings, warped))
+  {
+    ASSERT_NE(f.kind, PointFreedom::Surface);
+  }
+}
+
+// Surface points pushed along the top face flip its triangles: with the boundary held the tets
+// under them stay inverted; sliding on the cube's surface they come out, every boundary point
+// still on it and the anchors bit-identical.
+TEST(WarpUntangling, SlidingOnTheTargetSurfaceUndoesFlippedSurfaceTriangles)
+{
+  const ModelComplex& model = grid();
+  const TetMesh& mesh = model.mesh;
+  std::vector<Id> pushed;
+  const std::vector<Vec3> start = topFacePushedAlongIt(4, pushed);
+  ASSERT_EQ(pushed.size(), 4u);
+  const Id invertedBefore = countNonPositive(mesh, start);
+  ASSERT_GE(invertedBefore, 4);
+
+  // The sweeps only (no Garanzha region, which holds the boundary anyway): a second here.
+  WarpUntanglingOptions settings;
+  settings.maxRegions = 0;
+  std::vector<Vec3> held = start;
+  const WarpUntanglingReport heldReport = untangleWarp(model, settings, held);
+  EXPECT_GT(heldReport.untangling.invertedAfter, 0)
+    << "the test needs folds only the surface can undo";
+
+  settings.targetSurface = ontoCubeSurface;
+  std::vector<Vec3> warped = start;
+  const WarpUntanglingReport report = untangleWarp(model, settings, warped);
+  std::printf("warp untangling with the surface sliding: inverted %d -> %d (boundary held: %d)\n",
+    report.untangling.invertedBefore,
+    report.untangling.invertedAfter,
+    heldReport.untangling.invertedAfter);
+  expectUntangled(report.untangling, warped, invertedBefore);
+  for (Id v : mesh.boundaryVertices())
+  {
+    Vec3 normal;
+    ASSERT_EQ(ontoCubeSurface(warped[v], normal), warped[v])
+      << "boundary point " << v << " left the surface";
+  }
+  for (Id v = 0; v < mesh.numberOfPoints(); ++v)
+  {
+    if (model.anchorOfPoint[v] != InvalidId)
+    {
+      ASSERT_EQ(warped[v], start[v]) << "anchor point " << v << " moved";
+    }
+  }
+  for (Id v : pushed)
+  {
+    EXPECT_NE(warped[v], start[v]) << "pushed point " << v;
   }
 }

@@ -33,7 +33,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
+#include <map>
+#include <set>
 
 #include <iostream>
 
@@ -80,6 +84,58 @@ double fieldValue(vtkUnstructuredGrid* grid, const char* name)
   vtkDataArray* array = grid->GetFieldData()->GetArray(name);
   EXPECT_NE(array, nullptr) << name;
   return array ? array->GetTuple1(0) : -1.0;
+}
+
+/// The points on the boundary of the grid's tets (on a face of one tet only).
+std::vector<vtkIdType> boundaryPointIds(vtkUnstructuredGrid* grid)
+{
+  std::map<std::array<vtkIdType, 3>, int> faces;
+  for (vtkIdType c = 0; c < grid->GetNumberOfCells(); ++c)
+  {
+    if (grid->GetCellType(c) != VTK_TETRA)
+    {
+      continue;
+    }
+    const vtkIdType* ids = nullptr;
+    vtkIdType count = 0;
+    grid->GetCellPoints(c, count, ids);
+    for (int skip = 0; skip < 4; ++skip)
+    {
+      std::array<vtkIdType, 3> face{};
+      for (int k = 0, j = 0; k < 4; ++k)
+      {
+        if (k != skip)
+        {
+          face[j++] = ids[k];
+        }
+      }
+      std::sort(face.begin(), face.end());
+      ++faces[face];
+    }
+  }
+  std::set<vtkIdType> points;
+  for (const auto& [face, count] : faces)
+  {
+    if (count == 1)
+    {
+      points.insert(face.begin(), face.end());
+    }
+  }
+  return { points.begin(), points.end() };
+}
+
+/// How many of `ids` are at different positions in the two grids.
+int movedPoints(vtkUnstructuredGrid* a, vtkUnstructuredGrid* b, const std::vector<vtkIdType>& ids)
+{
+  int moved = 0;
+  for (vtkIdType v : ids)
+  {
+    double p[3], q[3];
+    a->GetPoint(v, p);
+    b->GetPoint(v, q);
+    moved += p[0] != q[0] || p[1] != q[1] || p[2] != q[2] ? 1 : 0;
+  }
+  return moved;
 }
 } // namespace
 
@@ -389,6 +445,28 @@ TEST(MVCWarp, CentredSphereIntoACoarserCopy)
   EXPECT_EQ(none->GetInvertedTetsBefore(), global->GetInvertedTetsBefore());
   EXPECT_EQ(none->GetInvertedTets(), none->GetInvertedTetsBefore());
   EXPECT_EQ(countNonPositiveTets(none->GetOutput()), none->GetInvertedTets());
+
+  // SlideSurface (on by default) lets the sweeps move boundary points, on the target surface
+  // only (the boundary fit above); off, every boundary point stays where the composed warp put
+  // it, bit for bit.
+  EXPECT_TRUE(warp->GetSlideSurface());
+  vtkNew<vtkCrossVolMVCWarp> composedOnly;
+  composedOnly->UntangleWarpOff();
+  vtkNew<vtkCrossVolMVCWarp> heldSurface;
+  heldSurface->SlideSurfaceOff();
+  for (vtkCrossVolMVCWarp* variant : { composedOnly.Get(), heldSurface.Get() })
+  {
+    pair.connect(variant);
+    ASSERT_TRUE(updateCollectingErrors(variant).empty());
+  }
+  const std::vector<vtkIdType> boundary = boundaryPointIds(output);
+  ASSERT_FALSE(boundary.empty());
+  std::printf("centred sphere: %d of %zu boundary points slid, SlideSurface off: %lld inverted\n",
+    movedPoints(output, composedOnly->GetOutput(), boundary),
+    boundary.size(),
+    static_cast<long long>(heldSurface->GetInvertedTets()));
+  EXPECT_EQ(movedPoints(heldSurface->GetOutput(), composedOnly->GetOutput(), boundary), 0);
+  EXPECT_LE(heldSurface->GetBoundaryFit(), 1e-9);
 }
 
 // A measurement, not part of the suite (about 40 s): every untangling switched off and on, and

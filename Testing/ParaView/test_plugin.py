@@ -64,6 +64,7 @@ warp = CrossVolMVCWarp(Source=peeler, Target=peeler, Template=builder)  # noqa: 
 assert warp.Untangle == 1, warp.Untangle
 assert warp.UntangleWarp == 1, warp.UntangleWarp
 assert warp.FixSkeleton == 0, warp.FixSkeleton
+assert warp.SlideSurface == 1, warp.SlideSurface
 warp.UpdatePipeline()
 warped = servermanager.Fetch(warp)
 fields = warped.GetFieldData()
