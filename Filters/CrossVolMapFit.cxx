@@ -20,6 +20,13 @@
 
 namespace crossvol::vtkbridge
 {
+namespace
+{
+/// A closest point with a barycentric coordinate at most this is on the triangle's side or
+/// corner (closestBoundaryPoint).
+constexpr double OnTriangleSide = 1e-9;
+} // namespace
+
 TargetSolid::TargetSolid(const TetMesh& target)
   : Diagonal(boundingBox(target.points()).diagonal())
 {
@@ -31,11 +38,19 @@ TargetSolid::TargetSolid(const TetMesh& target)
     points->SetPoint(v, target.point(v).data());
   }
   vtkNew<vtkCellArray> triangles;
+  this->VertexNormals.assign(static_cast<std::size_t>(target.numberOfPoints()), Vec3{ 0, 0, 0 });
   for (Id f : target.boundaryFaces())
   {
     const Triangle tri = target.orientedBoundaryFace(f);
     const vtkIdType ids[3] = { tri[0], tri[1], tri[2] };
     triangles->InsertNextCell(3, ids);
+    // Twice the area times the unit normal: area-weighted.
+    const Vec3 n = cross(
+      target.point(tri[1]) - target.point(tri[0]), target.point(tri[2]) - target.point(tri[0]));
+    for (Id v : tri)
+    {
+      this->VertexNormals[v] = this->VertexNormals[v] + n;
+    }
   }
   this->Surface->SetPoints(points);
   this->Surface->SetPolys(triangles);
@@ -69,19 +84,39 @@ Vec3 TargetSolid::closestBoundaryPoint(const Vec3& p, Vec3& normal) const
   double distance2 = 0;
   this->Locator->FindClosestPoint(p.data(), closest.data(), cell, subId, distance2);
   normal = { 0, 0, 0 };
-  if (cell >= 0)
+  if (cell < 0)
   {
-    const vtkIdType* ids = nullptr;
-    vtkIdType count = 0;
-    this->Surface->GetCellPoints(cell, count, ids);
-    Vec3 corner[3];
-    for (int k = 0; k < 3; ++k)
-    {
-      this->Surface->GetPoint(ids[k], corner[k].data());
-    }
-    const Vec3 n = cross(corner[1] - corner[0], corner[2] - corner[0]);
-    const double length = std::sqrt(dot(n, n));
-    normal = length > 0 ? (1.0 / length) * n : normal;
+    return closest;
+  }
+  const vtkIdType* ids = nullptr;
+  vtkIdType count = 0;
+  this->Surface->GetCellPoints(cell, count, ids);
+  Vec3 corner[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    this->Surface->GetPoint(ids[k], corner[k].data());
+  }
+  // Barycentric coordinates of the closest point: sub-triangle areas along the normal.
+  const Vec3 n = cross(corner[1] - corner[0], corner[2] - corner[0]);
+  const double area = dot(n, n);
+  if (!(area > 0))
+  {
+    return closest;
+  }
+  double weights[3];
+  for (int k = 0; k < 3; ++k)
+  {
+    weights[k] = dot(cross(corner[(k + 1) % 3] - closest, corner[(k + 2) % 3] - closest), n) / area;
+  }
+  if (std::min({ weights[0], weights[1], weights[2] }) > OnTriangleSide)
+  {
+    normal = n; // inside the triangle: its plane, in which a step needs no projection
+    return closest;
+  }
+  for (int k = 0; k < 3; ++k)
+  {
+    const Vec3& vertexNormal = this->VertexNormals[ids[k]];
+    normal = normal + (std::max(weights[k], 0.0) / norm(vertexNormal)) * vertexNormal;
   }
   return closest;
 }

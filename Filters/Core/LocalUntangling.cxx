@@ -15,6 +15,11 @@ namespace crossvol
 {
 namespace
 {
+/// A step never ends closer than this to another point of the star (over the mean distance).
+constexpr double CollapseGap = 1e-3;
+/// Halvings of a step that ends too close (the step is dropped after them).
+constexpr int MaxStepHalvings = 10;
+
 bool isInverted(const Tet& t, const std::vector<Vec3>& p)
 {
   return orientation(p[t[0]], p[t[1]], p[t[2]], p[t[3]]) <= 0;
@@ -156,21 +161,41 @@ bool step(Id v,
   {
     return false;
   }
-  Vec3 x = x0;
+  Vec3 step{ 0, 0, 0 };
   for (int j = 0; j < k; ++j)
   {
-    x = x + (h * best.s[j]) * directions[j];
+    step = step + (h * best.s[j]) * directions[j];
   }
-  if (project)
+  // Never onto another point (see the header): shorter steps while the new position is that
+  // close to one; any shorter step is better than none, because the smallest volume is concave.
+  const double gap = CollapseGap * (distance / neighbours);
+  const auto nearest = [&](const Vec3& x)
   {
-    Vec3 n{ 0, 0, 0 };
-    x = (*project)(x, n);
-    if (!(dot(n, n) > 0) || !(smallestStarVolume(v, x, tets, stars, positions) > current))
+    double closest = std::numeric_limits<double>::infinity();
+    for (Id u : around)
     {
-      return false;
+      closest = std::min(closest, norm(positions[u] - x));
     }
-    normal = n;
+    return closest;
+  };
+  const bool apartBefore = nearest(x0) > gap;
+  Vec3 n{ 0, 0, 0 };
+  Vec3 x = x0 + step;
+  for (int halving = 0;; ++halving)
+  {
+    x = project ? (*project)(x0 + step, n) : x0 + step;
+    if (!apartBefore || nearest(x) > gap || halving == MaxStepHalvings)
+    {
+      break;
+    }
+    step = 0.5 * step;
   }
+  if ((apartBefore && !(nearest(x) > gap)) || (project && !(dot(n, n) > 0)) ||
+      (project && !(smallestStarVolume(v, x, tets, stars, positions) > current)))
+  {
+    return false;
+  }
+  normal = n;
   positions[v] = x;
   return true;
 }

@@ -38,6 +38,16 @@
 //   with 48 anchors into its copy bent by 0.6 rad (the composed warp, 273,848 tets, 38,675
 //   inverted): with the boundary held the sweeps leave 234; see WarpUntangling.h for the
 //   figures with it sliding.
+// - A step never ends within 1e-3 of the mean distance of another point of the star (it is
+//   halved, at most 10 times, then dropped). Without that rule the program's optimum is often
+//   a neighbour's position: when v alone cannot undo the folds around an edge, putting v onto
+//   its other end makes every tet there exactly flat, which beats negative. Such a point pair
+//   is a dead end for the sweeps (every direction out of it folds a tet again) and, with the
+//   boundary held, for Garanzha's regions too. Measured on the hand into its bent copy with the
+//   surface sliding (crossvol map, three regions): 105 tets stayed inverted, about 90 of them
+//   around 15 edges of length exactly 0 (6 of them between two boundary points). With the rule
+//   the sweeps alone leave 86 instead of 132 (4 edges of length 0 are left, from before the
+//   sweeps), on the eight with 48 anchors 40 instead of 60 (none).
 // - Bounded: `maxSweeps` sweeps, and it stops after `stallSweeps` sweeps without a new best.
 #pragma once
 

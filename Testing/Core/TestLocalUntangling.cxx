@@ -21,6 +21,22 @@ using namespace crossvol::test;
 
 namespace
 {
+double shortestEdge(const std::vector<Tet>& tets, const std::vector<Vec3>& points)
+{
+  double shortest = std::numeric_limits<double>::infinity();
+  for (const Tet& t : tets)
+  {
+    for (int a = 0; a < 4; ++a)
+    {
+      for (int b = a + 1; b < 4; ++b)
+      {
+        shortest = std::min(shortest, distance(points[t[a]], points[t[b]]));
+      }
+    }
+  }
+  return shortest;
+}
+
 double valueAt(const std::vector<MaxMinRow>& rows, int k, const std::array<double, 3>& s)
 {
   double value = std::numeric_limits<double>::infinity();
@@ -284,6 +300,50 @@ TEST(LocalUntangling, SurfacePointsSlideOnTheirSurfaceAndStayOnIt)
   EXPECT_EQ(unmoved, start);
 }
 
+TEST(LocalUntangling, AStepNeverPutsAPointOntoAnother)
+{
+  // Point 1 (v) near the fixed point 0 (u): six tets around their edge have volumes +-(v - u)_x,
+  // +-(v - u)_y, +-(v - u)_z, so that v alone makes at most three of them positive, and five
+  // more tets are inverted on v's side of the plane x + y + z = 0.06 and positive on u's. The
+  // program's optimum is v = u: all six flat (a better minimum than negative) and the five
+  // positive, 6 inverted instead of 8. The rule keeps v off u, which ends with the five
+  // positive and three of the six: 3.
+  const Vec3 v0{ 0.05, 0.04, 0.03 };
+  std::vector<Vec3> points{ { 0, 0, 0 },
+    v0,
+    { 1, 0, 0 },
+    { 0, 1, 0 },
+    { 0, 0, 1 },
+    { 1.06, -1, 0 },
+    { 0, 1.06, -1 },
+    { -1, 0, 1.06 } };
+  std::vector<Tet> tets{
+    { 0, 1, 3, 4 }, { 0, 1, 4, 3 }, { 0, 1, 4, 2 }, { 0, 1, 2, 4 }, { 0, 1, 2, 3 }, { 0, 1, 3, 2 }
+  };
+  Tet beyond{ 1, 5, 6, 7 };
+  if (orientation(Vec3{ 0, 0, 0 }, points[5], points[6], points[7]) < 0)
+  {
+    std::swap(beyond[2], beyond[3]);
+  }
+  for (int copy = 0; copy < 5; ++copy)
+  {
+    tets.push_back(beyond);
+  }
+  ASSERT_EQ(countNonPositive(tets, points), 8);
+  std::vector<PointFreedom> freedom(points.size(), PointFreedom{ PointFreedom::Fixed, {} });
+  freedom[1].kind = PointFreedom::Free;
+  const LocalUntanglingReport report = untangleLocally(tets, points, freedom);
+  std::printf("no collapse: inverted %d -> %d, %d sweeps, v at %g from u\n",
+    report.invertedBefore,
+    report.invertedAfter,
+    report.sweeps,
+    norm(points[1]));
+  EXPECT_EQ(report.invertedAfter, 3);
+  EXPECT_EQ(countNonPositive(tets, points), 3);
+  EXPECT_GT(norm(points[1]), 1e-4) << "v was put onto u";
+  EXPECT_LT(norm(points[1]), norm(v0));
+}
+
 TEST(LocalUntangling, AMirroredBoundaryStopsByTheStallRuleAndIsNeverWorse)
 {
   const TetMesh mesh = ball();
@@ -299,6 +359,9 @@ TEST(LocalUntangling, AMirroredBoundaryStopsByTheStallRuleAndIsNeverWorse)
   EXPECT_LE(report.invertedAfter, report.invertedBefore);
   EXPECT_EQ(report.invertedAfter, countNonPositive(mesh.tets(), points));
   EXPECT_LT(report.sweeps, 1000) << "the stall rule, not the bound, must stop it";
+  // The folds it cannot undo stay folds: no point is put onto another one (which would make the
+  // tets around their edge flat, a better minimum than negative but a dead end).
+  EXPECT_GT(shortestEdge(mesh.tets(), points), 1e-4 * shortestEdge(mesh.tets(), before));
   for (Id v = 0; v < mesh.numberOfPoints(); ++v)
   {
     if (fixed[v])

@@ -14,10 +14,13 @@ add_executable(TestCrossVolFilters
   TestThinPlateSplineWarp.cxx
   TestMeanValueAgainstVTK.cxx
   TestDomainLocation.cxx
-  # A private helper of vtkCrossVolMVCWarp, tested on its own.
+  TestMapFit.cxx
+  # Private helpers of vtkCrossVolMVCWarp, tested on their own.
   ${PROJECT_SOURCE_DIR}/Filters/CrossVolDomainLocation.cxx
+  ${PROJECT_SOURCE_DIR}/Filters/CrossVolMapFit.cxx
   FilterTestSupport.cxx)
 target_link_libraries(TestCrossVolFilters PRIVATE CrossVol::Filters CrossVol::Core VTK::CommonCore VTK::CommonDataModel
+  VTK::FiltersModeling
   VTK::IOXML VTK::TestingCore GTest::GTest GTest::Main)
 target_compile_definitions(TestCrossVolFilters PRIVATE
   CROSSVOL_TEST_MESH_DIR="${CROSSVOL_TEST_MESH_DIR}"
