@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
 #include <limits>
 #include <map>
 
@@ -38,18 +39,39 @@ TargetSolid::TargetSolid(const TetMesh& target)
     points->SetPoint(v, target.point(v).data());
   }
   vtkNew<vtkCellArray> triangles;
-  this->VertexNormals.assign(static_cast<std::size_t>(target.numberOfPoints()), Vec3{ 0, 0, 0 });
+  const Id n = target.numberOfPoints();
+  this->VertexNormals.assign(static_cast<std::size_t>(n), Vec3{ 0, 0, 0 });
+  this->TriangleOffsets.assign(static_cast<std::size_t>(n) + 1, 0);
+  std::vector<Triangle> corners;
   for (Id f : target.boundaryFaces())
   {
     const Triangle tri = target.orientedBoundaryFace(f);
     const vtkIdType ids[3] = { tri[0], tri[1], tri[2] };
     triangles->InsertNextCell(3, ids);
     // Twice the area times the unit normal: area-weighted.
-    const Vec3 n = cross(
+    const Vec3 normal = cross(
       target.point(tri[1]) - target.point(tri[0]), target.point(tri[2]) - target.point(tri[0]));
     for (Id v : tri)
     {
-      this->VertexNormals[v] = this->VertexNormals[v] + n;
+      this->VertexNormals[v] = this->VertexNormals[v] + normal;
+      ++this->TriangleOffsets[v + 1];
+    }
+    const double length = norm(normal);
+    this->TriangleNormals.push_back(length > 0 ? (1.0 / length) * normal : normal);
+    corners.push_back(tri);
+  }
+  // Each point's triangles (cell ids of Surface, ascending), for the normals at a side or corner.
+  for (Id v = 0; v < n; ++v)
+  {
+    this->TriangleOffsets[v + 1] += this->TriangleOffsets[v];
+  }
+  this->PointTriangles.resize(static_cast<std::size_t>(this->TriangleOffsets.back()));
+  std::vector<Id> next(this->TriangleOffsets.begin(), this->TriangleOffsets.end() - 1);
+  for (std::size_t t = 0; t < corners.size(); ++t)
+  {
+    for (Id v : corners[t])
+    {
+      this->PointTriangles[next[v]++] = static_cast<Id>(t);
     }
   }
   this->Surface->SetPoints(points);
@@ -76,14 +98,14 @@ double TargetSolid::distanceToBoundary(const Vec3& p) const
   return std::sqrt(distance2);
 }
 
-Vec3 TargetSolid::closestBoundaryPoint(const Vec3& p, Vec3& normal) const
+Vec3 TargetSolid::closestBoundaryPoint(const Vec3& p, std::vector<Vec3>& normals) const
 {
   Vec3 closest{ 0, 0, 0 };
   vtkIdType cell = -1;
   int subId = 0;
   double distance2 = 0;
   this->Locator->FindClosestPoint(p.data(), closest.data(), cell, subId, distance2);
-  normal = { 0, 0, 0 };
+  normals.clear();
   if (cell < 0)
   {
     return closest;
@@ -99,6 +121,7 @@ Vec3 TargetSolid::closestBoundaryPoint(const Vec3& p, Vec3& normal) const
   // Barycentric coordinates of the closest point: sub-triangle areas along the normal.
   const Vec3 n = cross(corner[1] - corner[0], corner[2] - corner[0]);
   const double area = dot(n, n);
+  normals.push_back(this->TriangleNormals[cell]);
   if (!(area > 0))
   {
     return closest;
@@ -110,14 +133,45 @@ Vec3 TargetSolid::closestBoundaryPoint(const Vec3& p, Vec3& normal) const
   }
   if (std::min({ weights[0], weights[1], weights[2] }) > OnTriangleSide)
   {
-    normal = n; // inside the triangle: its plane, in which a step needs no projection
-    return closest;
+    return closest; // inside the triangle: its plane, in which a step needs no projection
   }
+  // On a side the triangles of both its corners (the two across it); at a corner all of its.
+  std::vector<Id> around;
+  bool first = true;
+  for (int k = 0; k < 3; ++k)
+  {
+    if (!(weights[k] > OnTriangleSide))
+    {
+      continue;
+    }
+    const auto begin = this->PointTriangles.begin() + this->TriangleOffsets[ids[k]];
+    const auto end = this->PointTriangles.begin() + this->TriangleOffsets[ids[k] + 1];
+    std::vector<Id> common;
+    if (first)
+    {
+      common.assign(begin, end);
+    }
+    else
+    {
+      std::set_intersection(around.begin(), around.end(), begin, end, std::back_inserter(common));
+    }
+    around.swap(common);
+    first = false;
+  }
+  Vec3 mean{ 0, 0, 0 };
   for (int k = 0; k < 3; ++k)
   {
     const Vec3& vertexNormal = this->VertexNormals[ids[k]];
-    normal = normal + (std::max(weights[k], 0.0) / norm(vertexNormal)) * vertexNormal;
+    mean = mean + (std::max(weights[k], 0.0) / norm(vertexNormal)) * vertexNormal;
   }
+  for (Id t : around)
+  {
+    if (t != cell)
+    {
+      normals.push_back(this->TriangleNormals[t]);
+    }
+  }
+  normals.push_back(mean);
   return closest;
 }
 

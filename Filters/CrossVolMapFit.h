@@ -30,18 +30,15 @@ public:
   double diagonal() const { return Diagonal; }
   /// Distance from p to the boundary surface.
   double distanceToBoundary(const Vec3& p) const;
-  /// The boundary surface's point closest to p, and the outward surface normal there
-  /// (crossvol::SurfaceProjection, for untangling with the surface points sliding). Inside a
-  /// triangle: the triangle's normal, so that a step in its plane needs no projection. On a
-  /// side or a corner: the vertex normals (area-weighted) interpolated over the triangle, which
-  /// do not depend on which triangle the locator returned. A point on a ridge stepping in one
-  /// triangle's plane towards the other triangle would be projected back onto the ridge; in
-  /// the interpolated tangent plane it reaches either side. Measured (crossvol map, folds left
-  /// by the sweeps alone): the hand with 21 anchors into its bent copy 86 with the triangle's
-  /// normal everywhere, 7,033 with the interpolated normals everywhere (steps inside a
-  /// triangle then leave its plane, and the projection undoes many of them), 41 with this
-  /// rule; the eight with 48 anchors into its copy bent by 0.6 rad 40, 7 and 30.
-  Vec3 closestBoundaryPoint(const Vec3& p, Vec3& normal) const;
+  /// The boundary surface's point closest to p, and the outward normals of the planes a point
+  /// there may slide in (crossvol::SurfaceProjection, for untangling with the surface points
+  /// sliding): inside a triangle its normal, so that a step in its plane needs no projection;
+  /// on a side or a corner the normal of each triangle there, then their mean (the vertex
+  /// normals, area-weighted, interpolated). A point on a ridge stepping in one triangle's plane
+  /// towards the other triangle would be projected back onto the ridge (the eight's last
+  /// boundary folds were three curve points made collinear on a target edge). Figures in
+  /// Filters/Core/WarpUntangling.h.
+  Vec3 closestBoundaryPoint(const Vec3& p, std::vector<Vec3>& normals) const;
   /// True when p is not enclosed by the boundary and farther than `tolerance` from it: points on
   /// the surface (a warp that fits the boundary puts them there) count as inside, whatever the
   /// ray casting of the inside test says about them.
@@ -49,7 +46,10 @@ public:
 
 private:
   double Diagonal = 0;
-  std::vector<Vec3> VertexNormals; ///< per target point (zero off the boundary)
+  std::vector<Vec3> VertexNormals;   ///< per target point, area-weighted (zero off the boundary)
+  std::vector<Vec3> TriangleNormals; ///< per surface triangle (cell of Surface), unit
+  std::vector<Id> TriangleOffsets;   ///< per target point: its triangles in PointTriangles
+  std::vector<Id> PointTriangles;
   vtkNew<vtkPolyData> Surface;
   vtkNew<vtkCellLocator> Locator;
   vtkNew<vtkSelectEnclosedPoints> Enclosed;

@@ -225,8 +225,8 @@ int vtkCrossVolMVCWarp::RequestData(vtkInformation*,
     settings.fixSkeleton = this->FixSkeleton;
     if (this->SlideSurface)
     {
-      settings.targetSurface = [&solid](const Vec3& x, Vec3& normal)
-      { return solid.closestBoundaryPoint(x, normal); };
+      settings.targetSurface = [&solid](const Vec3& x, std::vector<Vec3>& normals)
+      { return solid.closestBoundaryPoint(x, normals); };
     }
     settings.method = this->GlobalUntangling ? crossvol::WarpUntanglingMethod::Global
                                              : crossvol::WarpUntanglingMethod::Local;

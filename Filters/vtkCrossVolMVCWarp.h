@@ -41,8 +41,8 @@
  * every anchor stays fixed, so anchors stay exact. The other source boundary points (already on
  * the target surface) slide on the target surface in the local sweeps (SlideSurface, default
  * on: each step is projected back onto it, so the boundary fit stays at rounding level; on the
- * hand the sweeps then leave 132 of 50,231 folds instead of 12,092) and are held by Garanzha's
- * regions. Interior skeleton points (curves, patches) are free by default:
+ * hand with 21 anchors 174 of its 50,058 composed folds are left instead of 945) and are held
+ * by Garanzha's regions. Interior skeleton points (curves, patches) are free by default:
  * measured (before the local method, so with what GlobalUntangling does) on the centred sphere
  * (sphere-4+centre, 26735 source tets into 12373, four C-polys),
  * the composed warp has 251 inverted tets; untangling with the skeleton free takes them to 0 in

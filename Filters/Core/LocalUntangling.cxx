@@ -17,7 +17,7 @@ namespace
 {
 /// A step never ends closer than this to another point of the star (over the mean distance).
 constexpr double CollapseGap = 1e-3;
-/// Halvings of a step that ends too close (the step is dropped after them).
+/// Halvings of a step that ends too close or, projected, no better (then it is dropped).
 constexpr int MaxStepHalvings = 10;
 
 bool isInverted(const Tet& t, const std::vector<Vec3>& p)
@@ -100,49 +100,61 @@ double smallestStarVolume(Id v,
   return smallest;
 }
 
-/// One local step at v: the max-min position in its box, or v's own when that is no better.
-/// A Surface point's position is then projected onto its surface (`project` set), and `normal`
-/// receives the surface's normal there. Returns whether v moved.
-bool step(Id v,
+/// What a step at v needs to know about its star.
+struct Star
+{
+  Vec3 x0;                 ///< v's position
+  std::vector<Id> around;  ///< the star's other points
+  double meanDistance = 0; ///< from x0 to them
+  double current = 0;      ///< 6 x the smallest volume now
+};
+
+Star starOf(Id v,
   const std::vector<Tet>& tets,
   const TetStars& stars,
-  const std::vector<Vec3>& directions,
-  double box,
-  const SurfaceProjection* project,
-  Vec3& normal,
-  std::vector<Vec3>& positions)
+  const std::vector<Vec3>& positions)
 {
-  const Vec3 x0 = positions[v];
-  double distance = 0;
-  int neighbours = 0;
-  std::vector<Id> around;
+  Star star;
+  star.x0 = positions[v];
   for (Id i = stars.Offsets[v]; i < stars.Offsets[v + 1]; ++i)
   {
     for (Id u : tets[stars.Tets[i]])
     {
       if (u != v)
       {
-        around.push_back(u);
+        star.around.push_back(u);
       }
     }
   }
-  std::sort(around.begin(), around.end());
-  around.erase(std::unique(around.begin(), around.end()), around.end());
-  for (Id u : around)
+  std::sort(star.around.begin(), star.around.end());
+  star.around.erase(std::unique(star.around.begin(), star.around.end()), star.around.end());
+  for (Id u : star.around)
   {
-    const Vec3 d = positions[u] - x0;
-    distance += std::sqrt(dot(d, d));
-    ++neighbours;
+    star.meanDistance += norm(positions[u] - star.x0) / static_cast<double>(star.around.size());
   }
-  const double h = neighbours > 0 ? box * distance / neighbours : 0.0;
-  if (!(h > 0))
-  {
-    return false;
-  }
+  star.current = smallestStarVolume(v, star.x0, tets, stars, positions);
+  return star;
+}
+
+/// The max-min step of v in the span of `directions` within its box (none when it is no
+/// better), then shortened (halved, at most MaxStepHalvings times) until it ends off every other
+/// point of the star and, projected by `project`, still raises the smallest volume (see the
+/// header). Returns whether it found one: `x` and `value` (6 x the new smallest volume).
+bool candidateStep(Id v,
+  const Star& star,
+  const std::vector<Tet>& tets,
+  const TetStars& stars,
+  const std::vector<Vec3>& directions,
+  double box,
+  const SurfaceProjection* project,
+  const std::vector<Vec3>& positions,
+  Vec3& x,
+  double& value)
+{
+  const double h = box * star.meanDistance;
   const int k = static_cast<int>(directions.size());
   std::vector<MaxMinRow> rows;
   rows.reserve(stars.Offsets[v + 1] - stars.Offsets[v]);
-  double current = std::numeric_limits<double>::infinity();
   for (Id i = stars.Offsets[v]; i < stars.Offsets[v + 1]; ++i)
   {
     const Tet& t = tets[stars.Tets[i]];
@@ -152,12 +164,11 @@ bool step(Id v,
     {
       row.a[j] = h * dot(f.gradient, directions[j]);
     }
-    row.b = dot(f.gradient, x0 - f.base);
-    current = std::min(current, row.b);
+    row.b = dot(f.gradient, star.x0 - f.base);
     rows.push_back(row);
   }
   const MaxMinResult best = maximizeMinimum(rows, k);
-  if (!best.ok || !(best.value > current))
+  if (!best.ok || !(best.value > star.current))
   {
     return false;
   }
@@ -166,38 +177,90 @@ bool step(Id v,
   {
     step = step + (h * best.s[j]) * directions[j];
   }
-  // Never onto another point (see the header): shorter steps while the new position is that
-  // close to one; any shorter step is better than none, because the smallest volume is concave.
-  const double gap = CollapseGap * (distance / neighbours);
-  const auto nearest = [&](const Vec3& x)
+  const double gap = CollapseGap * star.meanDistance;
+  const auto nearest = [&](const Vec3& y)
   {
     double closest = std::numeric_limits<double>::infinity();
-    for (Id u : around)
+    for (Id u : star.around)
     {
-      closest = std::min(closest, norm(positions[u] - x));
+      closest = std::min(closest, norm(positions[u] - y));
     }
     return closest;
   };
-  const bool apartBefore = nearest(x0) > gap;
-  Vec3 n{ 0, 0, 0 };
-  Vec3 x = x0 + step;
-  for (int halving = 0;; ++halving)
+  const bool apartBefore = nearest(star.x0) > gap;
+  std::vector<Vec3> unused;
+  for (int halving = 0; halving <= MaxStepHalvings; ++halving, step = 0.5 * step)
   {
-    x = project ? (*project)(x0 + step, n) : x0 + step;
-    if (!apartBefore || nearest(x) > gap || halving == MaxStepHalvings)
+    x = project ? (*project)(star.x0 + step, unused) : star.x0 + step;
+    if (apartBefore && !(nearest(x) > gap))
     {
-      break;
+      continue;
     }
-    step = 0.5 * step;
+    // Without the projection any shorter step raises it too: the smallest volume is concave.
+    value = smallestStarVolume(v, x, tets, stars, positions);
+    if (value > star.current)
+    {
+      return true;
+    }
   }
-  if ((apartBefore && !(nearest(x) > gap)) || (project && !(dot(n, n) > 0)) ||
-      (project && !(smallestStarVolume(v, x, tets, stars, positions) > current)))
+  return false;
+}
+
+/// One local step at v: the max-min position in its box, or v's own when that is no better.
+/// A Surface point (`project` set) tries the plane of each normal the projection gives at its
+/// position (inside a triangle its plane; at a side or corner each triangle's there and their
+/// mean), each step projected onto the surface, and takes the best. Returns whether v moved.
+bool step(Id v,
+  const std::vector<Tet>& tets,
+  const TetStars& stars,
+  const std::vector<Vec3>& directions,
+  double box,
+  const SurfaceProjection* project,
+  std::vector<Vec3>& positions)
+{
+  const Star star = starOf(v, tets, stars, positions);
+  if (!(star.meanDistance > 0))
   {
     return false;
   }
-  normal = n;
-  positions[v] = x;
-  return true;
+  Vec3 x{ 0, 0, 0 }, bestX{ 0, 0, 0 };
+  double value = 0, bestValue = -std::numeric_limits<double>::infinity();
+  bool moved = false;
+  if (!project)
+  {
+    moved =
+      candidateStep(v, star, tets, stars, directions, box, nullptr, positions, bestX, bestValue);
+  }
+  else
+  {
+    std::vector<Vec3> normals;
+    (*project)(star.x0, normals);
+    for (const Vec3& normal : normals)
+    {
+      if (dot(normal, normal) > 0 &&
+          candidateStep(v,
+            star,
+            tets,
+            stars,
+            directionsOf({ PointFreedom::Surface, normal }),
+            box,
+            project,
+            positions,
+            x,
+            value) &&
+          value > bestValue)
+      {
+        moved = true;
+        bestX = x;
+        bestValue = value;
+      }
+    }
+  }
+  if (moved)
+  {
+    positions[v] = bestX;
+  }
+  return moved;
 }
 } // namespace
 
@@ -294,21 +357,15 @@ LocalUntanglingReport untangleLocally(const std::vector<Tet>& tets,
     for (Id v : sweep)
     {
       const bool onSurface = freedom[v].kind == PointFreedom::Surface;
-      Vec3 normal{ 0, 0, 0 };
       if (!step(v,
             tets,
             stars,
             directions[v],
             options.box,
             onSurface ? &options.surface : nullptr,
-            normal,
             positions))
       {
         continue;
-      }
-      if (onSurface)
-      {
-        directions[v] = directionsOf({ PointFreedom::Surface, normal });
       }
       ++report.steps;
       for (Id i = stars.Offsets[v]; i < stars.Offsets[v + 1]; ++i)

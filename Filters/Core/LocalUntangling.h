@@ -32,9 +32,13 @@
 //   is not monotone over a sweep (a step may flip a neighbour's tet), so the positions with the
 //   fewest inverted tets seen after any sweep are the result (never worse than the input).
 // - Surface points (PointFreedom::Surface, a warp's boundary points on the target surface) step
-//   in their tangent plane like Plane points, then onto the surface (`surface`); the step is
-//   taken only when the star's smallest volume at the projected point is still higher, and the
-//   tangent plane of the next step is the surface's at the new point. Measured on the eight
+//   like Plane points in the plane of each normal the projection (`surface`) gives at their
+//   position, each step then onto the surface, and the best is taken; a step is taken only
+//   when the star's smallest volume at the projected point is still higher (else it is
+//   halved, at most 10 times). A point on a target edge (a boundary curve usually runs along
+//   them) thus steps in either triangle's plane. In the mean tangent plane alone, the
+//   projection moved such a point of the eight by 5 % of its step, off the program's optimum,
+//   every step was refused, and its flat tets stayed. Measured on the eight
 //   with 48 anchors into its copy bent by 0.6 rad (the composed warp, 273,848 tets, 38,675
 //   inverted): with the boundary held the sweeps leave 234; see WarpUntangling.h for the
 //   figures with it sliding.

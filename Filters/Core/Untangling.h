@@ -126,9 +126,11 @@ struct PointFreedom
   Vec3 axis{ 0, 0, 0 }; ///< Line: the direction, Plane and Surface: the normal (any length > 0)
 };
 
-/// The point of the surface that Surface points slide on closest to `x`, and the surface's
-/// normal there (any length > 0; the direction of the next step's tangent plane).
-using SurfaceProjection = std::function<Vec3(const Vec3& x, Vec3& normal)>;
+/// The point of the surface that Surface points slide on closest to `x`, and in `normals` the
+/// normals (any length > 0) of the planes a point there may step in: on a triangulated surface
+/// the triangle's inside a triangle, and on a side or at a corner each triangle's there and
+/// their mean (a step in one triangle's plane towards another would be projected back).
+using SurfaceProjection = std::function<Vec3(const Vec3& x, std::vector<Vec3>& normals)>;
 
 /// The input checks of untangle (sizes alike, sliding axes non-zero, tet points in range,
 /// reference tets positive, positions finite): a message naming the first problem, or empty.

@@ -64,11 +64,12 @@ std::vector<PointFreedom> warpPointFreedom(const ModelComplex& source,
   {
     const bool anchor =
       v < static_cast<Id>(source.anchorOfPoint.size()) && source.anchorOfPoint[v] != InvalidId;
-    Vec3 normal{ 0, 0, 0 };
-    settings.targetSurface(warped[v], normal);
-    if (!anchor && !source.mesh.vertexTets(v).empty() && dot(normal, normal) > 0)
+    std::vector<Vec3> normals;
+    settings.targetSurface(warped[v], normals);
+    if (!anchor && !source.mesh.vertexTets(v).empty() && !normals.empty() &&
+        dot(normals[0], normals[0]) > 0)
     {
-      freedom[v] = { PointFreedom::Surface, normal };
+      freedom[v] = { PointFreedom::Surface, normals[0] };
     }
   }
   return freedom;

@@ -103,12 +103,25 @@
 //   within about one edge ring (the two models' curves leave them in different directions,
 //   Core README.md), flips a few surface triangles (hand 46 of 33,166, eight 4 of 5,954), and
 //   no interior move unfolds a tet on a flipped triangle or under a turned surface. Measured
-//   (crossvol map, 2026-12-23, sweeps only, `--untangling-regions 0`): the hand with 21 anchors
-//   into its bent copy (556,846 tets, 50,231 composed folds) 12,092 -> **132** after the
-//   sweeps (14.6 s -> 5.0 s), boundary fit 1.0e-16 either way; the eight with 48 anchors into
-//   its copy bent by 0.6 rad (273,848 tets, 38,675) 234 -> 60 (4.5 s). Sliding in the tangent
-//   plane without projecting left 125 and 29 but a boundary fit of 1,007 and 0.0035 of the
-//   diagonal. The boundary patches' correspondence is no longer exact where points slid
+//   with crossvol map (2026-12-23; the hand with 21 anchors into its bent copy, 556,846 tets,
+//   about 50,100 composed folds; the eight with 48 anchors into its copy bent by 0.6 rad,
+//   273,848 tets, about 38,600), folds left by the sweeps alone / after the three regions:
+//   | rule | hand | eight |
+//   |---|---|---|
+//   | boundary held (before) | 12,092 / 945 (1,350 s) | 234 / 22 (447 s) |
+//   | sliding in the closest triangle's plane, projected | 132 / 105 (518 s) | 60 / 31 |
+//   | and no step onto another point (LocalUntangling.h) | 86 / - | 40 / - |
+//   | and at a side or corner the interpolated normal's plane | 41 / 41 (439 s) | 30 / 23 |
+//   | and there the best of each triangle's plane and it (kept) | 186 / **174** (368 s) | 26 /
+//   **13** (261 s) | Sliding in the tangent plane without projecting left 125 and 29 after the
+//   sweeps but a boundary fit of 1,007 and 0.0035 of the diagonal; the interpolated normals
+//   everywhere 7,033 and 7; the interpolated normal's plane first and the triangles' only when it
+//   fails, 2,081 and 22. So the sweeps' outcome depends chaotically on the rule (the order of moves
+//   and the stall rule decide where they stop): the figures of nearly equal rules differ by large
+//   factors, and the kept rule is the one that unfolds what the others cannot (the eight's
+//   last boundary tets, three curve points made collinear on a target edge, are gone with it)
+//   rather than the lowest single figure. The boundary fit stays 1.0e-16 (hand) and 6.9e-17
+//   (eight). The boundary patches' correspondence is no longer exact where points slid
 //   (largestSkeletonMove counts the boundary patches' points too).
 // - First region (both methods): 4 vertex rings around the inverted tets instead of untangle's 2.
 //   The warp's folds lie along the whole skeleton, and a 2-ring region's held rim leaves too little

@@ -200,9 +200,9 @@ TEST(LocalUntangling, SlidingPointsStayOnTheirLineOrPlane)
 namespace
 {
 /// The closest point of the unit sphere and its normal there (a SurfaceProjection).
-Vec3 ontoUnitSphere(const Vec3& x, Vec3& normal)
+Vec3 ontoUnitSphere(const Vec3& x, std::vector<Vec3>& normals)
 {
-  normal = x;
+  normals = { x };
   return (1.0 / std::sqrt(dot(x, x))) * x;
 }
 
@@ -214,10 +214,10 @@ std::vector<Vec3> boundaryPushedAlongTheSphere(const TetMesh& mesh,
   std::vector<Id>& pushed)
 {
   std::vector<Vec3> points = mesh.points();
-  Vec3 normal;
+  std::vector<Vec3> normals;
   for (Id v : mesh.boundaryVertices())
   {
-    points[v] = ontoUnitSphere(points[v], normal);
+    points[v] = ontoUnitSphere(points[v], normals);
   }
   std::vector<char> near(static_cast<std::size_t>(mesh.numberOfPoints()), 0);
   for (Id v : mesh.boundaryVertices())
@@ -243,7 +243,7 @@ std::vector<Vec3> boundaryPushedAlongTheSphere(const TetMesh& mesh,
         near[u] = 1;
       }
     }
-    points[v] = ontoUnitSphere(points[neighbour] + 0.5 * (points[neighbour] - points[v]), normal);
+    points[v] = ontoUnitSphere(points[neighbour] + 0.5 * (points[neighbour] - points[v]), normals);
     pushed.push_back(v);
   }
   return points;

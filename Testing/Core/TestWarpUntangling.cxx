@@ -270,9 +270,9 @@ TEST_P(WarpUntanglingMethods, NoRegionsMeansTheSweepsAtMost)
 
 namespace
 {
-/// The closest point of the surface of the cube [0, 2]^3 to x, and the normal of its face there
-/// (a SurfaceProjection for the grid's identity warp).
-Vec3 ontoCubeSurface(const Vec3& x, Vec3& normal)
+/// The closest point of the surface of the cube [0, 2]^3 to x, and the normals of the faces
+/// there (a SurfaceProjection for the grid's identity warp).
+Vec3 ontoCubeSurface(const Vec3& x, std::vector<Vec3>& normals)
 {
   Vec3 closest = x;
   bool inside = true;
@@ -296,8 +296,16 @@ Vec3 ontoCubeSurface(const Vec3& x, Vec3& normal)
   {
     closest[axis] = closest[axis] < 1.0 ? 0.0 : 2.0;
   }
-  normal = { 0, 0, 0 };
-  normal[axis] = 1;
+  normals.clear();
+  for (int k = 0; k < 3; ++k)
+  {
+    if (closest[k] == 0.0 || closest[k] == 2.0)
+    {
+      Vec3 normal{ 0, 0, 0 };
+      normal[k] = closest[k] == 0.0 ? -1.0 : 1.0;
+      normals.push_back(normal);
+    }
+  }
   return closest;
 }
 
@@ -417,8 +425,8 @@ TEST(WarpUntangling, SlidingOnTheTargetSurfaceUndoesFlippedSurfaceTriangles)
   expectUntangled(report.untangling, warped, invertedBefore);
   for (Id v : mesh.boundaryVertices())
   {
-    Vec3 normal;
-    ASSERT_EQ(ontoCubeSurface(warped[v], normal), warped[v])
+    std::vector<Vec3> normals;
+    ASSERT_EQ(ontoCubeSurface(warped[v], normals), warped[v])
       << "boundary point " << v << " left the surface";
   }
   for (Id v = 0; v < mesh.numberOfPoints(); ++v)

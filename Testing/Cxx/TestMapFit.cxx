@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace crossvol;
@@ -53,28 +54,45 @@ TEST(MapFit, TheTargetSurfacesProjectionAndItsNormals)
   EXPECT_TRUE(solid.isOutside({ 1.5, 0.5, 0.5 }, 1e-9));
   EXPECT_FALSE(solid.isOutside({ 0.5, 0.5, 0.5 }, 1e-9));
 
-  // Above the top face, inside one of its triangles: the point below it, the face's normal.
-  Vec3 normal;
-  Vec3 closest = solid.closestBoundaryPoint({ 0.6, 0.3, 1.2 }, normal);
+  // Above the top face, inside one of its triangles: the point below it, the face's normal
+  // only (its plane, in which a step needs no projection).
+  std::vector<Vec3> normals;
+  Vec3 closest = solid.closestBoundaryPoint({ 0.6, 0.3, 1.2 }, normals);
   EXPECT_NEAR(distance(closest, { 0.6, 0.3, 1.0 }), 0.0, 1e-15);
-  EXPECT_NEAR(distance(unit(normal), { 0, 0, 1 }), 0.0, 1e-15);
+  ASSERT_EQ(normals.size(), 1u);
+  EXPECT_NEAR(distance(unit(normals[0]), { 0, 0, 1 }), 0.0, 1e-15);
   // From inside, the same face.
-  closest = solid.closestBoundaryPoint({ 0.6, 0.3, 0.9 }, normal);
+  closest = solid.closestBoundaryPoint({ 0.6, 0.3, 0.9 }, normals);
   EXPECT_NEAR(distance(closest, { 0.6, 0.3, 1.0 }), 0.0, 1e-15);
-  EXPECT_NEAR(distance(unit(normal), { 0, 0, 1 }), 0.0, 1e-15);
+  ASSERT_EQ(normals.size(), 1u);
 
-  // Beyond the edge x = 1, z = 1: the point on the edge, a normal between the two faces' (one
-  // face's normal would leave a step towards the other face no way off the edge).
-  closest = solid.closestBoundaryPoint({ 1.2, 0.5, 1.2 }, normal);
+  // Beyond the edge x = 1, z = 1: the point on the edge; both faces' normals (one face's plane
+  // alone would leave a step towards the other face no way off the edge), and last a mean
+  // between them.
+  const auto has = [&](const Vec3& direction)
+  {
+    return std::any_of(normals.begin(),
+      normals.end(),
+      [&](const Vec3& normal) { return distance(unit(normal), direction) < 1e-12; });
+  };
+  closest = solid.closestBoundaryPoint({ 1.2, 0.5, 1.2 }, normals);
   EXPECT_NEAR(distance(closest, { 1.0, 0.5, 1.0 }), 0.0, 1e-15);
-  const Vec3 n = unit(normal);
-  EXPECT_GT(n[0], 0.3);
-  EXPECT_GT(n[2], 0.3);
-  EXPECT_LT(std::abs(n[1]), 0.5);
-  // Beyond the corner (1, 1, 1): the corner, a normal with all three components positive.
-  closest = solid.closestBoundaryPoint({ 1.1, 1.2, 1.3 }, normal);
+  ASSERT_EQ(normals.size(), 3u);
+  EXPECT_TRUE(has({ 1, 0, 0 }));
+  EXPECT_TRUE(has({ 0, 0, 1 }));
+  const Vec3 mean = unit(normals.back());
+  EXPECT_GT(mean[0], 0.3);
+  EXPECT_GT(mean[2], 0.3);
+  EXPECT_LT(std::abs(mean[1]), 0.5);
+  // Beyond the corner (1, 1, 1): the corner, its triangles' normals, among them the three
+  // faces', and last a mean with all three components positive.
+  closest = solid.closestBoundaryPoint({ 1.1, 1.2, 1.3 }, normals);
   EXPECT_NEAR(distance(closest, { 1.0, 1.0, 1.0 }), 0.0, 1e-15);
-  EXPECT_GT(normal[0], 0.0);
-  EXPECT_GT(normal[1], 0.0);
-  EXPECT_GT(normal[2], 0.0);
+  EXPECT_GE(normals.size(), 4u);
+  EXPECT_TRUE(has({ 1, 0, 0 }));
+  EXPECT_TRUE(has({ 0, 1, 0 }));
+  EXPECT_TRUE(has({ 0, 0, 1 }));
+  EXPECT_GT(normals.back()[0], 0.0);
+  EXPECT_GT(normals.back()[1], 0.0);
+  EXPECT_GT(normals.back()[2], 0.0);
 }
