@@ -164,8 +164,9 @@ public:
   /// the composed warp (default 3; 0: none, so the local method stops after its sweeps, and with
   /// GlobalUntangling, which has no sweeps, the composed warp stays as it is). Each region costs
   /// more than the one before: on the hand with 21 anchors (557k tets after the Peeler's
-  /// coarsening) the sweeps leave 9,950 folds in 15 s and three regions 2,396 after 575 s; on the
-  /// cube the sweeps take all 110 and no region runs (crossvol::WarpUntanglingOptions).
+  /// coarsening, the surface sliding) the sweeps leave 186 of 50,058 folds in 9.4 s and three
+  /// regions 174 after 368 s; on the cube the sweeps take all 276 and no region runs
+  /// (crossvol::WarpUntanglingOptions).
   vtkSetClampMacro(MaximumUntanglingRegions, int, 0, 8);
   vtkGetMacro(MaximumUntanglingRegions, int);
   ///@}
