@@ -258,6 +258,15 @@ std::string describeUntangling(const UntanglingReport& report)
   text << report.invertedBefore << " inverted tets, " << report.invertedAfterLocal << " after the first local sweeps ("
        << report.localSweeps << " sweeps in all, " << report.localSeconds << " s), " << report.invertedAfter
        << " after " << report.regions << " global regions (" << report.seconds << " s in all)";
+  if (report.regions > 0)
+  {
+    // Why regions leave folds: held tets, refused retries, stalled schedules.
+    text << "; regions: " << report.invertedFixed << " inverted with four held points, "
+         << report.groups << " groups in the last, " << report.iterations << " eps updates and "
+         << report.innerIterations << " L-BFGS iterations, " << report.stalled
+         << " schedules stalled, " << report.retries << " retries (" << report.retriesKept
+         << " kept)";
+  }
   return text.str();
 }
 
