@@ -7,6 +7,7 @@
 #include <vtkCellData.h>
 #include <vtkCellLocator.h>
 #include <vtkDoubleArray.h>
+#include <vtkIdList.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
@@ -39,10 +40,7 @@ TargetSolid::TargetSolid(const TetMesh& target)
     points->SetPoint(v, target.point(v).data());
   }
   vtkNew<vtkCellArray> triangles;
-  const Id n = target.numberOfPoints();
-  this->VertexNormals.assign(static_cast<std::size_t>(n), Vec3{ 0, 0, 0 });
-  this->TriangleOffsets.assign(static_cast<std::size_t>(n) + 1, 0);
-  std::vector<Triangle> corners;
+  this->VertexNormals.assign(static_cast<std::size_t>(target.numberOfPoints()), Vec3{ 0, 0, 0 });
   for (Id f : target.boundaryFaces())
   {
     const Triangle tri = target.orientedBoundaryFace(f);
@@ -54,28 +52,13 @@ TargetSolid::TargetSolid(const TetMesh& target)
     for (Id v : tri)
     {
       this->VertexNormals[v] = this->VertexNormals[v] + normal;
-      ++this->TriangleOffsets[v + 1];
     }
     const double length = norm(normal);
     this->TriangleNormals.push_back(length > 0 ? (1.0 / length) * normal : normal);
-    corners.push_back(tri);
-  }
-  // Each point's triangles (cell ids of Surface, ascending), for the normals at a side or corner.
-  for (Id v = 0; v < n; ++v)
-  {
-    this->TriangleOffsets[v + 1] += this->TriangleOffsets[v];
-  }
-  this->PointTriangles.resize(static_cast<std::size_t>(this->TriangleOffsets.back()));
-  std::vector<Id> next(this->TriangleOffsets.begin(), this->TriangleOffsets.end() - 1);
-  for (std::size_t t = 0; t < corners.size(); ++t)
-  {
-    for (Id v : corners[t])
-    {
-      this->PointTriangles[next[v]++] = static_cast<Id>(t);
-    }
   }
   this->Surface->SetPoints(points);
   this->Surface->SetPolys(triangles);
+  this->Surface->BuildLinks(); // each point's triangles, for the normals at a side or corner
   this->Locator->SetDataSet(this->Surface);
   this->Locator->BuildLocator();
   // The surface is the boundary of a tet mesh, hence closed: skip the filter's own check.
@@ -144,16 +127,19 @@ Vec3 TargetSolid::closestBoundaryPoint(const Vec3& p, std::vector<Vec3>& normals
     {
       continue;
     }
-    const auto begin = this->PointTriangles.begin() + this->TriangleOffsets[ids[k]];
-    const auto end = this->PointTriangles.begin() + this->TriangleOffsets[ids[k] + 1];
+    vtkNew<vtkIdList> cells;
+    this->Surface->GetPointCells(ids[k], cells);
+    std::vector<Id> at(cells->begin(), cells->end());
+    std::sort(at.begin(), at.end());
     std::vector<Id> common;
     if (first)
     {
-      common.assign(begin, end);
+      common.swap(at);
     }
     else
     {
-      std::set_intersection(around.begin(), around.end(), begin, end, std::back_inserter(common));
+      std::set_intersection(
+        around.begin(), around.end(), at.begin(), at.end(), std::back_inserter(common));
     }
     around.swap(common);
     first = false;

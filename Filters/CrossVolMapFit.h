@@ -48,8 +48,6 @@ private:
   double Diagonal = 0;
   std::vector<Vec3> VertexNormals;   ///< per target point, area-weighted (zero off the boundary)
   std::vector<Vec3> TriangleNormals; ///< per surface triangle (cell of Surface), unit
-  std::vector<Id> TriangleOffsets;   ///< per target point: its triangles in PointTriangles
-  std::vector<Id> PointTriangles;
   vtkNew<vtkPolyData> Surface;
   vtkNew<vtkCellLocator> Locator;
   vtkNew<vtkSelectEnclosedPoints> Enclosed;
