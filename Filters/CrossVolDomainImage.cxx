@@ -255,9 +255,11 @@ std::string describeUntangling(const UntanglingReport& report)
 {
   std::ostringstream text;
   text.precision(3);
-  text << report.invertedBefore << " inverted tets, " << report.invertedAfterLocal << " after the first local sweeps ("
-       << report.localSweeps << " sweeps in all, " << report.localSeconds << " s), " << report.invertedAfter
-       << " after " << report.regions << " global regions (" << report.seconds << " s in all)";
+  text << report.invertedBefore << " inverted tets, " << report.invertedAfterLocal
+       << " after the first local sweeps (" << report.localSweeps << " sweeps in all, "
+       << report.localKicks << " kicks of which " << report.localKicksKept << " kept, "
+       << report.localSeconds << " s), " << report.invertedAfter << " after " << report.regions
+       << " global regions (" << report.seconds << " s in all)";
   if (report.regions > 0)
   {
     // Why regions leave folds: held tets, refused retries, stalled schedules.
@@ -324,6 +326,7 @@ std::string mapOntoTemplate(const ModelComplex& model,
     UntanglingOptions options;
     options.maxRegions =
       untangling == ImageUntangling::Global ? MaxUntanglingRegions : -1; // the sweeps only
+    options.localKicks = ImageLocalKicks;                                // see the header
     image.untangling = crossvol::untangle(mesh.tets(), mesh.points(), image.domain,
       untanglingFreedom(model, psi, image), options, progressOf(algorithm, middle, end));
     algorithm->SetProgressText((name + ": " + describeUntangling(image.untangling)).c_str());

@@ -40,9 +40,10 @@
  * slower: WarpUntangling.h has the measurements). The source tets are the reference shapes and
  * every anchor stays fixed, so anchors stay exact. The other source boundary points (already on
  * the target surface) slide on the target surface in the local sweeps (SlideSurface, default
- * on: each step is projected back onto it, so the boundary fit stays at rounding level; on the
- * hand with 21 anchors 174 of its 50,058 composed folds are left instead of 945) and are held
- * by Garanzha's regions. Interior skeleton points (curves, patches) are free by default:
+ * on: each step is projected back onto it, so the boundary fit stays at rounding level) and are
+ * held by Garanzha's regions. When the sweeps stall they are kicked (random shifts of the folded
+ * tets' points, LocalUntangling.h): on the hand with 21 anchors all 50,100 composed folds go in
+ * 7.1 s, and no region runs. Interior skeleton points (curves, patches) are free by default:
  * measured (before the local method, so with what GlobalUntangling does) on the centred sphere
  * (sphere-4+centre, 26735 source tets into 12373, four C-polys),
  * the composed warp has 251 inverted tets; untangling with the skeleton free takes them to 0 in
@@ -164,9 +165,9 @@ public:
   /// the composed warp (default 3; 0: none, so the local method stops after its sweeps, and with
   /// GlobalUntangling, which has no sweeps, the composed warp stays as it is). Each region costs
   /// more than the one before: on the hand with 21 anchors (557k tets after the Peeler's
-  /// coarsening, the surface sliding) the sweeps leave 186 of 50,058 folds in 9.4 s and three
-  /// regions 174 after 368 s; on the cube the sweeps take all 276 and no region runs
-  /// (crossvol::WarpUntanglingOptions).
+  /// coarsening, the surface sliding, before the kicks) the sweeps left 186 of 50,058 folds in
+  /// 9.4 s and three regions 174 after 368 s; with the kicks the sweeps take all of them, as on
+  /// the cube, and no region runs (crossvol::WarpUntanglingOptions).
   vtkSetClampMacro(MaximumUntanglingRegions, int, 0, 8);
   vtkGetMacro(MaximumUntanglingRegions, int);
   ///@}

@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 #include <string>
 
 namespace crossvol
@@ -262,6 +263,64 @@ bool step(Id v,
   }
   return moved;
 }
+/// A uniform number in [-1, 1) from `random` (the same sequence on every platform, unlike
+/// std::uniform_real_distribution).
+double uniformSigned(std::mt19937& random)
+{
+  return (static_cast<double>(random()) + 0.5) / 2147483648.0 - 1.0;
+}
+
+/// A kick (see the header): shifts every movable point of the inverted tets at random, each
+/// coordinate by up to `size` times its mean distance to its star; sliding points within their
+/// line or plane, surface points in the tangent plane of their first normal and then onto the
+/// surface. Returns the points it moved.
+std::vector<Id> kick(const std::vector<Id>& invertedTets,
+  const std::vector<Tet>& tets,
+  const TetStars& stars,
+  const std::vector<std::vector<Vec3>>& directions,
+  const std::vector<PointFreedom>& freedom,
+  const SurfaceProjection& surface,
+  double size,
+  std::mt19937& random,
+  std::vector<Vec3>& positions)
+{
+  std::vector<Id> points;
+  for (Id t : invertedTets)
+  {
+    for (Id v : tets[t])
+    {
+      if (!directions[v].empty())
+      {
+        points.push_back(v);
+      }
+    }
+  }
+  std::sort(points.begin(), points.end());
+  points.erase(std::unique(points.begin(), points.end()), points.end());
+  std::vector<Vec3> normals;
+  for (Id v : points)
+  {
+    const double reach = size * starOf(v, tets, stars, positions).meanDistance;
+    Vec3 shift{ 0, 0, 0 };
+    for (const Vec3& direction : directions[v])
+    {
+      shift = shift + (reach * uniformSigned(random)) * direction;
+    }
+    if (freedom[v].kind != PointFreedom::Surface)
+    {
+      positions[v] = positions[v] + shift;
+      continue;
+    }
+    // In the tangent plane at the point's current place (its freedom's axis is the normal at
+    // its input position), then onto the surface.
+    surface(positions[v], normals);
+    const Vec3 n = !normals.empty() && dot(normals[0], normals[0]) > 0
+                     ? normalized(normals[0])
+                     : normalized(freedom[v].axis);
+    positions[v] = surface(positions[v] + shift - dot(shift, n) * n, normals);
+  }
+  return points;
+}
 } // namespace
 
 LocalUntanglingReport untangleLocally(const std::vector<Tet>& tets,
@@ -320,16 +379,86 @@ LocalUntanglingReport untangleLocally(const std::vector<Tet>& tets,
   report.invertedBefore = count;
   Id bestCount = count;
   std::vector<Vec3> best = positions;
-  int lastBest = 0;
+  int lastBest = 0;   // the sweep of the latest new best
+  int roundStart = 0; // the sweep the current round (the first, or a kick's) started after
+  int keptKick = 0;   // the latest kick whose round found a new best
+  std::mt19937 random(options.kickSeed);
+  const double sweepBound =
+    static_cast<double>(options.maxSweeps) * (1 + std::max(options.kicks, 0));
   std::vector<char> active(positions.size(), 0);
   std::vector<char> listed(tets.size(), 0);
-  while (count > 0 && report.sweeps < options.maxSweeps)
+  // The inverted tets are among `touched`: the list is rebuilt from it.
+  const auto listInverted = [&](const std::vector<Id>& touched)
   {
-    if (report.sweeps - lastBest >= options.stallSweeps)
+    invertedTets.clear();
+    for (Id t : touched)
     {
-      break;
+      if (inverted[t] && !listed[t])
+      {
+        listed[t] = 1;
+        invertedTets.push_back(t);
+      }
     }
-    if (progress && !progress(static_cast<double>(report.sweeps) / options.maxSweeps))
+    for (Id t : invertedTets)
+    {
+      listed[t] = 0;
+    }
+  };
+  // Recounts the tets around `moved` points after they moved.
+  const auto recount = [&](const std::vector<Id>& moved, std::vector<Id>& touched)
+  {
+    for (Id v : moved)
+    {
+      for (Id i = stars.Offsets[v]; i < stars.Offsets[v + 1]; ++i)
+      {
+        const Id t = stars.Tets[i];
+        const char now = isInverted(tets[t], positions) ? 1 : 0;
+        count += now - inverted[t];
+        inverted[t] = now;
+        touched.push_back(t);
+      }
+    }
+  };
+  while (count > 0)
+  {
+    const int inRound = report.sweeps - roundStart;
+    if (inRound >= options.maxSweeps ||
+        report.sweeps - std::max(lastBest, roundStart) >= options.stallSweeps)
+    {
+      if (report.kicks >= options.kicks)
+      {
+        break;
+      }
+      // A kick from the best positions (see the header): back to them, then the shift.
+      ++report.kicks;
+      std::vector<Id> changed;
+      for (std::size_t v = 0; v < positions.size(); ++v)
+      {
+        if (!(positions[v] == best[v]))
+        {
+          changed.push_back(static_cast<Id>(v));
+        }
+      }
+      positions = best;
+      std::vector<Id> touched = invertedTets;
+      recount(changed, touched);
+      listInverted(touched);
+      const std::vector<Id> shifted = kick(invertedTets,
+        tets,
+        stars,
+        directions,
+        freedom,
+        options.surface,
+        options.kickSize,
+        random,
+        positions);
+      touched = invertedTets;
+      recount(shifted, touched);
+      listInverted(touched);
+      roundStart = report.sweeps;
+      continue;
+    }
+    if (progress && !progress(static_cast<double>(report.sweeps) / sweepBound))
     {
       report.aborted = true;
       break;
@@ -354,10 +483,11 @@ LocalUntanglingReport untangleLocally(const std::vector<Tet>& tets,
     }
     std::sort(sweep.begin(), sweep.end());
     std::vector<Id> touched = invertedTets;
+    std::vector<Id> moved;
     for (Id v : sweep)
     {
       const bool onSurface = freedom[v].kind == PointFreedom::Surface;
-      if (!step(v,
+      if (step(v,
             tets,
             stars,
             directions[v],
@@ -365,34 +495,17 @@ LocalUntanglingReport untangleLocally(const std::vector<Tet>& tets,
             onSurface ? &options.surface : nullptr,
             positions))
       {
-        continue;
-      }
-      ++report.steps;
-      for (Id i = stars.Offsets[v]; i < stars.Offsets[v + 1]; ++i)
-      {
-        const Id t = stars.Tets[i];
-        const char now = isInverted(tets[t], positions) ? 1 : 0;
-        count += now - inverted[t];
-        inverted[t] = now;
-        touched.push_back(t);
+        ++report.steps;
+        moved.assign(1, v);
+        recount(moved, touched);
       }
     }
-    // The inverted tets are among those that were inverted or around a moved vertex.
-    invertedTets.clear();
-    for (Id t : touched)
-    {
-      if (inverted[t] && !listed[t])
-      {
-        listed[t] = 1;
-        invertedTets.push_back(t);
-      }
-    }
-    for (Id t : invertedTets)
-    {
-      listed[t] = 0;
-    }
+    listInverted(touched);
     if (count < bestCount)
     {
+      // A kick is kept when its round finds a new best (counted once per round).
+      report.kicksKept += report.kicks > keptKick ? 1 : 0;
+      keptKick = report.kicks;
       bestCount = count;
       best = positions;
       lastBest = report.sweeps;

@@ -52,7 +52,31 @@
 //   around 15 edges of length exactly 0 (6 of them between two boundary points). With the rule
 //   the sweeps alone leave 86 instead of 132 (4 edges of length 0 are left, from before the
 //   sweeps), on the eight with 48 anchors 40 instead of 60 (none).
-// - Bounded: `maxSweeps` sweeps, and it stops after `stallSweeps` sweeps without a new best.
+// - Kicks (`kicks`, off by default; the warp's untangling and the domain images turn them on,
+//   WarpUntangling.h, CrossVolDomainImage.h): when
+//   the sweeps stall, the movable points of the inverted tets of the best positions are shifted
+//   at random, each coordinate by up to `kickSize` (0.05) of the point's mean distance to its
+//   star (sliding points within their line or plane, surface points in their tangent plane and
+//   then onto the surface), and the sweeps go on from there with a stall count of their own. A
+//   round that ends with fewer inverted tets than the best gives the new best; the next kick
+//   starts from the best either way. Why: what the sweeps leave is a dead end of single-point
+//   steps, not a hard fold. On the hand with 21 anchors into its bent copy (the composed warp
+//   after the sweeps, 556,846 tets, 186 inverted) every leftover tet is exactly flat (volume
+//   -1e-24 to 0; 25 of them with two points at the same place), and each of their points alone
+//   can at best make its star's smallest volume 0 (a linear program per point, checked with
+//   scipy): flat tets are the program's optimum. Garanzha's regions do no better there (186 ->
+//   174 in 368 s): their energy holds the flat tets at det J of about -eps / 2 while eps shrinks.
+//   A random shift leaves the dead end. Measured on that warp with the boundary held (rings 0 =
+//   the points of the inverted tets only, 30 kicks): kick size 0.05 leaves 13 (12 of them with a
+//   held boundary point), 0.1 leaves 13-24, 0.3 leaves 20; shifting one or two rings around them
+//   too leaves 16-45 (0.05-0.3). The eight with 48 anchors into its copy bent by 0.6 rad: 26 -> 0
+//   after two kicks. Re-seating the points within 1-4 rings by mean value interpolation of the
+//   ring's map (a larger kick) took the eight to 0 too, but the hand from 186 to 977-3,805.
+//   In the whole map (crossvol map, the boundary sliding) the hand's sweeps end with 0 of 50,058
+//   composed folds after 2 kicks and the eight's with 0 of 38,654 after 1 (WarpUntangling.h).
+//   The seed is fixed, so a run is reproducible.
+// - Bounded: `maxSweeps` sweeps per round (the first and each kick's), a round stops after
+//   `stallSweeps` sweeps without a new best, and at most `kicks` kicks.
 #pragma once
 
 #include "Untangling.h"
@@ -67,6 +91,11 @@ struct LocalUntanglingOptions
   /// stop after this many sweeps without fewer inverted tets than the best
   int stallSweeps = LocalStallSweepsDefault;
   double box = 0.2;     ///< half width of the box, over the mean distance to the star's points
+  /// After the sweeps stall: at most this many kicks, each a random shift of the movable points
+  /// of the inverted tets of the best positions and then sweeps again (see above; 0: none).
+  int kicks = 0;
+  double kickSize = 0.05; ///< a kick's largest shift per coordinate, over the mean distance
+  unsigned kickSeed = 1;  ///< the kicks' random numbers (the same seed gives the same result)
   /// Where a Surface point's step ends (required when there are Surface points).
   SurfaceProjection surface;
 };
@@ -76,7 +105,9 @@ struct LocalUntanglingReport
   std::string error;     ///< non-empty: bad input (nothing moved)
   Id invertedBefore = 0; ///< exact orientation <= 0
   Id invertedAfter = 0;
-  int sweeps = 0;
+  int sweeps = 0;        ///< all rounds together (the first and one per kick)
+  int kicks = 0;         ///< kicks made
+  int kicksKept = 0;     ///< kicks whose round found fewer inverted tets than the best before it
   Id steps = 0;          ///< vertex moves taken
   bool aborted = false;  ///< the progress callback asked to stop (the best positions are kept)
   double seconds = 0;
@@ -84,7 +115,8 @@ struct LocalUntanglingReport
 
 /// Moves the free and sliding points of `positions` (`freedom` as in untangle) until no tet of
 /// `tets` is inverted or the bounds are reached; fixed points never move. Returns the positions
-/// with the fewest inverted tets seen. `progress` receives the fraction of maxSweeps done.
+/// with the fewest inverted tets seen. `progress` receives the fraction of the sweeps' bound
+/// done ((1 + kicks) maxSweeps).
 LocalUntanglingReport untangleLocally(const std::vector<Tet>& tets,
   std::vector<Vec3>& positions,
   const std::vector<PointFreedom>& freedom,

@@ -452,11 +452,14 @@ UntanglingReport untangle(const std::vector<Tet>& tets,
     LocalUntanglingOptions localOptions;
     localOptions.maxSweeps = options.localSweeps;
     localOptions.stallSweeps = options.localStallSweeps;
+    localOptions.kicks = options.localKicks;
     localOptions.surface = options.surface;
     const ProgressCallback localProgress = [&](double) { return !progress || progress(progressSoFar); };
     const LocalUntanglingReport local = untangleLocally(tets, positions, freedom, localOptions, localProgress);
     report.localSweeps += local.sweeps;
     report.localSteps += local.steps;
+    report.localKicks += local.kicks;
+    report.localKicksKept += local.kicksKept;
     report.localSeconds += local.seconds;
     report.invertedAfter = local.invertedAfter;
     return !local.aborted; // its input was checked above

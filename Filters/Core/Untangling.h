@@ -15,7 +15,8 @@
 // The energy itself, with its gradient, is in UntanglingEnergy.h.
 //
 // Decisions:
-// - Reference shape (first attempt): each tet's own shape in `reference` (for a domain image: the model's own
+// - Reference shape (first attempt): each tet's own shape in `reference` (for a domain image: the
+// model's own
 //   geometry), scaled uniformly so that the reference solid has the volume of the current one
 //   (|total signed volume| of `positions`): then D = 1 is reachable on average, and the volume
 //   term asks for the model's volume distribution rather than a uniform one.
@@ -65,7 +66,8 @@
 //   Sliding points taken by one group's retry are held by the later groups of the region, and
 //   each group starts from the positions the earlier groups left, so two groups never move the
 //   same point.
-// - Local sweeps first (`localSweeps`, LocalUntangling.h): per-vertex max-min-volume steps,
+// - Local sweeps first (`localSweeps`, LocalUntangling.h; with `localKicks` random kicks when
+//   they stall, which the warp and the domain images turn on): per-vertex max-min-volume steps,
 //   with the sliding points sliding, are cheap and take most folds; the regions below get what
 //   they leave (the fixed-vertex count invertedFixed is taken after them), and the sweeps run
 //   again before each larger region, from what the smaller one left. Measured on the eight
@@ -161,6 +163,8 @@ struct UntanglingOptions
   int localSweeps = 300;
   /// The local sweeps stop after this many sweeps without a new best (LocalUntangling.h).
   int localStallSweeps = LocalStallSweepsDefault;
+  /// Kicks of the local sweeps when they stall (LocalUntangling.h; 0: none), each time they run.
+  int localKicks = 0;
   /// At most this many regions (2, 4, 8, ... `rings`; 0: until the region holds everything;
   /// < 0: none, the local sweeps only).
   int maxRegions = 0;
@@ -177,6 +181,8 @@ struct UntanglingReport
   Id invertedAfterLocal = 0;  ///< inverted tets after the first local sweeps (= invertedBefore without)
   int localSweeps = 0;        ///< local sweeps run (LocalUntangling.h), before each region too
   Id localSteps = 0;          ///< vertex moves of the local sweeps
+  int localKicks = 0;         ///< kicks of the local sweeps (LocalUntangling.h)
+  int localKicksKept = 0;     ///< kicks that led to fewer inverted tets
   double localSeconds = 0;
   int regions = 0;            ///< regions optimized (see above)
   int iterations = 0;         ///< outer (eps) iterations, all regions together

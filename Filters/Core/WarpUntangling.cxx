@@ -87,6 +87,7 @@ WarpUntanglingReport untangleWarp(const ModelComplex& source,
   options.rings = 4;                     // see the header
   options.localSweeps = local ? 1500 : 0; // the same
   options.localStallSweeps = 200;          // the same
+  options.localKicks = local ? WarpLocalKicks : 0; // the same
   // untangle's maxRegions: 0 means "until the region holds everything", < 0 "none".
   options.maxRegions = settings.maxRegions > 0 ? settings.maxRegions : -1;
   // Local: the untangling reports over the first 80% of the progress, the shape sweeps the rest.

@@ -8,7 +8,8 @@
 //
 // Decisions:
 // Two methods (WarpUntanglingMethod), because on large models the better one never finishes:
-// - Local (the default): the local sweeps (LocalUntangling.h) take the folds out, Garanzha's
+// - Local (the default): the local sweeps (LocalUntangling.h, with kicks when they stall: see
+//   below) take the folds out, Garanzha's
 //   regions (4, 8, 16 rings, Untangling.h) get only what the sweeps leave, and the local shape
 //   improvement (LocalShapeImprovement.h) then takes out the slivers the sweeps made. Measured on
 //   cube -> larger sphere (8 corners + centre, stretched, 106,787 warped tets, 1,487 inverted
@@ -123,6 +124,21 @@
 //   rather than the lowest single figure. The boundary fit stays 1.0e-16 (hand) and 6.9e-17
 //   (eight). The boundary patches' correspondence is no longer exact where points slid
 //   (largestSkeletonMove counts the boundary patches' points too).
+// - Kicks (Local; WarpLocalKicks = 30, LocalUntangling.h): when the sweeps stall, the points of
+//   the inverted tets are shifted at random by up to 5 % of their star's size and the sweeps go
+//   on, at most 30 times. What the sweeps left (the table above) were dead ends of single-point
+//   steps, not hard folds: every leftover tet of the hand was exactly flat, each of its points
+//   alone could at best make it flat (its step's linear program's optimum), and Garanzha's
+//   regions could not leave that either (their energy holds flat tets at det J of about
+//   -eps / 2 while eps shrinks, so they took 186 -> 174 in 368 s). Measured with crossvol map
+//   (2026-12-24, same pairs and settings as the table): the hand's sweeps end with **0** of
+//   50,058 composed folds after 2 kicks (1,111 sweeps, 7.5 s), the eight's with **0** of 38,654
+//   after 1 kick (487 sweeps, 7.2 s), so no region runs and the shape sweeps follow (60 s and
+//   44 s). Anchor error and boundary fit stay at rounding level (4.4e-17 / 1.0e-16 and
+//   5.4e-17 / 6.9e-17). Tried first, on the swept warps saved with the boundary held: re-seating
+//   the points within 1-4 rings of each fold cluster by mean value interpolation of the ring's
+//   own map took the eight to 0 too but the hand from 186 to 977-3,805; kicks that shift one or
+//   two rings around the folds too, or by 10-30 %, left more (16-45 and 13-24 on the hand).
 // - First region (both methods): 4 vertex rings around the inverted tets instead of untangle's 2.
 //   The warp's folds lie along the whole skeleton, and a 2-ring region's held rim leaves too little
 //   room: on the centred sphere 2 rings took 15.8 s (79 eps updates), 4 rings 1.7 s (13), the same
@@ -165,6 +181,9 @@ enum class WarpUntanglingMethod
   Local, ///< local sweeps, Garanzha's regions for what they leave, local shape improvement
   Global ///< Garanzha's regions around every fold (see above)
 };
+
+/// Kicks of the local sweeps when they stall (LocalUntangling.h); see above.
+constexpr int WarpLocalKicks = 30;
 
 /// Garanzha's regions after the sweeps (4, 8, 16 rings) by default; see above.
 constexpr int WarpUntanglingRegionsDefault = 3;

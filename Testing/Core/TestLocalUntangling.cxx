@@ -4,7 +4,8 @@
 // (untangled, fixed points bit-identical), with sliding points (they stay on their line or
 // plane), with surface points (they undo flipped surface triangles and stay on the sphere), on the
 // mirrored boundary (stops by its stall rule, never worse), on bad input (refused), on a valid map
-// (left as it is) and when asked to stop.
+// (left as it is) and when asked to stop; kicks (a collapsed interior the sweeps alone cannot
+// leave; kicked points stay on their line, plane or surface).
 #include "LocalUntangling.h"
 #include "MaxMinProgram.h"
 
@@ -399,4 +400,116 @@ TEST(LocalUntangling, AValidMapIsLeftAsItIsAndAStopRequestMovesNothing)
   EXPECT_TRUE(stopped.aborted);
   EXPECT_EQ(stopped.sweeps, 0);
   EXPECT_EQ(points, before);
+}
+
+TEST(LocalUntangling, KicksLeaveTheDeadEndOfACollapsedInterior)
+{
+  // Every interior point of the deformed ball at the centre: every tet with two interior points
+  // is flat, and single-point steps stall (measured: 1,504 -> 297 in 229 sweeps). A kick shifts
+  // the points of the inverted tets at random and the sweeps go on; the kicked run must end
+  // untangled, with its kicks counted, reproducibly, and with the fixed points where they were.
+  const TetMesh mesh = ball();
+  const std::vector<char> fixed = boundaryFlags(mesh);
+  std::vector<Vec3> collapsed = deformed(mesh);
+  for (Id v = 0; v < mesh.numberOfPoints(); ++v)
+  {
+    collapsed[v] = fixed[v] ? collapsed[v] : Vec3{ 0, 0, 0 };
+  }
+  std::vector<Vec3> plain = collapsed;
+  LocalUntanglingOptions options;
+  const LocalUntanglingReport stalled =
+    untangleLocally(mesh.tets(), plain, freedomOfFlags(fixed), options);
+  std::printf("collapsed interior without kicks: inverted %d -> %d, %d sweeps\n",
+    stalled.invertedBefore,
+    stalled.invertedAfter,
+    stalled.sweeps);
+  ASSERT_GT(stalled.invertedAfter, 0) << "the case must be a dead end for the sweeps alone";
+  EXPECT_EQ(stalled.kicks, 0);
+  options.kicks = 30;
+  std::vector<Vec3> kicked = collapsed;
+  const LocalUntanglingReport report =
+    untangleLocally(mesh.tets(), kicked, freedomOfFlags(fixed), options);
+  std::printf("with kicks: inverted %d -> %d, %d sweeps, %d kicks (%d kept), %.3f s\n",
+    report.invertedBefore,
+    report.invertedAfter,
+    report.sweeps,
+    report.kicks,
+    report.kicksKept,
+    report.seconds);
+  EXPECT_EQ(report.invertedAfter, 0);
+  EXPECT_EQ(countNonPositive(mesh.tets(), kicked), 0);
+  EXPECT_GE(report.kicks, 1);
+  EXPECT_LE(report.kicks, options.kicks);
+  EXPECT_GE(report.kicksKept, 1);
+  EXPECT_LE(report.kicksKept, report.kicks);
+  for (Id v = 0; v < mesh.numberOfPoints(); ++v)
+  {
+    if (fixed[v])
+    {
+      ASSERT_EQ(kicked[v], collapsed[v]) << "fixed vertex " << v << " moved";
+    }
+  }
+  std::vector<Vec3> again = collapsed;
+  untangleLocally(mesh.tets(), again, freedomOfFlags(fixed), options);
+  EXPECT_EQ(again, kicked) << "the same seed must give the same result";
+}
+
+TEST(LocalUntangling, KicksKeepSlidingPointsOnTheirLinePlaneOrSurface)
+{
+  // The ball with its boundary on the unit sphere and sliding on it, its interior collapsed to
+  // the centre, half of the interior sliding too: a kick moves each point within its line
+  // (along x), plane (z = const) or the sphere, never off it.
+  const TetMesh mesh = ball();
+  const std::vector<char> boundary = boundaryFlags(mesh);
+  std::vector<Vec3> points = mesh.points();
+  std::vector<PointFreedom> freedom(points.size());
+  std::vector<Vec3> normals;
+  Id sliding = 0;
+  for (Id v = 0; v < mesh.numberOfPoints(); ++v)
+  {
+    if (boundary[v])
+    {
+      points[v] = ontoUnitSphere(points[v], normals);
+      freedom[v] = { PointFreedom::Surface, points[v] };
+      continue;
+    }
+    points[v] = Vec3{ 0, 0, 0 };
+    if (v % 2 == 0)
+    {
+      freedom[v] = ++sliding % 2 ? PointFreedom{ PointFreedom::Line, { 1, 0, 0 } }
+                                 : PointFreedom{ PointFreedom::Plane, { 0, 0, 1 } };
+    }
+  }
+  const std::vector<Vec3> before = points;
+  LocalUntanglingOptions options;
+  options.surface = ontoUnitSphere;
+  options.kicks = 5;
+  const LocalUntanglingReport report = untangleLocally(mesh.tets(), points, freedom, options);
+  std::printf("collapsed, %d interior points sliding, the boundary on the sphere: inverted %d -> "
+              "%d, %d kicks\n",
+    sliding,
+    report.invertedBefore,
+    report.invertedAfter,
+    report.kicks);
+  EXPECT_EQ(report.error, "");
+  EXPECT_GE(report.kicks, 1);
+  EXPECT_LT(report.invertedAfter, report.invertedBefore);
+  for (Id v = 0; v < mesh.numberOfPoints(); ++v)
+  {
+    switch (freedom[v].kind)
+    {
+      case PointFreedom::Line:
+        ASSERT_EQ(points[v][1], before[v][1]) << "line point " << v << " left its line";
+        ASSERT_EQ(points[v][2], before[v][2]) << "line point " << v << " left its line";
+        break;
+      case PointFreedom::Plane:
+        ASSERT_EQ(points[v][2], before[v][2]) << "plane point " << v << " left its plane";
+        break;
+      case PointFreedom::Surface:
+        ASSERT_NEAR(norm(points[v]), 1.0, 1e-15) << "surface point " << v << " left the sphere";
+        break;
+      default:
+        break;
+    }
+  }
 }
