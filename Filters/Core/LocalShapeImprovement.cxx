@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <thread>
 
 namespace crossvol
 {
@@ -260,6 +261,81 @@ Visit visit(const StarEnergy& energy, Id v, const Vec3& start, const LocalShapeO
 }
 } // namespace
 
+/// The sweep's points in colour classes: no two points of one class share a tet, so they can
+/// move at the same time (each reads only its star, which no other point of its class is in).
+/// Greedy, in id order: the classes, and so the result, do not depend on the thread count.
+std::vector<std::vector<Id>> independentClasses(const std::vector<Id>& points,
+  const std::vector<Tet>& tets,
+  const TetStars& star,
+  std::vector<int>& colour)
+{
+  std::vector<std::vector<Id>> classes;
+  std::vector<char> taken;
+  for (Id v : points)
+  {
+    taken.assign(classes.size() + 1, 0);
+    for (Id i = star.Offsets[v]; i < star.Offsets[v + 1]; ++i)
+    {
+      for (Id u : tets[star.Tets[i]])
+      {
+        if (u != v && colour[u] >= 0)
+        {
+          taken[static_cast<std::size_t>(colour[u])] = 1;
+        }
+      }
+    }
+    const int c = static_cast<int>(std::find(taken.begin(), taken.end(), 0) - taken.begin());
+    if (c == static_cast<int>(classes.size()))
+    {
+      classes.emplace_back();
+    }
+    colour[v] = c;
+    classes[static_cast<std::size_t>(c)].push_back(v);
+  }
+  for (Id v : points)
+  {
+    colour[v] = -1;
+  }
+  return classes;
+}
+
+/// Runs visitOne(v) for every point of `points` on up to `threads` threads; returns the sum of
+/// its results.
+template<typename Visitor>
+std::pair<Id, Id> forEachPoint(const std::vector<Id>& points,
+  std::size_t threads,
+  const Visitor& visitOne)
+{
+  threads = std::max<std::size_t>(1, std::min(threads, points.size() / 64 + 1));
+  std::vector<std::pair<Id, Id>> sums(threads, { 0, 0 });
+  const auto run = [&](std::size_t part)
+  {
+    for (std::size_t i = part; i < points.size(); i += threads)
+    {
+      const std::pair<Id, Id> r = visitOne(points[i]);
+      sums[part].first += r.first;
+      sums[part].second += r.second;
+    }
+  };
+  std::vector<std::thread> workers;
+  for (std::size_t part = 1; part < threads; ++part)
+  {
+    workers.emplace_back(run, part);
+  }
+  run(0);
+  for (std::thread& worker : workers)
+  {
+    worker.join();
+  }
+  std::pair<Id, Id> total{ 0, 0 };
+  for (const auto& sum : sums)
+  {
+    total.first += sum.first;
+    total.second += sum.second;
+  }
+  return total;
+}
+
 LocalShapeReport improveShapeLocally(const std::vector<Tet>& tets,
   const std::vector<Vec3>& reference,
   std::vector<Vec3>& positions,
@@ -315,24 +391,39 @@ LocalShapeReport improveShapeLocally(const std::vector<Tet>& tets,
   report.poorBefore = findPoor(report.worstBefore);
   report.poorAfter = report.poorBefore;
   report.worstAfter = report.worstBefore;
+  // Asked once: glibc reads /sys for it on every call.
+  static const unsigned machine = std::thread::hardware_concurrency();
+  const std::size_t threads = options.threads > 0 ? static_cast<std::size_t>(options.threads)
+                                                  : std::max(1u, std::min(8u, machine));
+  std::vector<int> colour(positions.size(), -1);
   while (report.sweeps < options.maxSweeps && report.poorAfter > 0)
   {
     ++report.sweeps;
-    Id significant = 0;
+    std::vector<Id> sweepPoints;
     for (std::size_t v = 0; v < positions.size(); ++v)
     {
-      if (!active[v])
+      if (active[v])
       {
-        continue;
+        sweepPoints.push_back(static_cast<Id>(v));
       }
-      const Id id = static_cast<Id>(v);
-      const Visit moved = visit(energy, id, positions[v], options);
-      if (moved.after < moved.before && energy.starIsPositive(id, moved.position))
+    }
+    // One colour class after the other, its points in parallel (see independentClasses).
+    Id significant = 0;
+    for (const std::vector<Id>& group : independentClasses(sweepPoints, tets, star, colour))
+    {
+      const auto visitOne = [&](Id v) -> std::pair<Id, Id>
       {
+        const Visit moved = visit(energy, v, positions[v], options);
+        if (!(moved.after < moved.before && energy.starIsPositive(v, moved.position)))
+        {
+          return { 0, 0 };
+        }
         positions[v] = { moved.position[0], moved.position[1], moved.position[2] };
-        ++report.moves;
-        significant += moved.after < (1.0 - options.tolerance) * moved.before ? 1 : 0;
-      }
+        return { 1, moved.after < (1.0 - options.tolerance) * moved.before ? 1 : 0 };
+      };
+      const std::pair<Id, Id> counts = forEachPoint(group, threads, visitOne);
+      report.moves += counts.first;
+      significant += counts.second;
     }
     report.poorAfter = findPoor(report.worstAfter);
     if (progress && !progress(static_cast<double>(report.sweeps) / options.maxSweeps))

@@ -30,6 +30,14 @@
 //   164,833 -> 338 and the poor tets 25,631 -> 7,121 in 30 sweeps (5.0 s, L2 1.1420 / 30.2); 10
 //   sweeps leave 9,400 poor tets (2.3 s, L2 1.1422 / 39.8). The mean hardly moves: the shape
 //   sweeps take out slivers, the bulk of the warp stays the composed MVC maps'.
+// - Parallel: a sweep's points fall into colour classes (greedy in id order) whose points share
+//   no tet, and a class's points move at the same time on `threads` threads; each reads only its
+//   own star, so the result is the same for any thread count (tested). The order is no longer
+//   plain id order, which changes the result a little. Measured on the eight with 48 anchors
+//   into its copy bent by 0.6 rad (the untangled warp, 273,848 tets, 193,049 poor): 39.2 s on
+//   one thread, 20.6 s on this machine's two, L2 stretch 1.1573 / 450 (1.1585 / 734 in id order).
+//   Also measured there: 10 sweeps 15.1 s for 1.193 mean; 2 Newton steps 20.7 s for 1.178;
+//   poorEnergy 20 or 50: 1.196 / 1.249 (all in id order, on one thread, under load).
 // - Bounded: `maxSweeps` sweeps, `newtonSteps` steps per visit, `lineSearchSteps` halvings per
 // step;
 //   a sweep that lowers no star's energy by more than `tolerance` (relative) ends the sweeps.
@@ -51,6 +59,7 @@ struct LocalShapeOptions
   int lineSearchSteps = 30;
   double tolerance =
     1e-3; ///< a move that lowers its star's energy by less (relative) does not count
+  int threads = 0; ///< threads per colour class (0: the machine's, at most 8; see above)
 };
 
 struct LocalShapeReport

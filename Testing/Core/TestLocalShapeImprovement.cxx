@@ -82,6 +82,30 @@ TEST(LocalShapeImprovement, ImprovesTheSweptBallAndKeepsItValid)
   }
 }
 
+TEST(LocalShapeImprovement, TheResultDoesNotDependOnTheThreadCount)
+{
+  // The points of a sweep move in colour classes whose points share no tet (in parallel within
+  // a class): one thread and three must give the same positions bit for bit.
+  const TetMesh mesh = ball();
+  const std::vector<char> fixed = boundaryFlags(mesh);
+  const std::vector<Vec3> swept = sweptBall(mesh, fixed);
+  std::vector<Vec3> one = swept, three = swept;
+  LocalShapeOptions options;
+  options.threads = 1;
+  const LocalShapeReport first =
+    improveShapeLocally(mesh.tets(), mesh.points(), one, fixed, options);
+  options.threads = 3;
+  const LocalShapeReport second =
+    improveShapeLocally(mesh.tets(), mesh.points(), three, fixed, options);
+  ASSERT_TRUE(first.error.empty()) << first.error;
+  EXPECT_GT(first.moves, 0);
+  EXPECT_EQ(first.moves, second.moves);
+  EXPECT_EQ(first.sweeps, second.sweeps);
+  EXPECT_EQ(first.poorAfter, second.poorAfter);
+  EXPECT_EQ(one, three);
+  EXPECT_EQ(countNonPositive(mesh.tets(), three), 0);
+}
+
 TEST(LocalShapeImprovement, TakesOutAFlattenedStar)
 {
   // One interior point moved towards the opposite face of one of its tets, as far as its star
