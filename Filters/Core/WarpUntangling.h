@@ -34,7 +34,8 @@
 //   energy with eps at its floor, from the swept warp: energy 9.57 -> 6.92 in 1,000 iterations
 //   (29.6 s), L2 1.174 / 77.9 (unchanged); the Global schedule cut to 10 or 20 eps updates and
 //   then the sweeps: 1.109 / 15.0 in 30 s and 1.119 / 23.0 in 34 s.
-// - Known limit of both (measured 2026-12-22 on the hand with 21 anchors into its bent copy,
+// - Known limit of both until the kicks (below; measured 2026-12-22 on the hand with 21 anchors
+//   into its bent copy,
 //   stretched): the composed warp folds 161,312 of the decomposed source's 1,087,115 tets. 88 %
 //   of those tets touch a curve, patch or the boundary and their median quality is 0.21 (the
 //   TetGen mesh they were refined from: 0.65), and the folds are spread over the C-polys (up to
@@ -134,7 +135,7 @@
 //   (2026-12-24, same pairs and settings as the table): the hand's sweeps end with **0** of
 //   50,058 composed folds after 2 kicks (1,111 sweeps, 7.5 s), the eight's with **0** of 38,654
 //   after 1 kick (487 sweeps, 7.2 s), so no region runs and the shape sweeps follow (60 s and
-//   44 s). Anchor error and boundary fit stay at rounding level (4.4e-17 / 1.0e-16 and
+//   44 s; 31 s and 21 s since they run on both cores, LocalShapeImprovement.h). Anchor error and boundary fit stay at rounding level (4.4e-17 / 1.0e-16 and
 //   5.4e-17 / 6.9e-17). Tried first, on the swept warps saved with the boundary held: re-seating
 //   the points within 1-4 rings of each fold cluster by mean value interpolation of the ring's
 //   own map took the eight to 0 too but the hand from 186 to 977-3,805; kicks that shift one or
