@@ -2,6 +2,7 @@
 #include "LocalShapeImprovement.h"
 
 #include "ExactPredicates.h"
+#include "MachineThreads.h"
 #include "Stopwatch.h"
 #include "TetStars.h"
 #include "UntanglingEnergy.h"
@@ -391,10 +392,7 @@ LocalShapeReport improveShapeLocally(const std::vector<Tet>& tets,
   report.poorBefore = findPoor(report.worstBefore);
   report.poorAfter = report.poorBefore;
   report.worstAfter = report.worstBefore;
-  // Asked once: glibc reads /sys for it on every call.
-  static const unsigned machine = std::thread::hardware_concurrency();
-  const std::size_t threads = options.threads > 0 ? static_cast<std::size_t>(options.threads)
-                                                  : std::max(1u, std::min(8u, machine));
+  const std::size_t threads = threadsToUse(options.threads);
   std::vector<int> colour(positions.size(), -1);
   while (report.sweeps < options.maxSweeps && report.poorAfter > 0)
   {

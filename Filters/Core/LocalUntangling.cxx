@@ -404,19 +404,16 @@ LocalUntanglingReport untangleLocally(const std::vector<Tet>& tets,
       listed[t] = 0;
     }
   };
-  // Recounts the tets around `moved` points after they moved.
-  const auto recount = [&](const std::vector<Id>& moved, std::vector<Id>& touched)
+  // Recounts the tets around point v after it moved; they join `touched`.
+  const auto recountAround = [&](Id v, std::vector<Id>& touched)
   {
-    for (Id v : moved)
+    for (Id i = stars.Offsets[v]; i < stars.Offsets[v + 1]; ++i)
     {
-      for (Id i = stars.Offsets[v]; i < stars.Offsets[v + 1]; ++i)
-      {
-        const Id t = stars.Tets[i];
-        const char now = isInverted(tets[t], positions) ? 1 : 0;
-        count += now - inverted[t];
-        inverted[t] = now;
-        touched.push_back(t);
-      }
+      const Id t = stars.Tets[i];
+      const char now = isInverted(tets[t], positions) ? 1 : 0;
+      count += now - inverted[t];
+      inverted[t] = now;
+      touched.push_back(t);
     }
   };
   while (count > 0)
@@ -431,17 +428,15 @@ LocalUntanglingReport untangleLocally(const std::vector<Tet>& tets,
       }
       // A kick from the best positions (see the header): back to them, then the shift.
       ++report.kicks;
-      std::vector<Id> changed;
+      std::vector<Id> touched = invertedTets;
       for (std::size_t v = 0; v < positions.size(); ++v)
       {
         if (!(positions[v] == best[v]))
         {
-          changed.push_back(static_cast<Id>(v));
+          positions[v] = best[v];
+          recountAround(static_cast<Id>(v), touched);
         }
       }
-      positions = best;
-      std::vector<Id> touched = invertedTets;
-      recount(changed, touched);
       listInverted(touched);
       const std::vector<Id> shifted = kick(invertedTets,
         tets,
@@ -453,7 +448,10 @@ LocalUntanglingReport untangleLocally(const std::vector<Tet>& tets,
         random,
         positions);
       touched = invertedTets;
-      recount(shifted, touched);
+      for (Id v : shifted)
+      {
+        recountAround(v, touched);
+      }
       listInverted(touched);
       roundStart = report.sweeps;
       continue;
@@ -483,7 +481,6 @@ LocalUntanglingReport untangleLocally(const std::vector<Tet>& tets,
     }
     std::sort(sweep.begin(), sweep.end());
     std::vector<Id> touched = invertedTets;
-    std::vector<Id> moved;
     for (Id v : sweep)
     {
       const bool onSurface = freedom[v].kind == PointFreedom::Surface;
@@ -496,8 +493,7 @@ LocalUntanglingReport untangleLocally(const std::vector<Tet>& tets,
             positions))
       {
         ++report.steps;
-        moved.assign(1, v);
-        recount(moved, touched);
+        recountAround(v, touched);
       }
     }
     listInverted(touched);

@@ -2,6 +2,7 @@
 #include "UntanglingEnergy.h"
 
 #include "ExactPredicates.h"
+#include "MachineThreads.h"
 
 #include <Eigen/Dense>
 
@@ -282,13 +283,7 @@ double UntanglingEnergy::operator()(const Eigen::VectorXd& x, Eigen::VectorXd& g
 
 std::size_t UntanglingEnergy::threadCount() const
 {
-  if (this->Threads > 0)
-  {
-    return static_cast<std::size_t>(this->Threads);
-  }
-  // Asked once: glibc reads /sys for it on every call, which showed in profiles of small groups.
-  static const unsigned machine = std::thread::hardware_concurrency();
-  return std::max(1u, std::min(8u, machine));
+  return threadsToUse(this->Threads);
 }
 
 Eigen::Matrix3d UntanglingEnergy::jacobian(std::size_t k, const Eigen::VectorXd& x) const
