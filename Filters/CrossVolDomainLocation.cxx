@@ -108,6 +108,15 @@ DomainImageLocator::~DomainImageLocator() = default;
 
 bool DomainImageLocator::map(const Vec3& d, const std::set<Id>& cpolys, Vec3& mapped, double& miss)
 {
+  return this->map(d, cpolys, mapped, miss, this->Own);
+}
+
+bool DomainImageLocator::map(const Vec3& d,
+  const std::set<Id>& cpolys,
+  Vec3& mapped,
+  double& miss,
+  Scratch& scratch) const
+{
   miss = 0;
   double best = -std::numeric_limits<double>::infinity();
   double bestWeights[4] = { 0, 0, 0, 0 };
@@ -136,7 +145,8 @@ bool DomainImageLocator::map(const Vec3& d, const std::set<Id>& cpolys, Vec3& ma
     {
       int subId = 0;
       double pcoords[3], weights[4];
-      const vtkIdType cell = image->locator->FindCell(query.data(), 0.0, this->Cell, subId, pcoords, weights);
+      const vtkIdType cell =
+        image->locator->FindCell(query.data(), 0.0, scratch.cell, subId, pcoords, weights);
       if (cell >= 0)
       {
         consider(image->tets[cell]);
@@ -154,7 +164,7 @@ bool DomainImageLocator::map(const Vec3& d, const std::set<Id>& cpolys, Vec3& ma
       double closest[3], dist2 = 0;
       vtkIdType cell = -1;
       int subId = 0;
-      image->locator->FindClosestPoint(query.data(), closest, this->Cell, cell, subId, dist2);
+      image->locator->FindClosestPoint(query.data(), closest, scratch.cell, cell, subId, dist2);
       if (cell >= 0)
       {
         consider(image->tets[cell]);
@@ -174,10 +184,10 @@ bool DomainImageLocator::map(const Vec3& d, const std::set<Id>& cpolys, Vec3& ma
   {
     if (const CPolyImage* image = imageOf(c))
     {
-      image->locator->FindCellsWithinBounds(box, this->Candidates);
-      for (vtkIdType k = 0; k < this->Candidates->GetNumberOfIds(); ++k)
+      image->locator->FindCellsWithinBounds(box, scratch.candidates);
+      for (vtkIdType k = 0; k < scratch.candidates->GetNumberOfIds(); ++k)
       {
-        consider(image->tets[this->Candidates->GetId(k)]);
+        consider(image->tets[scratch.candidates->GetId(k)]);
       }
     }
   }

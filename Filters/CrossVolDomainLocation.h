@@ -50,6 +50,21 @@ public:
   /// its smallest barycentric coordinate, 0 inside): above the tolerance for a clamped point.
   bool map(const Vec3& d, const std::set<Id>& cpolys, Vec3& mapped, double& miss);
 
+  /// What one call of map needs besides the locators: with one per thread, map runs on many
+  /// threads at once (the locators' FindCell, FindClosestPoint and FindCellsWithinBounds with a
+  /// caller's cell and list are thread safe in VTK 9.2).
+  struct Scratch
+  {
+    vtkNew<vtkGenericCell> cell;
+    vtkNew<vtkIdList> candidates;
+  };
+  /// The same as map above, with the caller's scratch.
+  bool map(const Vec3& d,
+    const std::set<Id>& cpolys,
+    Vec3& mapped,
+    double& miss,
+    Scratch& scratch) const;
+
   /// Nearest tets missed by at most this much (barycentric) are still taken, clamped, when no
   /// tet takes d within the tolerance (see the header).
   static constexpr double ClampLimit = 0.01;
@@ -72,7 +87,6 @@ private:
   const double Tolerance;
   std::vector<CPolyImage> Images; ///< by C-poly id
   double SearchRadius = 0;
-  vtkNew<vtkGenericCell> Cell;
-  vtkNew<vtkIdList> Candidates;
+  Scratch Own; ///< the single-threaded map's
 };
 } // namespace crossvol::vtkbridge
