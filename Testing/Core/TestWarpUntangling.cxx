@@ -268,6 +268,43 @@ TEST_P(WarpUntanglingMethods, NoRegionsMeansTheSweepsAtMost)
   }
 }
 
+TEST(WarpUntangling, TheLocalSweepsKickWhenTheyStall)
+{
+  // Every movable point of the grid's warp at the cube's centre: single-point steps stall there
+  // (LocalUntangling.h), and with no region allowed only the kicks can take the rest.
+  const ModelComplex& model = grid();
+  const std::vector<char> fixed = fixedWarpPoints(model, false);
+  std::vector<Vec3> warped = model.mesh.points();
+  for (Id v = 0; v < model.mesh.numberOfPoints(); ++v)
+  {
+    warped[v] = fixed[v] ? warped[v] : Vec3{ 1, 1, 1 };
+  }
+  const std::vector<Vec3> before = warped;
+  WarpUntanglingOptions settings;
+  settings.maxRegions = 0;
+  const WarpUntanglingReport report = untangleWarp(model, settings, warped);
+  std::printf("collapsed warp: inverted %d -> %d, %d sweeps, %d kicks (%d kept)\n",
+    report.untangling.invertedBefore,
+    report.untangling.invertedAfter,
+    report.untangling.localSweeps,
+    report.untangling.localKicks,
+    report.untangling.localKicksKept);
+  EXPECT_EQ(report.untangling.error, "");
+  EXPECT_GT(report.untangling.invertedBefore, 0);
+  EXPECT_EQ(report.untangling.invertedAfter, 0);
+  EXPECT_EQ(countNonPositive(model.mesh, warped), 0);
+  EXPECT_GE(report.untangling.localKicks, 1) << "the sweeps alone must stall on this case";
+  EXPECT_LE(report.untangling.localKicks, WarpLocalKicks);
+  EXPECT_GE(report.untangling.localKicksKept, 1);
+  for (Id v = 0; v < model.mesh.numberOfPoints(); ++v)
+  {
+    if (fixed[v])
+    {
+      ASSERT_EQ(warped[v], before[v]) << "fixed point " << v << " moved";
+    }
+  }
+}
+
 namespace
 {
 /// The closest point of the surface of the cube [0, 2]^3 to x, and the normals of the faces
