@@ -75,15 +75,16 @@ public:
                                : std::numeric_limits<double>::infinity();
   }
 
-  /// The weighted energy of v's star with v at x, +inf when a star tet is not positive; its
-  /// gradient with respect to x into `gradient` when given.
-  double operator()(Id v, const Eigen::Vector3d& x, Eigen::Vector3d* gradient) const
+  /// The weighted energy of v's star with v at x, +inf when a star tet is not positive, with its
+  /// gradient and Hessian with respect to x (per tet by barrierEnergyOfVertex, UntanglingEnergy.h).
+  double operator()(Id v,
+    const Eigen::Vector3d& x,
+    Eigen::Vector3d& gradient,
+    Eigen::Matrix3d& hessian) const
   {
     double energy = 0;
-    if (gradient)
-    {
-      gradient->setZero();
-    }
+    gradient.setZero();
+    hessian.setZero();
     for (Id i = this->Star.Offsets[v]; i < this->Star.Offsets[v + 1]; ++i)
     {
       const Id k = this->Star.Tets[i];
@@ -92,36 +93,17 @@ public:
       {
         return std::numeric_limits<double>::infinity();
       }
-      Eigen::Matrix3d dj;
       const TetShape& shape = this->Shapes[k];
-      energy += shape.weight * tetEnergy(j, 0.0, this->Lambda, dj);
-      if (gradient)
-      {
-        const int local = static_cast<int>(
-          std::find(this->Tets[k].begin(), this->Tets[k].end(), v) - this->Tets[k].begin());
-        *gradient += shape.weight * dj * shape.n.row(local).transpose();
-      }
+      const int local = static_cast<int>(
+        std::find(this->Tets[k].begin(), this->Tets[k].end(), v) - this->Tets[k].begin());
+      Eigen::Vector3d g;
+      Eigen::Matrix3d h;
+      energy +=
+        shape.weight * barrierEnergyOfVertex(j, shape.n.row(local).transpose(), this->Lambda, g, h);
+      gradient += shape.weight * g;
+      hessian += shape.weight * h;
     }
     return energy;
-  }
-
-  /// Mean distance from v to the other points of its star: the scale of its steps.
-  double edgeScale(Id v) const
-  {
-    double sum = 0;
-    int count = 0;
-    for (Id i = this->Star.Offsets[v]; i < this->Star.Offsets[v + 1]; ++i)
-    {
-      for (Id u : this->Tets[this->Star.Tets[i]])
-      {
-        if (u != v)
-        {
-          sum += distance(this->Positions[u], this->Positions[v]);
-          ++count;
-        }
-      }
-    }
-    return count > 0 ? sum / count : 0.0;
   }
 
   bool starIsPositive(Id v, const Eigen::Vector3d& x) const
@@ -159,47 +141,20 @@ private:
   const double Lambda;
 };
 
-/// The Hessian of v's star energy at x by forward differences of the gradient (`gradient` is
-/// the one at x), symmetrized; false when a difference leaves the positive tets.
-bool hessianAt(const StarEnergy& energy,
-  Id v,
-  const Eigen::Vector3d& x,
-  const Eigen::Vector3d& gradient,
-  double h,
-  Eigen::Matrix3d& hessian)
-{
-  for (int a = 0; a < 3; ++a)
-  {
-    Eigen::Vector3d moved;
-    Eigen::Vector3d step = Eigen::Vector3d::Zero();
-    step[a] = h;
-    if (!std::isfinite(energy(v, x + step, &moved)))
-    {
-      return false;
-    }
-    hessian.col(a) = (moved - gradient) / h;
-  }
-  hessian = 0.5 * (hessian + hessian.transpose()).eval();
-  return true;
-}
-
 /// A descent direction from the Hessian made positive definite (identity added), or the
-/// negative gradient when the Hessian is not available.
-Eigen::Vector3d newtonDirection(const Eigen::Matrix3d* hessian, const Eigen::Vector3d& gradient)
+/// negative gradient when that fails.
+Eigen::Vector3d newtonDirection(const Eigen::Matrix3d& hessian, const Eigen::Vector3d& gradient)
 {
-  if (hessian)
+  const double size = std::max(hessian.diagonal().cwiseAbs().maxCoeff(), 1e-300);
+  double shift = 0;
+  for (int attempt = 0; attempt < 20; ++attempt)
   {
-    const double size = std::max(hessian->diagonal().cwiseAbs().maxCoeff(), 1e-300);
-    double shift = 0;
-    for (int attempt = 0; attempt < 20; ++attempt)
+    const Eigen::LLT<Eigen::Matrix3d> llt(hessian + shift * Eigen::Matrix3d::Identity());
+    if (llt.info() == Eigen::Success)
     {
-      const Eigen::LLT<Eigen::Matrix3d> llt(*hessian + shift * Eigen::Matrix3d::Identity());
-      if (llt.info() == Eigen::Success)
-      {
-        return -llt.solve(gradient);
-      }
-      shift = shift == 0 ? 1e-8 * size : 10 * shift;
+      return -llt.solve(gradient);
     }
+    shift = shift == 0 ? 1e-8 * size : 10 * shift;
   }
   return -gradient;
 }
@@ -216,23 +171,16 @@ Visit visit(const StarEnergy& energy, Id v, const Vec3& start, const LocalShapeO
   Visit result;
   result.position = vectorOf(start);
   Eigen::Vector3d gradient;
-  result.before = energy(v, result.position, &gradient);
+  Eigen::Matrix3d hessian;
+  result.before = energy(v, result.position, gradient, hessian);
   result.after = result.before;
-  const double h = 1e-6 * energy.edgeScale(v);
-  if (!std::isfinite(result.before) || !(h > 0))
+  if (!std::isfinite(result.before))
   {
     return result;
   }
   for (int step = 0; step < options.newtonSteps; ++step)
   {
-    Eigen::Matrix3d hessian;
-    const bool haveHessian = hessianAt(energy, v, result.position, gradient, h, hessian);
-    Eigen::Vector3d direction = newtonDirection(haveHessian ? &hessian : nullptr, gradient);
-    if (!haveHessian)
-    {
-      direction *=
-        energy.edgeScale(v) / std::max(direction.norm(), 1e-300); // one edge length at most
-    }
+    const Eigen::Vector3d direction = newtonDirection(hessian, gradient);
     const double slope = direction.dot(gradient);
     if (!(slope < 0))
     {
@@ -244,12 +192,14 @@ Visit visit(const StarEnergy& energy, Id v, const Vec3& start, const LocalShapeO
     {
       const Eigen::Vector3d trial = result.position + t * direction;
       Eigen::Vector3d trialGradient;
-      const double e = energy(v, trial, &trialGradient);
+      Eigen::Matrix3d trialHessian;
+      const double e = energy(v, trial, trialGradient, trialHessian);
       if (std::isfinite(e) && e <= result.after + 1e-4 * t * slope)
       {
         result.position = trial;
         result.after = e;
         gradient = trialGradient;
+        hessian = trialHessian;
         stepped = true;
       }
     }

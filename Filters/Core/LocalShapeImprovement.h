@@ -19,10 +19,15 @@
 //   tets).
 // - Reference shapes: each tet's own in `reference`, scaled as Untangling.h does (the reference
 //   solid at the current solid's volume), weighted by reference volume within a star.
-// - Newton on the vertex's 3 coordinates: the Hessian by forward differences of the analytic
-//   gradient (the star is small; an analytic Hessian of f would be most of this file), made
-//   positive definite by adding a multiple of the identity when it is not; Armijo backtracking
-//   with every star tet kept positive (floating point) on the way.
+// - Newton on the vertex's 3 coordinates with the exact Hessian (barrierEnergyOfVertex,
+//   UntanglingEnergy.h: one vertex moves J by a rank-one term, so det J is affine in it and the
+//   Hessian has a short closed form), made positive definite by adding a multiple of the
+//   identity when it is not; Armijo backtracking with every star tet kept positive (floating
+//   point) on the way. Each trial point's gradient and Hessian come with its energy. The
+//   Hessian was first taken by forward differences of the gradient (three more star
+//   evaluations per Newton step): measured on the eight's warp below (two threads) 20.6 s,
+//   L2 1.1573 / 450; with the closed form 8.5 s, L2 1.1555 / 845 (the maximum is one source
+//   sliver's, and it moves by chance between such variants).
 // - Never worse, never invalid: a vertex's move is taken only when its star's energy falls and
 //   every star tet is positive by the exact orientation (ExactPredicates.h); the map starts
 //   foldover-free (a map with inverted tets is returned unchanged, with its count in the report).

@@ -205,6 +205,31 @@ double tetEnergy(const Eigen::Matrix3d& j, double eps, double lambda, Eigen::Mat
   return shape + lambda * volume;
 }
 
+double barrierEnergyOfVertex(const Eigen::Matrix3d& j,
+  const Eigen::Vector3d& n,
+  double lambda,
+  Eigen::Vector3d& gradient,
+  Eigen::Matrix3d& hessian)
+{
+  Eigen::Matrix3d cofactor;
+  for (int c = 0; c < 3; ++c)
+  {
+    cofactor.col(c) = j.col((c + 1) % 3).cross(j.col((c + 2) % 3));
+  }
+  const double d = j.determinant();
+  const double s = j.squaredNorm();
+  const double d23 = std::cbrt(d * d);
+  const Eigen::Vector3d gradS = 2.0 * j * n;
+  const Eigen::Vector3d gradD = cofactor * n;
+  gradient = gradS / d23 + (-(2.0 / 3.0) * s / (d23 * d) + lambda * (1.0 - 1.0 / (d * d))) * gradD;
+  const Eigen::Matrix3d mixed = gradS * gradD.transpose();
+  hessian =
+    (2.0 * n.squaredNorm() / d23) * Eigen::Matrix3d::Identity() -
+    (2.0 / 3.0) / (d23 * d) * (mixed + mixed.transpose()) +
+    ((10.0 / 9.0) * s / (d23 * d * d) + 2.0 * lambda / (d * d * d)) * gradD * gradD.transpose();
+  return s / d23 + lambda * (d + 1.0 / d);
+}
+
 double UntanglingEnergy::tetTerm(std::size_t k,
   const Eigen::VectorXd& x,
   Eigen::Matrix<double, 3, 4>& perVertex) const

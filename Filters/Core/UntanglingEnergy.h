@@ -24,6 +24,20 @@ Eigen::Matrix<double, 4, 3> jacobianShape(const Eigen::Matrix3d& edges);
 /// f_eps(J) of Untangling.h for one tet (unweighted), and its derivative dF/dJ into `dj`.
 double tetEnergy(const Eigen::Matrix3d& j, double eps, double lambda, Eigen::Matrix3d& dj);
 
+/// f_0 (eps = 0, the barrier regime) of one positive tet as a function of the position x of one
+/// of its vertices, J = J0 + x n^T (n: that vertex's row of the tet's shape): its value, and its
+/// gradient and Hessian in x in closed form. s = |J|^2 has gradient 2 J n and Hessian 2 |n|^2 I;
+/// D = det J is affine in x with gradient cof(J) n. For f = s D^(-2/3) + lambda (D + 1 / D):
+///   grad f = D^(-2/3) grad s - 2/3 s D^(-5/3) grad D + lambda (1 - D^-2) grad D,
+///   Hess f = 2 |n|^2 D^(-2/3) I - 2/3 D^(-5/3) (grad s grad D^T + grad D grad s^T)
+///            + (10/9 s D^(-8/3) + 2 lambda D^-3) grad D grad D^T.
+/// The local shape sweeps' Newton steps use it (LocalShapeImprovement.h).
+double barrierEnergyOfVertex(const Eigen::Matrix3d& j,
+  const Eigen::Vector3d& n,
+  double lambda,
+  Eigen::Vector3d& gradient,
+  Eigen::Matrix3d& hessian);
+
 /// The factor that scales the reference solid `tets` on `reference` to the volume of the current
 /// one on `positions` (Untangling.h); 1 when that is no positive finite number.
 double referenceScale(const std::vector<Tet>& tets, const std::vector<Vec3>& reference, const std::vector<Vec3>& positions);

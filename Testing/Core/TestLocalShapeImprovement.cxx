@@ -55,6 +55,48 @@ std::vector<Vec3> sweptBall(const TetMesh& mesh, const std::vector<char>& fixed)
 }
 } // namespace
 
+TEST(LocalShapeImprovement, TheVertexHessianIsTheDerivativeOfTheGradient)
+{
+  // barrierEnergyOfVertex's closed forms against tetEnergy (value, and its dF/dJ times n for the
+  // gradient) and against central differences of that gradient (the Hessian), at a few
+  // positive, distorted tets and vertex rows n; lambda 1 and 3.
+  const Eigen::Matrix3d base =
+    (Eigen::Matrix3d() << 1.3, 0.2, -0.1, 0.05, 0.7, 0.3, -0.2, 0.1, 1.1).finished();
+  for (int variant = 0; variant < 3; ++variant)
+  {
+    const Eigen::Matrix3d j0 =
+      variant == 0   ? base
+      : variant == 1 ? Eigen::Matrix3d(base * base)
+                     : Eigen::Matrix3d(Eigen::Matrix3d::Identity() + 0.3 * base.transpose());
+    ASSERT_GT(j0.determinant(), 0);
+    const Eigen::Vector3d n = Eigen::Vector3d(0.4, -0.9, 0.25) * (1.0 + variant);
+    for (double lambda : { 1.0, 3.0 })
+    {
+      Eigen::Vector3d gradient;
+      Eigen::Matrix3d hessian;
+      const double f = barrierEnergyOfVertex(j0, n, lambda, gradient, hessian);
+      Eigen::Matrix3d dj;
+      EXPECT_NEAR(f, tetEnergy(j0, 0.0, lambda, dj), 1e-12 * std::abs(f));
+      EXPECT_LT((gradient - dj * n).norm(), 1e-10 * std::max(1.0, gradient.norm()));
+      EXPECT_LT((hessian - hessian.transpose()).norm(), 1e-12 * hessian.norm());
+      const double h = 1e-6;
+      for (int a = 0; a < 3; ++a)
+      {
+        // x moves by +-h along axis a: J = J0 + (+-h e_a) n^T.
+        Eigen::Vector3d plus, minus;
+        Eigen::Matrix3d unused;
+        barrierEnergyOfVertex(
+          j0 + h * Eigen::Vector3d::Unit(a) * n.transpose(), n, lambda, plus, unused);
+        barrierEnergyOfVertex(
+          j0 - h * Eigen::Vector3d::Unit(a) * n.transpose(), n, lambda, minus, unused);
+        const Eigen::Vector3d column = (plus - minus) / (2 * h);
+        EXPECT_LT((column - hessian.col(a)).norm(), 1e-6 * std::max(1.0, hessian.norm()))
+          << "variant " << variant << " lambda " << lambda << " column " << a;
+      }
+    }
+  }
+}
+
 TEST(LocalShapeImprovement, ImprovesTheSweptBallAndKeepsItValid)
 {
   const TetMesh mesh = ball();
