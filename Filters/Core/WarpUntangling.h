@@ -135,7 +135,8 @@
 //   (2026-12-24, same pairs and settings as the table): the hand's sweeps end with **0** of
 //   50,058 composed folds after 2 kicks (1,111 sweeps, 7.5 s), the eight's with **0** of 38,654
 //   after 1 kick (487 sweeps, 7.2 s), so no region runs and the shape sweeps follow (60 s and
-//   44 s; 31 s and 21 s since they run on both cores, LocalShapeImprovement.h). Anchor error and boundary fit stay at rounding level (4.4e-17 / 1.0e-16 and
+//   44 s; 31 s and 21 s since they run on both cores, 15 s and 9.4 s with their exact Hessian,
+//   LocalShapeImprovement.h). Anchor error and boundary fit stay at rounding level (4.4e-17 / 1.0e-16 and
 //   5.4e-17 / 6.9e-17). Tried first, on the swept warps saved with the boundary held: re-seating
 //   the points within 1-4 rings of each fold cluster by mean value interpolation of the ring's
 //   own map took the eight to 0 too but the hand from 186 to 977-3,805; kicks that shift one or
