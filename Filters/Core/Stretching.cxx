@@ -43,27 +43,35 @@ double shapeOf(const TetMesh& mesh, Id t)
 
 /// Moves v to `to` unless a tet around it would become non-positive (TetMesh::tryMovePoint) or
 /// would end below min(its shape before the move, floor): a move may flatten no tet into a sliver,
-/// nor make a sliver worse. `before` is scratch space.
-bool tryShapeKeepingMove(TetMesh& mesh, Id v, const Vec3& to, double floor, std::vector<double>& before)
+/// nor make a sliver worse. `shapes` holds every tet's current shape (kept up to date: a tet's
+/// shape is computed once per move of one of its points, not twice; the shape check was three
+/// quarters of the stretching's time in perf); `after` is scratch space.
+bool tryShapeKeepingMove(TetMesh& mesh,
+  Id v,
+  const Vec3& to,
+  double floor,
+  std::vector<double>& shapes,
+  std::vector<double>& after)
 {
   const std::vector<Id>& star = mesh.vertexTets(v);
-  before.clear();
-  for (Id t : star)
-  {
-    before.push_back(shapeOf(mesh, t));
-  }
   const Vec3 from = mesh.point(v);
   if (!mesh.tryMovePoint(v, to))
   {
     return false;
   }
-  for (std::size_t i = 0; i < star.size(); ++i)
+  after.clear();
+  for (Id t : star)
   {
-    if (shapeOf(mesh, star[i]) < std::min(before[i], floor))
+    after.push_back(shapeOf(mesh, t));
+    if (after.back() < std::min(shapes[t], floor))
     {
       mesh.tryMovePoint(v, from); // back to where every tet was positive
       return false;
     }
+  }
+  for (std::size_t i = 0; i < star.size(); ++i)
+  {
+    shapes[star[i]] = after[i];
   }
   return true;
 }
@@ -143,7 +151,11 @@ StretchingResult stretchSkeleton(ModelComplex& model, const StretchingOptions& o
     return (1.0 / double(neighbours.size())) * sum;
   };
   std::vector<Id> edgeNeighbours;
-  std::vector<double> shapes;
+  std::vector<double> shapes(static_cast<std::size_t>(mesh.numberOfTets())), after;
+  for (Id t = 0; t < mesh.numberOfTets(); ++t)
+  {
+    shapes[t] = shapeOf(mesh, t);
+  }
   for (result.sweeps = 0; result.sweeps < options.maxSweeps; ++result.sweeps)
   {
     double largest = 0;
@@ -175,7 +187,7 @@ StretchingResult stretchSkeleton(ModelComplex& model, const StretchingOptions& o
         }
         const Vec3 from = mesh.point(v);
         const Vec3 to = from + options.lambda * (target - from);
-        if (tryShapeKeepingMove(mesh, v, to, options.shapeFloor, shapes))
+        if (tryShapeKeepingMove(mesh, v, to, options.shapeFloor, shapes, after))
         {
           ++result.moves;
           largest = std::max(largest, distance(from, to));

@@ -20,6 +20,11 @@
 //   shape before the move, shapeFloor = 0.05) (MeshQuality.h: 6 sqrt(2) V / l_rms^3). Without it
 //   the stretching flattened tets into slivers (source volumes 1e-13 where tets are 6e-5): they
 //   were the L2 stretch spikes of the map (max 38k-47k).
+// - Each tet's shape is kept in an array and updated when a move of one of its points is taken,
+//   so a move computes the shapes of its star once (after the move) instead of before and after:
+//   the check was three quarters of the stage's time in perf. The same result bit for bit;
+//   measured on the eight with 48 anchors (crossvol map, 2026-12-24): the stretch stage 36.0 s ->
+//   19.8 s, the mapped mesh identical.
 // - The floor trades smooth patches against fat tets, and smooth patches matter more to the
 //   composed warp: a jagged patch (made of tet faces) must be flattened onto its template face
 //   by both models' maps, each in its own way, and the tets next to it fold when those are
