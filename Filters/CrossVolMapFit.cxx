@@ -7,11 +7,12 @@
 #include <vtkCellData.h>
 #include <vtkCellLocator.h>
 #include <vtkDoubleArray.h>
+#include <vtkGenericCell.h>
 #include <vtkIdList.h>
 #include <vtkPointData.h>
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
-#include <vtkSelectEnclosedPoints.h>
+#include <vtkStaticCellLocator.h>
 #include <vtkUnstructuredGrid.h>
 
 #include <algorithm>
@@ -61,15 +62,18 @@ TargetSolid::TargetSolid(const TetMesh& target)
   this->Surface->BuildLinks(); // each point's triangles, for the normals at a side or corner
   this->Locator->SetDataSet(this->Surface);
   this->Locator->BuildLocator();
-  // The surface is the boundary of a tet mesh, hence closed: skip the filter's own check.
-  this->Enclosed->CheckSurfaceOff();
-  this->Enclosed->Initialize(this->Surface);
+  this->Tets->SetPoints(points);
+  this->Tets->Allocate(target.numberOfTets());
+  for (const Tet& t : target.tets())
+  {
+    const vtkIdType ids[4] = { t[0], t[1], t[2], t[3] };
+    this->Tets->InsertNextCell(VTK_TETRA, 4, ids);
+  }
+  this->TetLocator->SetDataSet(this->Tets);
+  this->TetLocator->BuildLocator();
 }
 
-TargetSolid::~TargetSolid()
-{
-  this->Enclosed->Complete();
-}
+TargetSolid::~TargetSolid() = default;
 
 double TargetSolid::distanceToBoundary(const Vec3& p) const
 {
@@ -164,7 +168,10 @@ Vec3 TargetSolid::closestBoundaryPoint(const Vec3& p, std::vector<Vec3>& normals
 bool TargetSolid::isOutside(const Vec3& p, double tolerance) const
 {
   double x[3] = { p[0], p[1], p[2] };
-  return !this->Enclosed->IsInsideSurface(x) && this->distanceToBoundary(p) > tolerance;
+  double pcoords[3], weights[4];
+  int subId = 0;
+  const bool held = this->TetLocator->FindCell(x, 0.0, this->Cell, subId, pcoords, weights) >= 0;
+  return !held && this->distanceToBoundary(p) > tolerance;
 }
 
 double largestAnchorGap(const ModelComplex& source, const ModelComplex& target, const std::vector<Vec3>& warped)

@@ -11,13 +11,20 @@
 #include <vector>
 
 class vtkCellLocator;
+class vtkGenericCell;
 class vtkPolyData;
-class vtkSelectEnclosedPoints;
+class vtkStaticCellLocator;
 class vtkUnstructuredGrid;
 
 namespace crossvol::vtkbridge
 {
-/// The target's solid as its boundary surface, with a closest-point locator and an inside test.
+/// The target's solid as its boundary surface, with a closest-point locator, and as its tets, with
+/// a cell locator for the inside test (a point is inside when a target tet holds it: one bin
+/// walk, where ray casting against the surface, vtkSelectEnclosedPoints, cast several rays per
+/// point). Measured in crossvol map on the hand with 21 anchors (2026-12-24): the thin-plate
+/// spline stage 9.95 s -> 5.12 s; its outside share 0.134416 -> 0.13425 (17 of 102,339 points
+/// that the rays had called outside lie in a target tet, deeper than the tolerance); the run's
+/// peak memory 715 -> 775 MB (the tets' grid and locator).
 class TargetSolid
 {
 public:
@@ -39,9 +46,9 @@ public:
   /// boundary folds were three curve points made collinear on a target edge). Figures in
   /// Filters/Core/WarpUntangling.h.
   Vec3 closestBoundaryPoint(const Vec3& p, std::vector<Vec3>& normals) const;
-  /// True when p is not enclosed by the boundary and farther than `tolerance` from it: points on
-  /// the surface (a warp that fits the boundary puts them there) count as inside, whatever the
-  /// ray casting of the inside test says about them.
+  /// True when no target tet holds p and p is farther than `tolerance` from the boundary: points
+  /// on the surface (a warp that fits the boundary puts them there) count as inside, whatever
+  /// the location says about them.
   bool isOutside(const Vec3& p, double tolerance) const;
 
 private:
@@ -50,7 +57,9 @@ private:
   std::vector<Vec3> TriangleNormals; ///< per surface triangle (cell of Surface), unit
   vtkNew<vtkPolyData> Surface;
   vtkNew<vtkCellLocator> Locator;
-  vtkNew<vtkSelectEnclosedPoints> Enclosed;
+  vtkNew<vtkUnstructuredGrid> Tets;
+  vtkNew<vtkStaticCellLocator> TetLocator;
+  vtkNew<vtkGenericCell> Cell; ///< isOutside's scratch (the class is used from one thread)
 };
 
 /// Largest distance of a warped source anchor to the target anchor with the same id (infinite

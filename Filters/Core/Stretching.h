@@ -23,8 +23,8 @@
 // - Each tet's shape is kept in an array and updated when a move of one of its points is taken,
 //   so a move computes the shapes of its star once (after the move) instead of before and after:
 //   the check was three quarters of the stage's time in perf. The same result bit for bit;
-//   measured on the eight with 48 anchors (crossvol map, 2026-12-24): the stretch stage 36.0 s ->
-//   19.8 s, the mapped mesh identical.
+//   measured with crossvol map (2026-12-24): the eight with 48 anchors 36.0 s -> 19.8 s, the
+//   mapped mesh identical; the hand with 21 anchors 95.4 s -> 53.6 s, the same figures.
 // - The floor trades smooth patches against fat tets, and smooth patches matter more to the
 //   composed warp: a jagged patch (made of tet faces) must be flattened onto its template face
 //   by both models' maps, each in its own way, and the tets next to it fold when those are
