@@ -30,7 +30,7 @@ namespace
 constexpr double OnTriangleSide = 1e-9;
 } // namespace
 
-TargetSolid::TargetSolid(const TetMesh& target)
+TargetSolid::TargetSolid(const TetMesh& target, bool withInsideTest)
   : Diagonal(boundingBox(target.points()).diagonal())
 {
   vtkNew<vtkPoints> points;
@@ -62,6 +62,10 @@ TargetSolid::TargetSolid(const TetMesh& target)
   this->Surface->BuildLinks(); // each point's triangles, for the normals at a side or corner
   this->Locator->SetDataSet(this->Surface);
   this->Locator->BuildLocator();
+  if (!withInsideTest)
+  {
+    return;
+  }
   this->Tets->SetPoints(points);
   this->Tets->Allocate(target.numberOfTets());
   for (const Tet& t : target.tets())
@@ -167,6 +171,10 @@ Vec3 TargetSolid::closestBoundaryPoint(const Vec3& p, std::vector<Vec3>& normals
 
 bool TargetSolid::isOutside(const Vec3& p, double tolerance) const
 {
+  if (this->Tets->GetNumberOfCells() == 0)
+  {
+    return false; // built without the inside test
+  }
   double x[3] = { p[0], p[1], p[2] };
   double pcoords[3], weights[4];
   int subId = 0;

@@ -24,11 +24,14 @@ namespace crossvol::vtkbridge
 /// point). Measured in crossvol map on the hand with 21 anchors (2026-12-24): the thin-plate
 /// spline stage 9.95 s -> 5.12 s; its outside share 0.134416 -> 0.13425 (17 of 102,339 points
 /// that the rays had called outside lie in a target tet, deeper than the tolerance); the run's
-/// peak memory 715 -> 775 MB (the tets' grid and locator).
+/// peak memory 715 -> 775 MB with the tets' grid and locator in the MVC warp too, 724 MB now that
+/// only the spline builds them (withInsideTest).
 class TargetSolid
 {
 public:
-  explicit TargetSolid(const TetMesh& target);
+  /// The cell locator over the tets is built only `withInsideTest` (isOutside needs it; it
+  /// costs memory the size of the target's tets, which the MVC warp's untangling does not need).
+  explicit TargetSolid(const TetMesh& target, bool withInsideTest = false);
   ~TargetSolid();
   TargetSolid(const TargetSolid&) = delete;
   TargetSolid& operator=(const TargetSolid&) = delete;
@@ -48,7 +51,7 @@ public:
   Vec3 closestBoundaryPoint(const Vec3& p, std::vector<Vec3>& normals) const;
   /// True when no target tet holds p and p is farther than `tolerance` from the boundary: points
   /// on the surface (a warp that fits the boundary puts them there) count as inside, whatever
-  /// the location says about them.
+  /// the location says about them. Needs the solid built `withInsideTest` (else false).
   bool isOutside(const Vec3& p, double tolerance) const;
 
 private:

@@ -181,7 +181,7 @@ int vtkCrossVolThinPlateSplineWarp::RequestData(vtkInformation*, vtkInformationV
   this->InvertedTets = scores.invertedTets;
   this->L2StretchMean = scores.l2StretchMean;
   this->L2StretchMax = scores.l2StretchMax;
-  const bridge::TargetSolid solid(target.mesh);
+  const bridge::TargetSolid solid(target.mesh, true); // with the inside test, for OutsideShare
   this->AnchorError = bridge::largestAnchorGap(source, target, warped) / solid.diagonal();
   this->UpdateProgress(0.85);
   this->BoundaryFit = bridge::largestBoundaryGap(source.mesh, solid, warped) / solid.diagonal();

@@ -48,11 +48,16 @@ Vec3 unit(const Vec3& a)
 TEST(MapFit, TheTargetSurfacesProjectionAndItsNormals)
 {
   const TetMesh cube = unitCube();
-  const crossvol::vtkbridge::TargetSolid solid(cube);
+  const crossvol::vtkbridge::TargetSolid solid(cube, true);
   EXPECT_DOUBLE_EQ(solid.diagonal(), std::sqrt(3.0));
   EXPECT_NEAR(solid.distanceToBoundary({ 0.5, 0.5, 0.5 }), 0.5, 1e-15);
   EXPECT_TRUE(solid.isOutside({ 1.5, 0.5, 0.5 }, 1e-9));
   EXPECT_FALSE(solid.isOutside({ 0.5, 0.5, 0.5 }, 1e-9));
+  EXPECT_FALSE(solid.isOutside({ 1.0 + 1e-12, 0.5, 0.5 }, 1e-9))
+    << "within the tolerance of the surface";
+  // Built without the inside test (the MVC warp's use): no tets' locator, so nothing is outside.
+  const crossvol::vtkbridge::TargetSolid surfaceOnly(cube);
+  EXPECT_FALSE(surfaceOnly.isOutside({ 1.5, 0.5, 0.5 }, 1e-9));
 
   // Above the top face, inside one of its triangles: the point below it, the face's normal
   // only (its plane, in which a step needs no projection).
