@@ -270,11 +270,37 @@ double uniformSigned(std::mt19937& random)
   return (static_cast<double>(random()) + 0.5) / 2147483648.0 - 1.0;
 }
 
-/// A kick (see the header): shifts every movable point of the inverted tets at random, each
-/// coordinate by up to `size` times its mean distance to its star; sliding points within their
-/// line or plane, surface points in the tangent plane of their first normal and then onto the
-/// surface. Returns the points it moved.
-std::vector<Id> kick(const std::vector<Id>& invertedTets,
+/// The movable points of the tets `invertedTets`, ascending and each once: what a sweep steps
+/// and a kick shifts. `mark` is scratch, all 0 on entry and on return.
+std::vector<Id> movablePointsOf(const std::vector<Id>& invertedTets,
+  const std::vector<Tet>& tets,
+  const std::vector<std::vector<Vec3>>& directions,
+  std::vector<char>& mark)
+{
+  std::vector<Id> points;
+  for (Id t : invertedTets)
+  {
+    for (Id v : tets[t])
+    {
+      if (!directions[v].empty() && !mark[v])
+      {
+        mark[v] = 1;
+        points.push_back(v);
+      }
+    }
+  }
+  for (Id v : points)
+  {
+    mark[v] = 0;
+  }
+  std::sort(points.begin(), points.end());
+  return points;
+}
+
+/// A kick (see the header): shifts each of `points` at random, each coordinate by up to `size`
+/// times its mean distance to its star; sliding points within their line or plane, surface
+/// points in the tangent plane of their first normal and then onto the surface.
+void kick(const std::vector<Id>& points,
   const std::vector<Tet>& tets,
   const TetStars& stars,
   const std::vector<std::vector<Vec3>>& directions,
@@ -284,19 +310,6 @@ std::vector<Id> kick(const std::vector<Id>& invertedTets,
   std::mt19937& random,
   std::vector<Vec3>& positions)
 {
-  std::vector<Id> points;
-  for (Id t : invertedTets)
-  {
-    for (Id v : tets[t])
-    {
-      if (!directions[v].empty())
-      {
-        points.push_back(v);
-      }
-    }
-  }
-  std::sort(points.begin(), points.end());
-  points.erase(std::unique(points.begin(), points.end()), points.end());
   std::vector<Vec3> normals;
   for (Id v : points)
   {
@@ -319,7 +332,6 @@ std::vector<Id> kick(const std::vector<Id>& invertedTets,
                      : normalized(freedom[v].axis);
     positions[v] = surface(positions[v] + shift - dot(shift, n) * n, normals);
   }
-  return points;
 }
 } // namespace
 
@@ -438,7 +450,8 @@ LocalUntanglingReport untangleLocally(const std::vector<Tet>& tets,
         }
       }
       listInverted(touched);
-      const std::vector<Id> shifted = kick(invertedTets,
+      const std::vector<Id> shifted = movablePointsOf(invertedTets, tets, directions, active);
+      kick(shifted,
         tets,
         stars,
         directions,
@@ -463,23 +476,7 @@ LocalUntanglingReport untangleLocally(const std::vector<Tet>& tets,
     }
     ++report.sweeps;
     // This sweep's vertices: the movable ones of the inverted tets, in id order.
-    std::vector<Id> sweep;
-    for (Id t : invertedTets)
-    {
-      for (Id v : tets[t])
-      {
-        if (!directions[v].empty() && !active[v])
-        {
-          active[v] = 1;
-          sweep.push_back(v);
-        }
-      }
-    }
-    for (Id v : sweep)
-    {
-      active[v] = 0;
-    }
-    std::sort(sweep.begin(), sweep.end());
+    const std::vector<Id> sweep = movablePointsOf(invertedTets, tets, directions, active);
     std::vector<Id> touched = invertedTets;
     for (Id v : sweep)
     {
