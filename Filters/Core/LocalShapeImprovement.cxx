@@ -12,7 +12,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <thread>
 
 namespace crossvol
 {
@@ -259,25 +258,16 @@ std::pair<Id, Id> forEachPoint(const std::vector<Id>& points,
 {
   threads = std::max<std::size_t>(1, std::min(threads, points.size() / 64 + 1));
   std::vector<std::pair<Id, Id>> sums(threads, { 0, 0 });
-  const auto run = [&](std::size_t part)
-  {
-    for (std::size_t i = part; i < points.size(); i += threads)
+  runInParts(threads,
+    [&](std::size_t part, std::size_t parts)
     {
-      const std::pair<Id, Id> r = visitOne(points[i]);
-      sums[part].first += r.first;
-      sums[part].second += r.second;
-    }
-  };
-  std::vector<std::thread> workers;
-  for (std::size_t part = 1; part < threads; ++part)
-  {
-    workers.emplace_back(run, part);
-  }
-  run(0);
-  for (std::thread& worker : workers)
-  {
-    worker.join();
-  }
+      for (std::size_t i = part; i < points.size(); i += parts)
+      {
+        const std::pair<Id, Id> r = visitOne(points[i]);
+        sums[part].first += r.first;
+        sums[part].second += r.second;
+      }
+    });
   std::pair<Id, Id> total{ 0, 0 };
   for (const auto& sum : sums)
   {

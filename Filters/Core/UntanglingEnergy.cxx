@@ -9,7 +9,6 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <thread>
 
 namespace crossvol
 {
@@ -261,24 +260,7 @@ double UntanglingEnergy::operator()(const Eigen::VectorXd& x, Eigen::VectorXd& g
       blockEnergy[b] = sum;
     }
   };
-  const std::size_t threads = std::min(blocks, this->threadCount());
-  if (threads > 1)
-  {
-    std::vector<std::thread> workers;
-    for (std::size_t i = 1; i < threads; ++i)
-    {
-      workers.emplace_back(runBlocks, i, threads);
-    }
-    runBlocks(0, threads);
-    for (std::thread& worker : workers)
-    {
-      worker.join();
-    }
-  }
-  else
-  {
-    runBlocks(0, 1);
-  }
+  runInParts(std::min(blocks, this->threadCount()), runBlocks);
   double energy = 0;
   for (double e : blockEnergy)
   {
