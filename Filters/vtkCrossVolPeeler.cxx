@@ -21,6 +21,7 @@ std::string vtkCrossVolPeeler::RunStage(crossvol::ModelComplex& model, const cro
   const crossvol::Id pointsBefore = model.mesh.numberOfPoints();
   crossvol::VolumeDecompositionOptions options;
   options.coarsen = this->CoarsenFreeVertices;
+  options.coarsenGrowth = this->CoarseningGrowth;
   const crossvol::VolumeDecompositionResult result = crossvol::decomposeVolume(
     model, psi, crossvol::vtkbridge::progressOf(this, 0.05, 0.95), options);
   this->NumberOfSplits = model.mesh.numberOfPoints() - pointsBefore;
@@ -34,6 +35,7 @@ std::string vtkCrossVolPeeler::RunStage(crossvol::ModelComplex& model, const cro
   this->TetsBeforeCoarsening = result.tetsBeforeCoarsening;
   this->NumberOfCollapses = result.coarseningCollapses;
   this->CoarsenSeconds = result.coarsenSeconds;
+  this->CoarseningsBetweenPatches = result.profile.coarsenings;
   return result.error;
 }
 
@@ -50,6 +52,9 @@ void vtkCrossVolPeeler::AddFieldData(vtkFieldData* fieldData) const
   bridge::addFieldValue(fieldData, "TetsBeforeCoarsening", this->TetsBeforeCoarsening);
   bridge::addFieldValue(fieldData, "NumberOfCollapses", this->NumberOfCollapses);
   bridge::addFieldValue(fieldData, "CoarsenSeconds", this->CoarsenSeconds);
+  bridge::addFieldValue(fieldData,
+    "CoarseningsBetweenPatches",
+    static_cast<vtkIdType>(this->CoarseningsBetweenPatches));
 }
 
 void vtkCrossVolPeeler::PrintSelf(ostream& os, vtkIndent indent)
@@ -66,4 +71,6 @@ void vtkCrossVolPeeler::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "TetsBeforeCoarsening: " << this->TetsBeforeCoarsening << "\n";
   os << indent << "NumberOfCollapses: " << this->NumberOfCollapses << "\n";
   os << indent << "CoarsenSeconds: " << this->CoarsenSeconds << "\n";
+  os << indent << "CoarseningGrowth: " << this->CoarseningGrowth << "\n";
+  os << indent << "CoarseningsBetweenPatches: " << this->CoarseningsBetweenPatches << "\n";
 }

@@ -21,7 +21,8 @@
  * when the missing curves were traced cell by cell before each cell's patches, the paper's
  * order; 1 when that failed and the construction was redone with every curve traced first, see
  * Filters/Core/VolumeDecomposition.h), `FailedOrderSeconds` (the time of that failed try), and
- * the coarsening's `TetsBeforeCoarsening`, `NumberOfCollapses` and `CoarsenSeconds`.
+ * the coarsening's `TetsBeforeCoarsening`, `NumberOfCollapses`, `CoarsenSeconds` and
+ * `CoarseningsBetweenPatches`.
  *
  * Errors (a model whose boundary is not decomposed, a curve or patch that cannot be built, a
  * C-poly that encloses a foreign anchor) are reported with the core's message, which names the
@@ -63,10 +64,22 @@ public:
   ///@}
 
   ///@{
-  /// Figures of the last update's coarsening: tets before it, points it removed, seconds.
+  /// With CoarsenFreeVertices, coarsen between patches too, whenever the construction's
+  /// refinements have taken the mesh over this many times the tets it had at the last coarsening
+  /// (Filters/Core/VolumeDecomposition.h: later patches are built on the smaller mesh). 0: only
+  /// once every C-poly is labelled. Default 2.
+  vtkSetClampMacro(CoarseningGrowth, double, 0.0, VTK_DOUBLE_MAX);
+  vtkGetMacro(CoarseningGrowth, double);
+  ///@}
+
+  ///@{
+  /// Figures of the last update's coarsening once every C-poly is labelled: tets before it,
+  /// points it removed, seconds (those between patches are in PatchSeconds); and how many times
+  /// the construction coarsened between patches.
   vtkGetMacro(TetsBeforeCoarsening, vtkIdType);
   vtkGetMacro(NumberOfCollapses, vtkIdType);
   vtkGetMacro(CoarsenSeconds, double);
+  vtkGetMacro(CoarseningsBetweenPatches, int);
   ///@}
 
 protected:
@@ -84,6 +97,8 @@ protected:
   bool CurvesTracedFirst = false;
   double FailedOrderSeconds = 0;
   bool CoarsenFreeVertices = true;
+  double CoarseningGrowth = 2.0;
+  int CoarseningsBetweenPatches = 0;
   vtkIdType TetsBeforeCoarsening = 0;
   vtkIdType NumberOfCollapses = 0;
   double CoarsenSeconds = 0;

@@ -139,7 +139,7 @@
         template face id), and labels every tet with its C-poly (DomainId = template cell id). Field data:
         NumberOfSplits (points added), NumberOfCurves, NumberOfPatches, CurveSeconds, PatchSeconds, LabelSeconds,
         CurvesTracedFirst (1 when the paper's cell-by-cell curve order failed and every curve was traced first), FailedOrderSeconds,
-        TetsBeforeCoarsening, NumberOfCollapses, CoarsenSeconds.
+        TetsBeforeCoarsening, NumberOfCollapses, CoarsenSeconds, CoarseningsBetweenPatches.
       </Documentation>
       <InputProperty name="Input" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>
@@ -155,6 +155,10 @@
         <BooleanDomain name="bool"/>
         <Documentation>Once every C-poly is labelled, collapse the short edges at free and patch-interior points the construction added (never an input point, a curve point or an anchor; a patch keeps its template face): fewer and fatter tets next to the patches, which the MVC warp folds less.</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="CoarseningGrowth" command="SetCoarseningGrowth" number_of_elements="1" default_values="2" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0"/>
+        <Documentation>With CoarsenFreeVertices, coarsen between patches too whenever the construction's refinements have taken the mesh over this many times the tets it had at the last coarsening, so that later patches are built on the smaller mesh. 0: only once every C-poly is labelled.</Documentation>
+      </DoubleVectorProperty>
     </SourceProxy>
     <SourceProxy name="CrossVolStretcher" class="vtkCrossVolStretcher" label="CrossVol Stretcher">
       <Documentation short_help="Straightens interior curves and smooths interior patches of a decomposed model.">

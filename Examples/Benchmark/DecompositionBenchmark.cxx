@@ -172,6 +172,11 @@ bool runCase(const std::string& meshDir, const Case& c, bool boundaryOnly)
                   "closing %d, span room %d, contact room %d; seconds: cut %.2f, span %.2f, grow %.2f, refine %.2f\n",
         p.tetsAtStart, p.tetsFullSkeleton, p.tetsLoopTubes, p.tetsThinSectors, p.tetsClosing, p.tetsSpanRoom,
         p.tetsContactRoom, p.cutSeconds, p.spanSeconds, p.growSeconds, p.refineSeconds);
+      std::printf(
+        "    coarsening between patches: %d times, %d tets removed, %.2f s (in the patch time)\n",
+        p.coarsenings,
+        p.tetsCoarsenedAway,
+        p.coarsenSeconds);
       std::printf("    coarsening: %d -> %d tets by %d collapses in %.2f s (in the patch column)\n",
         volume.tetsBeforeCoarsening,
         model->mesh.numberOfTets(),

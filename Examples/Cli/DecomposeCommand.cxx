@@ -97,7 +97,7 @@ vtkSmartPointer<vtkUnstructuredGrid> runInteriorStage(const std::string& stage,
   {
     figures << "; coarsened from " << peeler->GetTetsBeforeCoarsening() << " tets by "
             << peeler->GetNumberOfCollapses() << " collapses in " << peeler->GetCoarsenSeconds()
-            << " s";
+            << " s (and " << peeler->GetCoarseningsBetweenPatches() << " times between patches)";
   }
   if (peeler->GetCurvesTracedFirst())
   {

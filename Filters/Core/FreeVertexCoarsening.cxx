@@ -321,7 +321,10 @@ public:
       {
         tets.push_back(
           { newId[Tets[t][0]], newId[Tets[t][1]], newId[Tets[t][2]], newId[Tets[t][3]] });
-        out.tetDomain.push_back(model.tetDomain[t]); // sized like the tets (checked on entry)
+        if (!model.tetDomain.empty()) // sized like the tets when not empty (checked on entry)
+        {
+          out.tetDomain.push_back(model.tetDomain[t]);
+        }
       }
     }
     out.anchorOfPoint.assign(points.size(), InvalidId);
@@ -709,9 +712,11 @@ FreeVertexCoarseningResult coarsenFreeVertices(ModelComplex& model,
 {
   FreeVertexCoarseningResult result;
   result.tetsBefore = result.tetsAfter = model.mesh.numberOfTets();
-  if (static_cast<Id>(model.tetDomain.size()) != model.mesh.numberOfTets())
+  if (!model.tetDomain.empty() &&
+      static_cast<Id>(model.tetDomain.size()) != model.mesh.numberOfTets())
   {
-    result.error = "coarsening needs a decomposed model (one C-poly id per tet)";
+    result.error =
+      "coarsening needs one C-poly id per tet, or none (a model still under construction)";
     return result;
   }
   result.maximumEdgeLength =

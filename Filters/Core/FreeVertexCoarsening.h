@@ -2,8 +2,10 @@
 // Coarsening after the Peeler: collapses short edges at free and patch-interior points that the
 // decomposition's refinements added, so that the C-polys keep their curves, anchors and template
 // faces but lose the dense tet clusters that keeping the skeleton full leaves next to the patches.
-// Precondition: a decomposed model whose skeleton is full (SkeletonRefinement.h), as the Peeler
-// leaves it; the rules below keep it full.
+// Precondition: a model whose boundary is decomposed (every surface face a patch face), as the
+// Peeler leaves it (C-polys labelled, skeleton full: the rules below keep it full) or while it
+// builds the interior patches (no C-poly ids yet; where the skeleton is full the rules keep it so,
+// and the construction makes it full again near each loop anyway: VolumeDecomposition.h).
 //
 // Why: keeping the skeleton full (SkeletonRefinement.h) splits every chord between two patches,
 // and least-area patches are built one edge from earlier ones, so the same patch-vertex stars are
@@ -58,8 +60,8 @@ struct FreeVertexCoarseningOptions
 struct FreeVertexCoarseningResult
 {
   /// Empty on success. "aborted" (progress returned false): the model is valid, coarsened as far
-  /// as the passes got. A model that is not decomposed: unchanged. "coarsening broke the mesh" (a
-  /// bug: the rebuilt mesh was refused): the model is empty.
+  /// as the passes got. tetDomain neither empty nor one id per tet: unchanged. "coarsening broke
+  /// the mesh" (a bug: the rebuilt mesh was refused): the model is empty.
   std::string error;
   Id collapses = 0;
   Id tetsBefore = 0, tetsAfter = 0;
@@ -70,7 +72,8 @@ struct FreeVertexCoarseningResult
   Id patchCollapses = 0; ///< of the collapses, those of patch-interior points
 };
 
-/// Coarsens `model` (a decomposed model: tetDomain set) in place, see above.
+/// Coarsens `model` in place, see above. Its tetDomain is either one C-poly id per tet (they
+/// follow the tets) or empty (it stays empty).
 FreeVertexCoarseningResult coarsenFreeVertices(ModelComplex& model,
   const FreeVertexCoarseningOptions& options,
   const ProgressCallback& progress = {});

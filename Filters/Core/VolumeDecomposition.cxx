@@ -944,12 +944,53 @@ std::string traceCurvesOfCell(ModelComplex& model, const TemplateComplex& psi, S
   return error.empty() ? error : describeCell(psi, c) + ": " + error;
 }
 
+/// When buildInteriorPatches coarsens (VolumeDecompositionOptions::coarsenGrowth).
+struct ConstructionCoarsening
+{
+  double growth = 0;          ///< 0: never
+  Id firstRemovablePoint = 0; ///< the input's points stay
+};
+
+/// One coarsening between patches (FreeVertexCoarsening.h, on a model without C-poly ids), then
+/// the skeleton from scratch: the points and faces are renumbered, so the last build's ids are no
+/// guess at all.
+/// `keepAbortable` is asked between the coarsening's passes (a pass over 3M tets takes seconds).
+std::string coarsenBetweenPatches(ModelComplex& model,
+  const TemplateComplex& psi,
+  Skeleton& skeleton,
+  std::unique_ptr<PatchRegion>& region,
+  const ConstructionCoarsening& coarsening,
+  ConstructionProfile& profile,
+  const ProgressCallback& keepAbortable)
+{
+  Stopwatch stopwatch;
+  region.reset();
+  FreeVertexCoarseningOptions options;
+  options.firstRemovablePoint = coarsening.firstRemovablePoint;
+  const FreeVertexCoarseningResult coarsened = coarsenFreeVertices(model, options, keepAbortable);
+  if (!coarsened.error.empty())
+  {
+    return coarsened.error;
+  }
+  ++profile.coarsenings;
+  profile.tetsCoarsenedAway += coarsened.tetsBefore - coarsened.tetsAfter;
+  skeleton = Skeleton();
+  std::string error = buildSkeleton(model, psi, skeleton);
+  error = error.empty() ? collectCurvePaths(model, psi, skeleton) : error;
+  profile.coarsenSeconds += stopwatch.seconds();
+  return error;
+}
+
 /// Builds every missing interior patch, face by face from the front (nextFrontFace). Bounded: a
 /// face that fails is skipped until the next success, at most MaxAlternatives + 1 failures in a
 /// row, every success builds a face, at most MaxFailedGrowths growths fail, and a face gets
 /// closing refinements only the first time it is grown.
-std::string buildInteriorPatches(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton,
-  const ProgressCallback& progress, VolumeDecompositionResult& result)
+std::string buildInteriorPatches(ModelComplex& model,
+  const TemplateComplex& psi,
+  Skeleton& skeleton,
+  const ProgressCallback& progress,
+  const ConstructionCoarsening& coarsening,
+  VolumeDecompositionResult& result)
 {
   ConstructionProfile& profile = result.profile;
   std::unique_ptr<PatchRegion> region;
@@ -959,6 +1000,8 @@ std::string buildInteriorPatches(ModelComplex& model, const TemplateComplex& psi
   std::string firstFailure;
   int failures = 0;
   int failedGrowthsLeft = MaxFailedGrowths;
+  Id coarsenAbove =
+    coarsening.growth > 0 ? static_cast<Id>(coarsening.growth * startTets) : InvalidId;
   while (true)
   {
     const auto [c, g] = nextFrontFace(psi, skeleton, failed);
@@ -1001,6 +1044,22 @@ std::string buildInteriorPatches(ModelComplex& model, const TemplateComplex& psi
       continue;
     }
     ++result.patchesBuilt;
+    if (coarsenAbove != InvalidId && model.mesh.numberOfTets() > coarsenAbove)
+    {
+      const double done = 0.9 * result.patchesBuilt / std::max<Id>(missing, 1);
+      const ProgressCallback keepAbortable = [&](double) { return !progress || progress(done); };
+      const std::string error =
+        coarsenBetweenPatches(model, psi, skeleton, region, coarsening, profile, keepAbortable);
+      if (error == "aborted")
+      {
+        return error;
+      }
+      if (!error.empty())
+      {
+        return describeCell(psi, c) + ", after " + describeTemplateFace(psi, g) + ": " + error;
+      }
+      coarsenAbove = static_cast<Id>(coarsening.growth * model.mesh.numberOfTets());
+    }
     if (model.mesh.numberOfTets() > std::max(MaxTetGrowth * startTets, MinTetBound))
     {
       return describeCell(psi, c) + ", after " + describeTemplateFace(psi, g) + ": the refinement around the skeleton reached " +
@@ -1054,8 +1113,11 @@ std::string describeTemplateFace(const TemplateComplex& psi, Id f)
 namespace
 {
 /// One construction (VolumeDecomposition.h, steps 1-4) with the curves traced in `order`.
-VolumeDecompositionResult decomposeInOrder(
-  ModelComplex& model, const TemplateComplex& psi, CurveOrder order, const ProgressCallback& progress)
+VolumeDecompositionResult decomposeInOrder(ModelComplex& model,
+  const TemplateComplex& psi,
+  CurveOrder order,
+  const ConstructionCoarsening& coarsening,
+  const ProgressCallback& progress)
 {
   VolumeDecompositionResult result;
   result.curveOrder = order;
@@ -1083,7 +1145,7 @@ VolumeDecompositionResult decomposeInOrder(
       return !progress || progress(order == CurveOrder::AllFirst ? 0.5 + 0.5 * x : x);
     };
     result.profile.tetsAtStart = model.mesh.numberOfTets();
-    result.error = buildInteriorPatches(model, psi, skeleton, patchProgress, result);
+    result.error = buildInteriorPatches(model, psi, skeleton, patchProgress, coarsening, result);
   }
   result.patchSeconds = stopwatch.seconds() - result.curveSeconds;
   if (!result.error.empty())
@@ -1129,7 +1191,10 @@ VolumeDecompositionResult decomposeVolume(ModelComplex& model,
     lastReported = x;
     return !progress || progress(x);
   };
-  result = decomposeInOrder(model, psi, CurveOrder::WithTheirCells, firstProgress);
+  ConstructionCoarsening between;
+  between.growth = options.coarsen ? options.coarsenGrowth : 0;
+  between.firstRemovablePoint = inputPoints;
+  result = decomposeInOrder(model, psi, CurveOrder::WithTheirCells, between, firstProgress);
   if (curvesMissing && !result.error.empty() && result.error != "aborted")
   {
     ModelComplex retry = std::move(input);
@@ -1138,7 +1203,8 @@ VolumeDecompositionResult decomposeVolume(ModelComplex& model,
       lastReported = reached + (1.0 - reached) * x;
       return !progress || progress(lastReported);
     };
-    VolumeDecompositionResult second = decomposeInOrder(retry, psi, CurveOrder::AllFirst, secondProgress);
+    VolumeDecompositionResult second =
+      decomposeInOrder(retry, psi, CurveOrder::AllFirst, between, secondProgress);
     second.failedOrderSeconds = result.curveSeconds + result.patchSeconds + result.labelSeconds;
     second.failedOrderError = result.error;
     if (second.error.empty() || second.error == "aborted")

@@ -42,11 +42,11 @@
 //   (no mesh edge or face there joins skeleton vertices without being skeleton), so there is a
 //   layer of free vertices next to the curves and patches the new patch passes. Everywhere only
 //   when a face fails (then it is tried again once) and when all patches are built (the map needs
-//   no tet with four points on the skeleton: untangling cannot move them): least-area patches press against each other
-//   over their whole area, and making the skeleton full everywhere after every patch split 1.6M
-//   tets into the hand's mesh (21 anchors; 93 % of the splits between two interior patches);
-//   near the loops it is 1.3M before the final pass (which adds 0.24M), and later patches are cut
-//   and spanned on the smaller mesh (measured, benchmark profile).
+//   no tet with four points on the skeleton: untangling cannot move them): least-area patches press
+//   against each other over their whole area, and making the skeleton full everywhere after every
+//   patch split 1.6M tets into the hand's mesh (21 anchors; 93 % of the splits between two interior
+//   patches); near the loops it is 1.3M before the final pass (which adds 0.24M), and later patches
+//   are cut and spanned on the smaller mesh (measured, benchmark profile).
 // - Where the full skeleton's tets come from, and what did not reduce them (measured 2026-12-21
 //   on the genus-2 eight with 48 anchors, benchmark --quick: 11,831 tets at the patch stage's
 //   start, 702,516 at its end, 654,668 of them from keeping the skeleton full). 85 % of the
@@ -64,6 +64,16 @@
 //   bound, without flooding, made both models fail: an edge between two patches of a closed
 //   cell can run through the open rest of the solid.) The size follows from the patches' area
 //   in the refined mesh, not from where the room is made.
+// - Coarsening between patches (VolumeDecompositionOptions::coarsenGrowth, 2 by default): when
+//   a built patch leaves the mesh over twice the tets it had at the last coarsening (at first:
+//   when the patches started), the collapses of FreeVertexCoarsening.h run on the model as it is
+//   (no C-poly ids yet), and the skeleton is rebuilt. Their rules keep the skeleton full where it
+//   is, so the room made near the loops stays, and every later cut, span and refinement pass
+//   works on the smaller mesh. Measured (benchmark, hand 125k, 21 anchors; before -> after):
+//   base model 561k -> 485k tets, patch stage 22.2 s -> 14.5 s, peak 402 -> 300 MB; its bent
+//   copy 673k -> 460k tets, 127 s -> 12.8 s, 711 -> 353 MB (it now passes with the curves cell by
+//   cell: the failed first order had cost it 87-114 s). A growth of 1.5 gave 476k / 432k tets
+//   (283 / 335 MB) for four and five coarsenings instead of two and three: not worth the time.
 // - Before a patch, its loop is made a tube (loopContactsToSplit): consecutive loop vertex stars
 //   meet exactly in their edge's ring and other stars not at all, which the growing's sweep needs
 //   (PatchGrowth.h). Spokes are split, never loop edges (that only moves a pinch along the loop).
@@ -110,6 +120,9 @@ struct ConstructionProfile
   Id tetsContactRoom = 0;     ///< room next to contacts of a grown patch
   double cutSeconds = 0, spanSeconds = 0, growSeconds = 0;
   double refineSeconds = 0;   ///< all of the above refinements, with the skeleton rebuilds after them
+  int coarsenings = 0; ///< coarsenings between patches (VolumeDecompositionOptions::coarsenGrowth)
+  Id tetsCoarsenedAway = 0;  ///< tets those removed
+  double coarsenSeconds = 0; ///< and their time (with the skeleton rebuilds after them)
 };
 
 /// When the interior curves are traced (VolumeDecomposition.h).
@@ -142,6 +155,14 @@ struct VolumeDecompositionOptions
   /// Collapse the short edges at free and patch-interior points the construction added, once every
   /// C-poly is labelled (FreeVertexCoarsening.h). Off: the mesh as the construction left it.
   bool coarsen = true;
+  /// Also coarsen between patches (the same collapses, with no C-poly ids yet) whenever the
+  /// construction's refinements have taken the mesh over coarsenGrowth times the tets it had at
+  /// the last coarsening (at first: when the patches started). 0: only at the end.
+  /// Why: keeping the room next to the curves and patches splits the same patch-vertex stars again
+  /// and again, and every later cut, span and refinement pass works on that mesh; on some models
+  /// it ran into the construction's tet bound (Filters/Core/README.md). The collapses keep the
+  /// skeleton full where it is, so the room made for the next patches stays.
+  double coarsenGrowth = 2.0;
 };
 
 /// Decomposes the interior of `model` after decomposeBoundary: interior curves and patches are

@@ -214,17 +214,45 @@ TEST(FreeVertexCoarsening, InputPointsAndShortBoundsRemoveNothing)
   }
 }
 
-TEST(FreeVertexCoarsening, AnUndecomposedModelIsAnError)
+TEST(FreeVertexCoarsening, CPolyIdsOfTheWrongCountAreAnError)
 {
   ModelComplex model = test::randomlyRefinedModel(test::kuhnGridTemplate(1), 50, 1);
-  model.tetDomain.clear();
+  model.tetDomain.pop_back();
+  const ModelComplex before = model;
   const FreeVertexCoarseningResult result = coarsenFreeVertices(model, {});
-  EXPECT_NE(result.error.find("decomposed model"), std::string::npos) << result.error;
+  EXPECT_NE(result.error.find("one C-poly id per tet"), std::string::npos) << result.error;
+  EXPECT_EQ(model.mesh.tets(), before.mesh.tets());
+}
+
+// Between the Peeler's patches there are no C-poly ids yet: the same collapses, and the ids stay
+// empty.
+TEST(FreeVertexCoarsening, AModelWithoutCPolyIdsCollapsesTheSameEdges)
+{
+  const TemplateComplex psi = test::kuhnGridTemplate(2);
+  ModelComplex labelled = test::randomlyRefinedModel(psi, 2000, 11);
+  makeSkeletonFull(labelled);
+  ModelComplex unlabelled = labelled;
+  unlabelled.tetDomain.clear();
+  FreeVertexCoarseningOptions options;
+  options.firstRemovablePoint = static_cast<Id>(psi.positions.size());
+  options.edgeLengthFactor = 100;
+  const FreeVertexCoarseningResult withIds = coarsenFreeVertices(labelled, options);
+  const FreeVertexCoarseningResult withoutIds = coarsenFreeVertices(unlabelled, options);
+  ASSERT_EQ(withIds.error, "");
+  ASSERT_EQ(withoutIds.error, "");
+  EXPECT_GT(withoutIds.collapses, 100);
+  EXPECT_EQ(withoutIds.collapses, withIds.collapses);
+  EXPECT_EQ(unlabelled.mesh.tets(), labelled.mesh.tets());
+  EXPECT_EQ(unlabelled.mesh.points(), labelled.mesh.points());
+  EXPECT_EQ(unlabelled.patchFaces.size(), labelled.patchFaces.size());
+  EXPECT_TRUE(unlabelled.tetDomain.empty());
+  EXPECT_EQ(static_cast<Id>(labelled.tetDomain.size()), labelled.mesh.numberOfTets());
 }
 
 // On a real decomposition (the cube with its corners and centre, 20k TetGen tets): the Peeler's
 // coarsening removes a large share of the tets it made, and the full oracle still passes.
-TEST(FreeVertexCoarsening, TheCubesDecompositionLosesItsRefinementsAndStaysValid)
+/// The cube with its corners and centre (20k TetGen tets), its boundary decomposed.
+ModelComplex cubeWithBoundary(TemplateComplex& psi)
 {
   const SurfaceMesh cube = test::loadSurface("cube.off");
   std::vector<Anchor> anchors;
@@ -236,14 +264,25 @@ TEST(FreeVertexCoarsening, TheCubesDecompositionLosesItsRefinementsAndStaysValid
   MeshingOptions meshing;
   meshing.targetTets = 20000;
   ModelComplex model = test::meshedModel(cube, anchors, meshing);
-  const TemplateComplex psi = buildTemplate(model).psi;
-  ASSERT_EQ(decomposeBoundary(model, psi).error, "");
+  psi = buildTemplate(model).psi;
+  const std::string error = decomposeBoundary(model, psi).error;
+  EXPECT_EQ(error, "");
+  return error.empty() ? model : ModelComplex();
+}
+
+TEST(FreeVertexCoarsening, TheCubesDecompositionLosesItsRefinementsAndStaysValid)
+{
+  TemplateComplex psi;
+  ModelComplex model = cubeWithBoundary(psi);
+  ASSERT_GT(model.mesh.numberOfTets(), 0);
   const Id inputPoints = model.mesh.numberOfPoints();
   VolumeDecompositionOptions uncoarsened;
   uncoarsened.coarsen = false;
   ModelComplex before = model;
   ASSERT_EQ(decomposeVolume(before, psi, {}, uncoarsened).error, "");
-  const VolumeDecompositionResult result = decomposeVolume(model, psi);
+  VolumeDecompositionOptions atTheEnd; // not between the patches: the same construction
+  atTheEnd.coarsenGrowth = 0;
+  const VolumeDecompositionResult result = decomposeVolume(model, psi, {}, atTheEnd);
   ASSERT_EQ(result.error, "");
   std::printf("cube: %d -> %d tets, %d collapses, %.2f s\n",
     result.tetsBeforeCoarsening,
@@ -256,6 +295,41 @@ TEST(FreeVertexCoarsening, TheCubesDecompositionLosesItsRefinementsAndStaysValid
   const auto violations = validateDecomposition(model, psi, ValidationScope::Full);
   EXPECT_TRUE(violations.empty()) << formatViolations(violations);
   expectKept(before, model, inputPoints, true);
+}
+
+// Coarsening between the patches too (the default): the construction goes on on the coarser
+// mesh and still gives a valid decomposition, with fewer tets than coarsening at the end alone.
+TEST(FreeVertexCoarsening, BetweenThePatchesTheCubesDecompositionStaysValidWithFewerTets)
+{
+  TemplateComplex psi;
+  ModelComplex model = cubeWithBoundary(psi);
+  ASSERT_GT(model.mesh.numberOfTets(), 0);
+  const Id inputPoints = model.mesh.numberOfPoints();
+  ModelComplex atTheEndOnly = model;
+  VolumeDecompositionOptions atTheEnd;
+  atTheEnd.coarsenGrowth = 0;
+  const VolumeDecompositionResult once = decomposeVolume(atTheEndOnly, psi, {}, atTheEnd);
+  ASSERT_EQ(once.error, "");
+  EXPECT_EQ(once.profile.coarsenings, 0);
+  const VolumeDecompositionResult result = decomposeVolume(model, psi);
+  ASSERT_EQ(result.error, "");
+  std::printf("cube, coarsened between patches: %d times, %d tets removed, %.2f s; %d tets (at the "
+              "end only: %d)\n",
+    result.profile.coarsenings,
+    result.profile.tetsCoarsenedAway,
+    result.profile.coarsenSeconds,
+    model.mesh.numberOfTets(),
+    atTheEndOnly.mesh.numberOfTets());
+  EXPECT_GE(result.profile.coarsenings, 1);
+  EXPECT_GT(result.profile.tetsCoarsenedAway, 0);
+  EXPECT_LT(result.tetsBeforeCoarsening, once.tetsBeforeCoarsening);
+  EXPECT_EQ(static_cast<Id>(model.tetDomain.size()), model.mesh.numberOfTets());
+  const auto violations = validateDecomposition(model, psi, ValidationScope::Full);
+  EXPECT_TRUE(violations.empty()) << formatViolations(violations);
+  for (Id v = 0; v < inputPoints; ++v)
+  {
+    ASSERT_EQ(model.mesh.point(v), atTheEndOnly.mesh.point(v)) << "input point " << v << " moved";
+  }
 }
 
 TEST(FreeVertexCoarsening, AbortingLeavesAValidModel)

@@ -10,7 +10,7 @@ from vtkmodules.vtkCommonDataModel import VTK_TETRA
 
 FIGURES = ("NumberOfSplits", "NumberOfCurves", "NumberOfPatches", "CurveSeconds", "PatchSeconds",
            "LabelSeconds", "CurvesTracedFirst", "FailedOrderSeconds", "TetsBeforeCoarsening",
-           "NumberOfCollapses", "CoarsenSeconds")
+           "NumberOfCollapses", "CoarsenSeconds", "CoarseningsBetweenPatches")
 
 
 @pytest.fixture
@@ -74,6 +74,7 @@ def test_coarsening_is_on_by_default_and_can_be_switched_off(sphere):
     for coarsen in (True, False):
         peeler = crossvol.vtkCrossVolPeeler()
         assert peeler.GetCoarsenFreeVertices()  # the default
+        assert peeler.GetCoarseningGrowth() == 2.0  # the default
         peeler.SetCoarsenFreeVertices(coarsen)
         peeler.SetInputData(decomposed)
         peeler.SetTemplateData(psi)
@@ -86,6 +87,12 @@ def test_coarsening_is_on_by_default_and_can_be_switched_off(sphere):
     assert before_on == before_off == tets_off
     assert collapses_off == 0
     assert tets_on <= tets_off and (tets_on < tets_off) == (collapses_on > 0)
+
+
+def test_coarsening_growth_is_clamped_at_zero():
+    peeler = crossvol.vtkCrossVolPeeler()
+    peeler.SetCoarseningGrowth(-1.0)
+    assert peeler.GetCoarseningGrowth() == 0.0
 
 
 def test_undecomposed_boundary_is_an_error_with_empty_output(sphere):
