@@ -67,7 +67,7 @@ public:
   /// With CoarsenFreeVertices, coarsen between patches too, whenever the construction's
   /// refinements have taken the mesh over this many times the tets it had at the last coarsening
   /// (Filters/Core/VolumeDecomposition.h: later patches are built on the smaller mesh). 0: only
-  /// once every C-poly is labelled. Default 2.
+  /// once every C-poly is labelled. Default 1.25.
   vtkSetClampMacro(CoarseningGrowth, double, 0.0, VTK_DOUBLE_MAX);
   vtkGetMacro(CoarseningGrowth, double);
   ///@}
@@ -97,7 +97,7 @@ protected:
   bool CurvesTracedFirst = false;
   double FailedOrderSeconds = 0;
   bool CoarsenFreeVertices = true;
-  double CoarseningGrowth = 2.0;
+  double CoarseningGrowth = 1.25; ///< crossvol::VolumeDecompositionOptions::coarsenGrowth
   int CoarseningsBetweenPatches = 0;
   vtkIdType TetsBeforeCoarsening = 0;
   vtkIdType NumberOfCollapses = 0;

@@ -155,7 +155,7 @@
         <BooleanDomain name="bool"/>
         <Documentation>Once every C-poly is labelled, collapse the short edges at free and patch-interior points the construction added (never an input point, a curve point or an anchor; a patch keeps its template face): fewer and fatter tets next to the patches, which the MVC warp folds less.</Documentation>
       </IntVectorProperty>
-      <DoubleVectorProperty name="CoarseningGrowth" command="SetCoarseningGrowth" number_of_elements="1" default_values="2" panel_visibility="advanced">
+      <DoubleVectorProperty name="CoarseningGrowth" command="SetCoarseningGrowth" number_of_elements="1" default_values="1.25" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0"/>
         <Documentation>With CoarsenFreeVertices, coarsen between patches too whenever the construction's refinements have taken the mesh over this many times the tets it had at the last coarsening, so that later patches are built on the smaller mesh. 0: only once every C-poly is labelled.</Documentation>
       </DoubleVectorProperty>

@@ -64,16 +64,18 @@
 //   bound, without flooding, made both models fail: an edge between two patches of a closed
 //   cell can run through the open rest of the solid.) The size follows from the patches' area
 //   in the refined mesh, not from where the room is made.
-// - Coarsening between patches (VolumeDecompositionOptions::coarsenGrowth, 2 by default): when
-//   a built patch leaves the mesh over twice the tets it had at the last coarsening (at first:
-//   when the patches started), the collapses of FreeVertexCoarsening.h run on the model as it is
-//   (no C-poly ids yet), and the skeleton is rebuilt. Their rules keep the skeleton full where it
-//   is, so the room made near the loops stays, and every later cut, span and refinement pass
-//   works on the smaller mesh. Measured (benchmark, hand 125k, 21 anchors; before -> after):
-//   base model 561k -> 485k tets, patch stage 22.2 s -> 14.5 s, peak 402 -> 300 MB; its bent
-//   copy 673k -> 460k tets, 127 s -> 12.8 s, 711 -> 353 MB (it now passes with the curves cell by
-//   cell: the failed first order had cost it 87-114 s). A growth of 1.5 gave 476k / 432k tets
-//   (283 / 335 MB) for four and five coarsenings instead of two and three: not worth the time.
+// - Coarsening between patches (VolumeDecompositionOptions::coarsenGrowth, 1.25 by default):
+//   when a built patch leaves the mesh over 1.25 times the tets it had at the last coarsening (at
+//   first: when the patches started), the collapses of FreeVertexCoarsening.h run on the model as
+//   it is (no C-poly ids yet), and the skeleton is rebuilt. Their rules keep the skeleton full
+//   where it is, so the room made near the loops stays, and every later cut, span and refinement
+//   pass works on the smaller mesh. Measured (benchmark, hand 125k, 21 anchors, base / bent copy:
+//   tets, patch stage, peak; another benchmark beside it):
+//     never (only at the end)  561k / 673k, 22.2 s / 127 s (the bent copy's first order failed), 402 / 711 MB
+//     growth 2                 485k / 460k, 14.3 s / 12.6 s, 300 / 353 MB
+//     growth 1.5               476k / 432k, 15.7 s / 11.3 s, 283 / 335 MB
+//     growth 1.25              427k / 398k, 14.2 s /  9.8 s, 254 / 309 MB (8 and 7 coarsenings)
+//     growth 1.1               412k / 364k, 13.7 s / 10.8 s, 277 / 312 MB (12 and 17)
 // - Before a patch, its loop is made a tube (loopContactsToSplit): consecutive loop vertex stars
 //   meet exactly in their edge's ring and other stars not at all, which the growing's sweep needs
 //   (PatchGrowth.h). Spokes are split, never loop edges (that only moves a pinch along the loop).
@@ -162,7 +164,7 @@ struct VolumeDecompositionOptions
   /// and again, and every later cut, span and refinement pass works on that mesh; on some models
   /// it ran into the construction's tet bound (Filters/Core/README.md). The collapses keep the
   /// skeleton full where it is, so the room made for the next patches stays.
-  double coarsenGrowth = 2.0;
+  double coarsenGrowth = 1.25;
 };
 
 /// Decomposes the interior of `model` after decomposeBoundary: interior curves and patches are

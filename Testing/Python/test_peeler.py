@@ -74,7 +74,7 @@ def test_coarsening_is_on_by_default_and_can_be_switched_off(sphere):
     for coarsen in (True, False):
         peeler = crossvol.vtkCrossVolPeeler()
         assert peeler.GetCoarsenFreeVertices()  # the default
-        assert peeler.GetCoarseningGrowth() == 2.0  # the default
+        assert peeler.GetCoarseningGrowth() == 1.25  # the default
         peeler.SetCoarsenFreeVertices(coarsen)
         peeler.SetInputData(decomposed)
         peeler.SetTemplateData(psi)
