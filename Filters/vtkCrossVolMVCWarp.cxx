@@ -91,6 +91,7 @@ std::string prepareModels(vtkUnstructuredGrid* const grids[3],
 
 vtkCrossVolMVCWarp::vtkCrossVolMVCWarp()
   : MaximumUntanglingRegions(crossvol::WarpUntanglingRegionsDefault)
+  , ShapeSweeps(crossvol::WarpUntanglingOptions{}.shapeSweeps)
 {
   this->SetNumberOfInputPorts(3);
 }
@@ -257,6 +258,7 @@ int vtkCrossVolMVCWarp::RequestData(vtkInformation*,
     settings.method = this->GlobalUntangling ? crossvol::WarpUntanglingMethod::Global
                                              : crossvol::WarpUntanglingMethod::Local;
     settings.maxRegions = this->MaximumUntanglingRegions;
+    settings.shapeSweeps = this->ShapeSweeps;
     const crossvol::WarpUntanglingReport report =
       crossvol::untangleWarp(source, settings, warped, bridge::progressOf(this, 0.7, 0.95));
     const crossvol::UntanglingReport& untangling = report.untangling;
@@ -347,6 +349,7 @@ void vtkCrossVolMVCWarp::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SlideSurface: " << this->SlideSurface << "\n";
   os << indent << "GlobalUntangling: " << this->GlobalUntangling << "\n";
   os << indent << "MaximumUntanglingRegions: " << this->MaximumUntanglingRegions << "\n";
+  os << indent << "ShapeSweeps: " << this->ShapeSweeps << "\n";
   os << indent << "InvertedTets: " << this->InvertedTets << "\n";
   os << indent << "InvertedTetsBefore: " << this->InvertedTetsBefore << "\n";
   os << indent << "WarpUntangleSeconds: " << this->WarpUntangleSeconds << "\n";

@@ -173,6 +173,15 @@ public:
   ///@}
 
   ///@{
+  /// At most this many sweeps of the local shape pass once the warp's folds are gone (default 30;
+  /// 0: none). It lowers the stretch the untangling left (genus-2 eight with 48 anchors: L2 mean
+  /// 1.1915 after 10 sweeps, 1.1555 after 30) and is the largest part of the map stage on large
+  /// meshes (about 15 of the hand's 34 s; crossvol::WarpUntanglingOptions::shapeSweeps).
+  vtkSetClampMacro(ShapeSweeps, int, 0, 1000);
+  vtkGetMacro(ShapeSweeps, int);
+  ///@}
+
+  ///@{
   /// Figures of the last update (also in the output's field data).
   vtkGetMacro(InvertedTets, vtkIdType);
   vtkGetMacro(InvertedTetsBefore, vtkIdType);
@@ -212,6 +221,7 @@ protected:
   bool SlideSurface = true;
   bool GlobalUntangling = false;
   int MaximumUntanglingRegions; ///< from crossvol::WarpUntanglingRegionsDefault (constructor)
+  int ShapeSweeps;              ///< from crossvol::WarpUntanglingOptions (constructor)
   vtkIdType InvertedTets = 0;
   vtkIdType InvertedTetsBefore = 0;
   double WarpUntangleSeconds = 0;

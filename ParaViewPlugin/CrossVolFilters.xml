@@ -250,6 +250,10 @@
         <IntRangeDomain name="range" min="0" max="8"/>
         <Documentation>At most this many of Garanzha's regions (4, 8, 16 rings around the folds) while untangling the composed warp; 0: none (the local method stops after its sweeps; with GlobalUntangling the composed warp then stays as it is). Each costs more than the one before: minutes on 1M tets.</Documentation>
       </IntVectorProperty>
+      <IntVectorProperty name="ShapeSweeps" command="SetShapeSweeps" number_of_elements="1" default_values="30" panel_visibility="advanced">
+        <IntRangeDomain name="range" min="0" max="1000"/>
+        <Documentation>At most this many sweeps of the local shape pass once the warp's folds are gone (0: none): lower stretch for time; on large meshes it is the largest part of the map.</Documentation>
+      </IntVectorProperty>
       <IntVectorProperty name="SlideSurface" command="SetSlideSurface" number_of_elements="1" default_values="1" panel_visibility="advanced">
         <BooleanDomain name="bool"/>
         <Documentation>While untangling the warp, let the local sweeps slide the source's boundary points (not the anchors) on the target surface: the boundary fit stays, and the folds under the surface get room. Off (or with FixSkeleton) the boundary stays where the composed warp put it.</Documentation>

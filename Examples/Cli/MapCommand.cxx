@@ -36,7 +36,8 @@ const char* const MapUsage =
   R"(usage: crossvol map --source S --source-anchors SA.csv --target T --target-anchors TA.csv
                     -o MAPPED.vtu [--template TPL.vtu] [--no-coarsen] [--no-stretch]
                     [--global-untangling] [--fixed-surface]
-                    [--untangling-regions K] [--target-tets N] [--target-density F]
+                    [--untangling-regions K] [--shape-sweeps N]
+                    [--target-tets N] [--target-density F]
                     [--report REPORT.json] [--png PICTURE.png]
 
 Warps the source solid S into the target solid T (the cross-parameterization of Kwok & Wang):
@@ -67,6 +68,9 @@ still written, naming the stage.
                            leave of the composed warp's folds; 0: the sweeps only, fast but
                            maybe not valid (with --global-untangling, which has no sweeps: no
                            untangling at all; vtkCrossVolMVCWarp::MaximumUntanglingRegions)
+  --shape-sweeps N         at most N sweeps of the shape pass after the warp's folds are gone
+                           (0-1000, default 30; 0: none): fewer is faster, with more stretch
+                           (vtkCrossVolMVCWarp::ShapeSweeps)
   --target-tets N          TetGen's size for a source surface: about N tets (default 3000)
   --target-density F       a target surface gets about F * N tets (default 2: the target's
                            domain image must resolve the source's tets, see the README)
@@ -207,6 +211,7 @@ void runMap(const Arguments& arguments,
   long long sourceTets,
   long long targetTets,
   int untanglingRegions,
+  int shapeSweeps,
   MapReport& report)
 {
   vtkSmartPointer<vtkUnstructuredGrid> sourceModel;
@@ -289,6 +294,7 @@ void runMap(const Arguments& arguments,
   warp->SetGlobalUntangling(arguments.has("--global-untangling"));
   warp->SetSlideSurface(!arguments.has("--fixed-surface"));
   warp->SetMaximumUntanglingRegions(untanglingRegions);
+  warp->SetShapeSweeps(shapeSweeps);
   {
     StageTimer timer(report, "map");
     ErrorCatcher errors(warp);
@@ -354,7 +360,8 @@ int mapCommand(const std::vector<std::string>& args)
       "--target-tets",
       "--target-density",
       "--png",
-      "--untangling-regions" },
+      "--untangling-regions",
+      "--shape-sweeps" },
     { "--no-stretch", "--global-untangling", "--no-coarsen", "--fixed-surface" });
   if (!arguments.positional().empty())
   {
@@ -387,6 +394,14 @@ int mapCommand(const std::vector<std::string>& args)
                      std::to_string(defaults->GetMaximumUntanglingRegionsMaxValue()),
       2);
   }
+  const long long shapeSweeps = arguments.integer("--shape-sweeps", defaults->GetShapeSweeps());
+  if (shapeSweeps < defaults->GetShapeSweepsMinValue() ||
+      shapeSweeps > defaults->GetShapeSweepsMaxValue())
+  {
+    throw CliError("--shape-sweeps must be " + std::to_string(defaults->GetShapeSweepsMinValue()) +
+                     " to " + std::to_string(defaults->GetShapeSweepsMaxValue()),
+      2);
+  }
 
   MapReport report;
   report.Stretch = !arguments.has("--no-stretch");
@@ -394,6 +409,7 @@ int mapCommand(const std::vector<std::string>& args)
   report.Inputs.add("slide_surface", !arguments.has("--fixed-surface"));
   report.Inputs.add("coarsen", !arguments.has("--no-coarsen"));
   report.Inputs.add("untangling_regions", regions);
+  report.Inputs.add("shape_sweeps", shapeSweeps);
   for (const char* option : { "--source", "--source-anchors", "--target", "--target-anchors", "--template" })
   {
     report.Inputs.add(std::string(option).substr(2), arguments.value(option));
@@ -402,7 +418,12 @@ int mapCommand(const std::vector<std::string>& args)
   report.Inputs.add("target_density", density);
   try
   {
-    runMap(arguments, sourceTets, targetTets, static_cast<int>(regions), report);
+    runMap(arguments,
+      sourceTets,
+      targetTets,
+      static_cast<int>(regions),
+      static_cast<int>(shapeSweeps),
+      report);
   }
   catch (const std::exception& error)
   {

@@ -105,11 +105,13 @@ WarpUntanglingReport untangleWarp(const ModelComplex& source,
     options,
     part(0.0, local ? 0.8 : 1.0));
   const UntanglingReport& untangling = report.untangling;
-  if (local && untangling.error.empty() && untangling.invertedBefore > 0 &&
-      untangling.invertedAfter == 0)
+  if (local && settings.shapeSweeps > 0 && untangling.error.empty() &&
+      untangling.invertedBefore > 0 && untangling.invertedAfter == 0)
   {
+    LocalShapeOptions shapeOptions;
+    shapeOptions.maxSweeps = settings.shapeSweeps;
     report.shape = improveShapeLocally(
-      source.mesh.tets(), source.mesh.points(), warped, fixed, {}, part(0.8, 1.0));
+      source.mesh.tets(), source.mesh.points(), warped, fixed, shapeOptions, part(0.8, 1.0));
   }
   report.seconds = watch.seconds();
   return report;

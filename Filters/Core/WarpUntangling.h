@@ -201,6 +201,11 @@ struct WarpUntanglingOptions
   /// region runs either way; on its older decomposition (2026-12-21, 1,487 folds) one region
   /// took the sweeps' last 20 in 3.5 s.
   int maxRegions = WarpUntanglingRegionsDefault;
+  /// Local only: at most this many sweeps of the shape pass after the folds are gone (0: none).
+  /// The time/stretch trade-off, measured (genus-2 eight, 48 anchors, 274k tets, exact Hessian):
+  /// 10 sweeps give L2 mean 1.1915, 20 give 1.1672, 30 (the default) 1.1555; on the hand with 21
+  /// anchors 30 sweeps are about 15 of the map stage's 34 s.
+  int shapeSweeps = LocalShapeOptions{}.maxSweeps;
   /// The target surface: when set (and the skeleton is not held), the local sweeps let the
   /// source's boundary points other than anchors slide on it (PointFreedom::Surface; see above).
   SurfaceProjection targetSurface;

@@ -268,6 +268,42 @@ TEST_P(WarpUntanglingMethods, NoRegionsMeansTheSweepsAtMost)
   }
 }
 
+// The shape pass's sweep bound: none at 0 (the untangled warp as the sweeps left it), at most
+// the bound otherwise, and more sweeps never leave a worse worst tet than fewer.
+TEST(WarpUntangling, ShapeSweepsBoundTheShapePass)
+{
+  const ModelComplex& model = grid();
+  std::vector<Id> pushed;
+  const std::vector<Vec3> composed = pushedWarp(false, pushed);
+  WarpUntanglingOptions settings;
+  settings.shapeSweeps = 0;
+  std::vector<Vec3> none = composed;
+  const WarpUntanglingReport withoutShape = untangleWarp(model, settings, none);
+  ASSERT_EQ(withoutShape.untangling.invertedAfter, 0);
+  EXPECT_EQ(withoutShape.shape.sweeps, 0);
+  EXPECT_EQ(withoutShape.shape.moves, 0);
+  double worstBefore = 0;
+  for (int sweeps : { 1, 30 })
+  {
+    settings.shapeSweeps = sweeps;
+    std::vector<Vec3> warped = composed;
+    const WarpUntanglingReport report = untangleWarp(model, settings, warped);
+    ASSERT_EQ(report.untangling.invertedAfter, 0);
+    EXPECT_GE(report.shape.sweeps, 1);
+    EXPECT_LE(report.shape.sweeps, sweeps);
+    EXPECT_GT(report.shape.moves, 0);
+    EXPECT_EQ(countNonPositive(model.mesh, warped), 0);
+    // The untangling before the shape pass is the same run: what differs is the shape pass.
+    EXPECT_EQ(report.untangling.localSweeps, withoutShape.untangling.localSweeps);
+    EXPECT_LT(report.shape.worstAfter, report.shape.worstBefore);
+    if (sweeps == 30)
+    {
+      EXPECT_LE(report.shape.worstAfter, worstBefore);
+    }
+    worstBefore = report.shape.worstAfter;
+  }
+}
+
 TEST(WarpUntangling, TheLocalSweepsKickWhenTheyStall)
 {
   // Every movable point of the grid's warp at the cube's centre: single-point steps stall there

@@ -210,6 +210,7 @@ def test_map_warps_the_sphere_into_its_bent_copy(cli, bent_pair, tmp_path, stret
     report = json.loads(report_path.read_text())
     assert report["ok"] is True and report["stretch"] is stretch
     assert report["inputs"]["untangling_regions"] == 3  # the default
+    assert report["inputs"]["shape_sweeps"] == 30  # the default
     mvc, tps = report["mvc"], report["tps"]
     assert mvc["InvertedTets"] == 0
     assert mvc["InvertedTetsBefore"] >= mvc["InvertedTets"]  # the composed warp's, before untangling it
@@ -263,6 +264,8 @@ def test_map_with_anchors_that_do_not_correspond_fails_with_its_stage(cli, bent_
      "--untangling-regions must be 0 to 8"),
     (["map", "--source", "{sphere}", "--target", "{sphere}", "-o", "x.vtu", "--untangling-regions", "-1"],
      "--untangling-regions must be 0 to 8"),
+    (["map", "--source", "{sphere}", "--target", "{sphere}", "-o", "x.vtu", "--shape-sweeps", "-1"],
+     "--shape-sweeps must be 0 to 1000"),
 ])
 def test_map_and_bend_usage_errors(cli, mesh_dir, tmp_path, args, reason):
     values = dict(sphere=mesh_dir / "sphere.off")
