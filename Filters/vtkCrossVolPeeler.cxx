@@ -32,6 +32,7 @@ std::string vtkCrossVolPeeler::RunStage(crossvol::ModelComplex& model, const cro
   this->LabelSeconds = result.labelSeconds;
   this->CurvesTracedFirst = result.curveOrder == crossvol::CurveOrder::AllFirst;
   this->FailedOrderSeconds = result.failedOrderSeconds;
+  this->CoarseningGrowthUsed = result.coarsenGrowthUsed;
   this->TetsBeforeCoarsening = result.tetsBeforeCoarsening;
   this->NumberOfCollapses = result.coarseningCollapses;
   this->CoarsenSeconds = result.coarsenSeconds;
@@ -49,6 +50,7 @@ void vtkCrossVolPeeler::AddFieldData(vtkFieldData* fieldData) const
   bridge::addFieldValue(fieldData, "LabelSeconds", this->LabelSeconds);
   bridge::addFieldValue(fieldData, "CurvesTracedFirst", static_cast<vtkIdType>(this->CurvesTracedFirst));
   bridge::addFieldValue(fieldData, "FailedOrderSeconds", this->FailedOrderSeconds);
+  bridge::addFieldValue(fieldData, "CoarseningGrowthUsed", this->CoarseningGrowthUsed);
   bridge::addFieldValue(fieldData, "TetsBeforeCoarsening", this->TetsBeforeCoarsening);
   bridge::addFieldValue(fieldData, "NumberOfCollapses", this->NumberOfCollapses);
   bridge::addFieldValue(fieldData, "CoarsenSeconds", this->CoarsenSeconds);
@@ -67,6 +69,7 @@ void vtkCrossVolPeeler::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "LabelSeconds: " << this->LabelSeconds << "\n";
   os << indent << "CurvesTracedFirst: " << this->CurvesTracedFirst << "\n";
   os << indent << "FailedOrderSeconds: " << this->FailedOrderSeconds << "\n";
+  os << indent << "CoarseningGrowthUsed: " << this->CoarseningGrowthUsed << "\n";
   os << indent << "CoarsenFreeVertices: " << this->CoarsenFreeVertices << "\n";
   os << indent << "TetsBeforeCoarsening: " << this->TetsBeforeCoarsening << "\n";
   os << indent << "NumberOfCollapses: " << this->NumberOfCollapses << "\n";

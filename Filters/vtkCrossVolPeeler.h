@@ -20,9 +20,10 @@
  * `PatchSeconds`, `LabelSeconds` (wall-clock time of the three steps), `CurvesTracedFirst` (0
  * when the missing curves were traced cell by cell before each cell's patches, the paper's
  * order; 1 when that failed and the construction was redone with every curve traced first, see
- * Filters/Core/VolumeDecomposition.h), `FailedOrderSeconds` (the time of that failed try), and
- * the coarsening's `TetsBeforeCoarsening`, `NumberOfCollapses`, `CoarsenSeconds` and
- * `CoarseningsBetweenPatches`.
+ * Filters/Core/VolumeDecomposition.h), `FailedOrderSeconds` (the time of the failed tries: where
+ * both orders fail, the cell order is tried once more with another coarsening schedule),
+ * `CoarseningGrowthUsed` (that of the construction that gave the output), and the coarsening's
+ * `TetsBeforeCoarsening`, `NumberOfCollapses`, `CoarsenSeconds` and `CoarseningsBetweenPatches`.
  *
  * Errors (a model whose boundary is not decomposed, a curve or patch that cannot be built, a
  * C-poly that encloses a foreign anchor) are reported with the core's message, which names the
@@ -51,6 +52,7 @@ public:
   vtkGetMacro(LabelSeconds, double);
   vtkGetMacro(CurvesTracedFirst, bool);
   vtkGetMacro(FailedOrderSeconds, double);
+  vtkGetMacro(CoarseningGrowthUsed, double);
   ///@}
 
   ///@{
@@ -96,6 +98,7 @@ protected:
   double LabelSeconds = 0;
   bool CurvesTracedFirst = false;
   double FailedOrderSeconds = 0;
+  double CoarseningGrowthUsed = 0;
   bool CoarsenFreeVertices = true;
   double CoarseningGrowth = 1.25; ///< crossvol::VolumeDecompositionOptions::coarsenGrowth
   int CoarseningsBetweenPatches = 0;

@@ -160,9 +160,14 @@ bool runCase(const std::string& meshDir, const Case& c, bool boundaryOnly)
       verdict.empty() ? "PASS" : ("FAIL " + verdict).c_str());
     if (!volume.failedOrderError.empty())
     {
-      // The patch column holds both constructions (decomposeVolume's fallback order).
-      std::printf("    curves traced cell by cell failed after %.2f s (%s); then traced all first\n",
-        volume.failedOrderSeconds, volume.failedOrderError.substr(0, 160).c_str());
+      // The patch column holds every construction (decomposeVolume's fallback attempts).
+      std::printf(
+        "    earlier attempts failed after %.2f s (%s); passed with %s, coarsening growth %.2f\n",
+        volume.failedOrderSeconds,
+        volume.failedOrderError.substr(0, 240).c_str(),
+        volume.curveOrder == CurveOrder::AllFirst ? "all curves traced first"
+                                                  : "the curves cell by cell",
+        volume.coarsenGrowthUsed);
     }
     const ConstructionProfile& p = volume.profile;
     if (p.tetsAtStart > 0)

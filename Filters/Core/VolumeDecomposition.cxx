@@ -949,6 +949,7 @@ struct ConstructionCoarsening
 {
   double growth = 0;          ///< 0: never
   Id firstRemovablePoint = 0; ///< the input's points stay
+  Id maxTets = 0;             ///< VolumeDecompositionOptions::maxTets
 };
 
 /// One coarsening between patches (FreeVertexCoarsening.h, on a model without C-poly ids), then
@@ -1059,6 +1060,13 @@ std::string buildInteriorPatches(ModelComplex& model,
         return describeCell(psi, c) + ", after " + describeTemplateFace(psi, g) + ": " + error;
       }
       coarsenAbove = static_cast<Id>(coarsening.growth * model.mesh.numberOfTets());
+    }
+    if (coarsening.maxTets > 0 && model.mesh.numberOfTets() > coarsening.maxTets)
+    {
+      return describeCell(psi, c) + ", after " + describeTemplateFace(psi, g) +
+             ": the refinement around the skeleton reached " +
+             std::to_string(model.mesh.numberOfTets()) + " tets, over the bound of " +
+             std::to_string(coarsening.maxTets) + " asked for";
     }
     if (model.mesh.numberOfTets() > std::max(MaxTetGrowth * startTets, MinTetBound))
     {
@@ -1176,45 +1184,79 @@ VolumeDecompositionResult decomposeVolume(ModelComplex& model,
     return result;
   }
   // The paper's order first; where it fails, the other order on the model as it came (a copy:
-  // the failed construction refined the mesh and added curves and patches). When every curve is
-  // traced already (the CurveTracer filter ran), the two orders are the same construction.
+  // the failed construction refined the mesh and added curves and patches), then the paper's
+  // order once more with the other coarsening schedule (VolumeDecompositionOptions::retryGrowth).
+  // When every curve is traced already (the CurveTracer filter ran), the two orders are the same
+  // construction.
   bool curvesMissing = false;
   for (Id e = 0; e < static_cast<Id>(psi.edges.size()); ++e)
   {
     curvesMissing = curvesMissing || skeleton.curvePaths[e].empty();
   }
-  ModelComplex input = curvesMissing ? model : ModelComplex{};
-  double reached = 0; // the first order's progress; a second order goes on from there
-  double lastReported = 0;
-  const ProgressCallback firstProgress = [&](double x) {
-    reached = std::max(reached, x);
-    lastReported = x;
-    return !progress || progress(x);
-  };
-  ConstructionCoarsening between;
-  between.growth = options.coarsen ? options.coarsenGrowth : 0;
-  between.firstRemovablePoint = inputPoints;
-  result = decomposeInOrder(model, psi, CurveOrder::WithTheirCells, between, firstProgress);
-  if (curvesMissing && !result.error.empty() && result.error != "aborted")
+  struct Attempt
   {
-    ModelComplex retry = std::move(input);
-    const ProgressCallback secondProgress = [&](double x)
+    CurveOrder order;
+    double growth;
+    const char* name;
+  };
+  const double growth = options.coarsen ? options.coarsenGrowth : 0;
+  std::vector<Attempt> attempts{
+    { CurveOrder::WithTheirCells, growth, "with the curves traced cell by cell" }
+  };
+  if (curvesMissing)
+  {
+    attempts.push_back({ CurveOrder::AllFirst, growth, "with all curves traced first" });
+  }
+  if (options.coarsen && growth > 0 && options.retryGrowth > 0 && options.retryGrowth != growth)
+  {
+    attempts.push_back({ CurveOrder::WithTheirCells,
+      options.retryGrowth,
+      "cell by cell with the other coarsening schedule" });
+  }
+  const ModelComplex input = attempts.size() > 1 ? model : ModelComplex{};
+  double start = 0;        // where the current attempt's progress begins
+  double lastReported = 0; // an attempt goes on from where the one before stopped
+  std::string errors;      // of the failed attempts, in order
+  double failedSeconds = 0;
+  for (std::size_t k = 0; k < attempts.size(); ++k)
+  {
+    ModelComplex attempt;
+    if (k == 0)
     {
-      lastReported = reached + (1.0 - reached) * x;
-      return !progress || progress(lastReported);
-    };
-    VolumeDecompositionResult second =
-      decomposeInOrder(retry, psi, CurveOrder::AllFirst, between, secondProgress);
-    second.failedOrderSeconds = result.curveSeconds + result.patchSeconds + result.labelSeconds;
-    second.failedOrderError = result.error;
-    if (second.error.empty() || second.error == "aborted")
-    {
-      model = std::move(retry);
-      result = std::move(second);
+      attempt = std::move(model);
     }
     else
     {
-      result.error = "with the curves traced cell by cell: " + result.error + "; with all curves traced first: " + second.error;
+      attempt = input;
+    }
+    const ProgressCallback attemptProgress = [&](double x)
+    {
+      lastReported = start + (1.0 - start) * x;
+      return !progress || progress(lastReported);
+    };
+    ConstructionCoarsening between;
+    between.growth = attempts[k].growth;
+    between.firstRemovablePoint = inputPoints;
+    between.maxTets = options.maxTets;
+    result = decomposeInOrder(attempt, psi, attempts[k].order, between, attemptProgress);
+    const bool last = k + 1 == attempts.size();
+    if (result.error.empty() || result.error == "aborted" || last)
+    {
+      model = std::move(attempt);
+    }
+    if (result.error.empty() || result.error == "aborted")
+    {
+      result.failedOrderSeconds = failedSeconds;
+      result.failedOrderError = errors;
+      result.coarsenGrowthUsed = attempts[k].growth;
+      break;
+    }
+    errors += (errors.empty() ? "" : "; ") + std::string(attempts[k].name) + ": " + result.error;
+    failedSeconds += result.curveSeconds + result.patchSeconds + result.labelSeconds;
+    start = lastReported;
+    if (last)
+    {
+      result.error = attempts.size() == 1 ? result.error : errors;
     }
   }
   result.tetsBeforeCoarsening = model.mesh.numberOfTets();

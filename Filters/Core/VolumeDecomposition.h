@@ -36,7 +36,9 @@
 //   cell by cell at its face 38 (its last patch of cell 16 is a cut and a span with a handle:
 //   the three patches built around the cell leave no disk) and passes with all curves first.
 //   Both are valid constructions of the same template (the oracle judges the result), so the
-//   second try costs time, never correctness.
+//   second try costs time, never correctness. Where both fail, the paper's order is tried once
+//   more with the other coarsening schedule (VolumeDecompositionOptions::retryGrowth): three
+//   constructions at most.
 // - Room is an invariant, not a repair (SkeletonRefinement.h): the skeleton is made full before
 //   tracing, after tracing, and before every patch within RoomRings (3) edge rings of its loop
 //   (no mesh edge or face there joins skeleton vertices without being skeleton), so there is a
@@ -71,11 +73,11 @@
 //   where it is, so the room made near the loops stays, and every later cut, span and refinement
 //   pass works on the smaller mesh. Measured (benchmark, hand 125k, 21 anchors, base / bent copy:
 //   tets, patch stage, peak; another benchmark beside it):
-//     never (only at the end)  561k / 673k, 22.2 s / 127 s (the bent copy's first order failed), 402 / 711 MB
-//     growth 2                 485k / 460k, 14.3 s / 12.6 s, 300 / 353 MB
-//     growth 1.5               476k / 432k, 15.7 s / 11.3 s, 283 / 335 MB
-//     growth 1.25              427k / 398k, 14.2 s /  9.8 s, 254 / 309 MB (8 and 7 coarsenings)
-//     growth 1.1               412k / 364k, 13.7 s / 10.8 s, 277 / 312 MB (12 and 17)
+//     never (only at the end)  561k / 673k, 22.2 s / 127 s (the bent copy's first order failed),
+//     402 / 711 MB growth 2                 485k / 460k, 14.3 s / 12.6 s, 300 / 353 MB growth 1.5
+//     476k / 432k, 15.7 s / 11.3 s, 283 / 335 MB growth 1.25              427k / 398k, 14.2 s
+//     /  9.8 s, 254 / 309 MB (8 and 7 coarsenings) growth 1.1               412k / 364k, 13.7 s
+//     / 10.8 s, 277 / 312 MB (12 and 17)
 // - Before a patch, its loop is made a tube (loopContactsToSplit): consecutive loop vertex stars
 //   meet exactly in their edge's ring and other stars not at all, which the growing's sweep needs
 //   (PatchGrowth.h). Spokes are split, never loop edges (that only moves a pinch along the loop).
@@ -138,8 +140,10 @@ struct VolumeDecompositionResult
 {
   std::string error; ///< empty on success; else the template face / cell that failed and why
   CurveOrder curveOrder = CurveOrder::WithTheirCells; ///< the order of the construction that gave the result
-  std::string failedOrderError; ///< when the first order failed and the second was used: why the first failed
+  std::string
+    failedOrderError; ///< when a later attempt gave the result: why the ones before it failed
   double failedOrderSeconds = 0; ///< and how long it took (not in the stage times below)
+  double coarsenGrowthUsed = 0;  ///< the coarsening growth of the construction that gave the result
   Id curvesTraced = 0;
   Id patchesBuilt = 0;
   Id patchesCut = 0; ///< of those, found as a least-area cut (PatchCut.h) rather than grown
@@ -165,6 +169,16 @@ struct VolumeDecompositionOptions
   /// it ran into the construction's tet bound (Filters/Core/README.md). The collapses keep the
   /// skeleton full where it is, so the room made for the next patches stays.
   double coarsenGrowth = 1.25;
+  /// Where both curve orders fail, the paper's order once more with this growth instead (0 or
+  /// equal to coarsenGrowth: no third try). Why: which faces fail depends chaotically on the
+  /// mesh, and the coarsening schedule changes it; on the benchmark's random sets the growths
+  /// 1.25 and 2 each passed models the other failed (the hand's seed 7 base passes only with 1.25,
+  /// its seed 9 bent copy only with 2).
+  double retryGrowth = 2.0;
+  /// Stop a construction with an error once a built patch leaves more tets than this (after the
+  /// coarsening between patches), on top of the built-in bound (8 times the tets at the start
+  /// and over 3M). 0: the built-in bound only. A memory cap for the caller.
+  Id maxTets = 0;
 };
 
 /// Decomposes the interior of `model` after decomposeBoundary: interior curves and patches are

@@ -180,6 +180,46 @@ TEST(VolumeDecomposition, GenusTwoEightWithFortyEightAnchors)
   EXPECT_EQ(result.patchesBuilt, interiorCount(built.psi, true));
 }
 
+// Which construction gave the result, and the fallback attempts when one fails: the cube passes
+// at once with either growth; with a tet bound it cannot meet every attempt fails on it, and the
+// error names all three (VolumeDecomposition.h: both curve orders, then the other schedule).
+TEST(VolumeDecomposition, FailedConstructionsAreRetriedInTheOtherOrderAndSchedule)
+{
+  const CubeWithCentre cube = cubeWithCentre();
+  ModelComplex model = cube.model;
+  ASSERT_EQ(decomposeBoundary(model, cube.psi).error, "");
+  for (double growth : { 1.25, 2.0 })
+  {
+    ModelComplex decomposed = model;
+    VolumeDecompositionOptions options;
+    options.coarsenGrowth = growth;
+    const VolumeDecompositionResult result = decomposeVolume(decomposed, cube.psi, {}, options);
+    ASSERT_EQ(result.error, "");
+    EXPECT_EQ(result.coarsenGrowthUsed, growth);
+    EXPECT_EQ(result.curveOrder, CurveOrder::WithTheirCells);
+    EXPECT_EQ(result.failedOrderError, "");
+    EXPECT_EQ(result.failedOrderSeconds, 0.0);
+  }
+  VolumeDecompositionOptions capped;
+  capped.maxTets = model.mesh.numberOfTets() + 1; // the first patches' refinements pass it
+  ModelComplex decomposed = model;
+  const VolumeDecompositionResult failed = decomposeVolume(decomposed, cube.psi, {}, capped);
+  EXPECT_TRUE(test::contains(failed.error, "with the curves traced cell by cell: "))
+    << failed.error;
+  EXPECT_TRUE(test::contains(failed.error, "; with all curves traced first: ")) << failed.error;
+  EXPECT_TRUE(test::contains(failed.error, "; cell by cell with the other coarsening schedule: "))
+    << failed.error;
+  EXPECT_TRUE(test::contains(
+    failed.error, "over the bound of " + std::to_string(capped.maxTets) + " asked for"))
+    << failed.error;
+  // Without the fallback schedule: two attempts.
+  capped.retryGrowth = 0;
+  decomposed = model;
+  const VolumeDecompositionResult twice = decomposeVolume(decomposed, cube.psi, {}, capped);
+  EXPECT_TRUE(test::contains(twice.error, "with all curves traced first: ")) << twice.error;
+  EXPECT_FALSE(test::contains(twice.error, "other coarsening schedule")) << twice.error;
+}
+
 TEST(VolumeDecomposition, AnUndecomposedBoundaryIsReported)
 {
   const SurfaceMesh sphere = test::loadSurface("sphere.off");

@@ -10,7 +10,8 @@ from vtkmodules.vtkCommonDataModel import VTK_TETRA
 
 FIGURES = ("NumberOfSplits", "NumberOfCurves", "NumberOfPatches", "CurveSeconds", "PatchSeconds",
            "LabelSeconds", "CurvesTracedFirst", "FailedOrderSeconds", "TetsBeforeCoarsening",
-           "NumberOfCollapses", "CoarsenSeconds", "CoarseningsBetweenPatches")
+           "NumberOfCollapses", "CoarsenSeconds", "CoarseningsBetweenPatches",
+           "CoarseningGrowthUsed")
 
 
 @pytest.fixture
