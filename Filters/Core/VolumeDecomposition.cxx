@@ -944,8 +944,9 @@ std::string traceCurvesOfCell(ModelComplex& model, const TemplateComplex& psi, S
   return error.empty() ? error : describeCell(psi, c) + ": " + error;
 }
 
-/// When buildInteriorPatches coarsens (VolumeDecompositionOptions::coarsenGrowth).
-struct ConstructionCoarsening
+/// What one construction attempt takes from VolumeDecompositionOptions: when buildInteriorPatches
+/// coarsens (coarsenGrowth, or retryGrowth in the third attempt) and the caller's tet bound.
+struct ConstructionSettings
 {
   double growth = 0;          ///< 0: never
   Id firstRemovablePoint = 0; ///< the input's points stay
@@ -960,14 +961,14 @@ std::string coarsenBetweenPatches(ModelComplex& model,
   const TemplateComplex& psi,
   Skeleton& skeleton,
   std::unique_ptr<PatchRegion>& region,
-  const ConstructionCoarsening& coarsening,
+  const ConstructionSettings& settings,
   ConstructionProfile& profile,
   const ProgressCallback& keepAbortable)
 {
   Stopwatch stopwatch;
   region.reset();
   FreeVertexCoarseningOptions options;
-  options.firstRemovablePoint = coarsening.firstRemovablePoint;
+  options.firstRemovablePoint = settings.firstRemovablePoint;
   const FreeVertexCoarseningResult coarsened = coarsenFreeVertices(model, options, keepAbortable);
   if (!coarsened.error.empty())
   {
@@ -990,7 +991,7 @@ std::string buildInteriorPatches(ModelComplex& model,
   const TemplateComplex& psi,
   Skeleton& skeleton,
   const ProgressCallback& progress,
-  const ConstructionCoarsening& coarsening,
+  const ConstructionSettings& settings,
   VolumeDecompositionResult& result)
 {
   ConstructionProfile& profile = result.profile;
@@ -1001,8 +1002,7 @@ std::string buildInteriorPatches(ModelComplex& model,
   std::string firstFailure;
   int failures = 0;
   int failedGrowthsLeft = MaxFailedGrowths;
-  Id coarsenAbove =
-    coarsening.growth > 0 ? static_cast<Id>(coarsening.growth * startTets) : InvalidId;
+  Id coarsenAbove = settings.growth > 0 ? static_cast<Id>(settings.growth * startTets) : InvalidId;
   while (true)
   {
     const auto [c, g] = nextFrontFace(psi, skeleton, failed);
@@ -1050,7 +1050,7 @@ std::string buildInteriorPatches(ModelComplex& model,
       const double done = 0.9 * result.patchesBuilt / std::max<Id>(missing, 1);
       const ProgressCallback keepAbortable = [&](double) { return !progress || progress(done); };
       const std::string error =
-        coarsenBetweenPatches(model, psi, skeleton, region, coarsening, profile, keepAbortable);
+        coarsenBetweenPatches(model, psi, skeleton, region, settings, profile, keepAbortable);
       if (error == "aborted")
       {
         return error;
@@ -1059,14 +1059,14 @@ std::string buildInteriorPatches(ModelComplex& model,
       {
         return describeCell(psi, c) + ", after " + describeTemplateFace(psi, g) + ": " + error;
       }
-      coarsenAbove = static_cast<Id>(coarsening.growth * model.mesh.numberOfTets());
+      coarsenAbove = static_cast<Id>(settings.growth * model.mesh.numberOfTets());
     }
-    if (coarsening.maxTets > 0 && model.mesh.numberOfTets() > coarsening.maxTets)
+    if (settings.maxTets > 0 && model.mesh.numberOfTets() > settings.maxTets)
     {
       return describeCell(psi, c) + ", after " + describeTemplateFace(psi, g) +
              ": the refinement around the skeleton reached " +
              std::to_string(model.mesh.numberOfTets()) + " tets, over the bound of " +
-             std::to_string(coarsening.maxTets) + " asked for";
+             std::to_string(settings.maxTets) + " asked for";
     }
     if (model.mesh.numberOfTets() > std::max(MaxTetGrowth * startTets, MinTetBound))
     {
@@ -1124,7 +1124,7 @@ namespace
 VolumeDecompositionResult decomposeInOrder(ModelComplex& model,
   const TemplateComplex& psi,
   CurveOrder order,
-  const ConstructionCoarsening& coarsening,
+  const ConstructionSettings& settings,
   const ProgressCallback& progress)
 {
   VolumeDecompositionResult result;
@@ -1153,7 +1153,7 @@ VolumeDecompositionResult decomposeInOrder(ModelComplex& model,
       return !progress || progress(order == CurveOrder::AllFirst ? 0.5 + 0.5 * x : x);
     };
     result.profile.tetsAtStart = model.mesh.numberOfTets();
-    result.error = buildInteriorPatches(model, psi, skeleton, patchProgress, coarsening, result);
+    result.error = buildInteriorPatches(model, psi, skeleton, patchProgress, settings, result);
   }
   result.patchSeconds = stopwatch.seconds() - result.curveSeconds;
   if (!result.error.empty())
@@ -1234,7 +1234,7 @@ VolumeDecompositionResult decomposeVolume(ModelComplex& model,
       lastReported = start + (1.0 - start) * x;
       return !progress || progress(lastReported);
     };
-    ConstructionCoarsening between;
+    ConstructionSettings between;
     between.growth = attempts[k].growth;
     between.firstRemovablePoint = inputPoints;
     between.maxTets = options.maxTets;
