@@ -207,8 +207,9 @@ struct WarpUntanglingOptions
   int maxRegions = WarpUntanglingRegionsDefault;
   /// Local only: at most this many sweeps of the shape pass after the folds are gone (0: none).
   /// The time/stretch trade-off, measured (genus-2 eight, 48 anchors, 274k tets, exact Hessian):
-  /// 10 sweeps give L2 mean 1.1915, 20 give 1.1672, 30 (the default) 1.1555; on the hand with 21
-  /// anchors 30 sweeps are about 15 of the map stage's 34 s.
+  /// 10 sweeps give L2 mean 1.1915, 20 give 1.1672, 30 (the default) 1.1555. The hand with 21
+  /// anchors (426k tets, 2026-12-24): 10 sweeps 4.9 s, map stage 30.1 s, L2 1.0539 / 12,273;
+  /// 30 sweeps 14.3 s, map stage 39.3 s, L2 1.0533 / 8,059.
   int shapeSweeps = LocalShapeOptions{}.maxSweeps;
   /// The target surface: when set (and the skeleton is not held), the local sweeps let the
   /// source's boundary points other than anchors slide on it (PointFreedom::Surface; see above).
