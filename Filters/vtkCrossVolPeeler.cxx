@@ -9,6 +9,11 @@
 
 vtkStandardNewMacro(vtkCrossVolPeeler);
 
+vtkCrossVolPeeler::vtkCrossVolPeeler()
+  : CoarseningGrowth(crossvol::VolumeDecompositionOptions{}.coarsenGrowth)
+{
+}
+
 const char* vtkCrossVolPeeler::StageDescription() const
 {
   return "decompose the interior";

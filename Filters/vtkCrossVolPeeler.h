@@ -85,7 +85,7 @@ public:
   ///@}
 
 protected:
-  vtkCrossVolPeeler() = default;
+  vtkCrossVolPeeler();
   ~vtkCrossVolPeeler() override = default;
   std::string RunStage(crossvol::ModelComplex& model, const crossvol::TemplateComplex& psi) override;
   const char* StageDescription() const override;
@@ -100,7 +100,7 @@ protected:
   double FailedOrderSeconds = 0;
   double CoarseningGrowthUsed = 0;
   bool CoarsenFreeVertices = true;
-  double CoarseningGrowth = 1.25; ///< crossvol::VolumeDecompositionOptions::coarsenGrowth
+  double CoarseningGrowth; ///< from crossvol::VolumeDecompositionOptions (constructor)
   int CoarseningsBetweenPatches = 0;
   vtkIdType TetsBeforeCoarsening = 0;
   vtkIdType NumberOfCollapses = 0;

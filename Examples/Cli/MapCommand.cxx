@@ -207,6 +207,22 @@ std::string figures(const char* name, vtkUnstructuredGrid* output, bool withOuts
   return text.str();
 }
 
+/// The integer option `name` (or `fallback`), refused with a usage error outside [low, high].
+long long integerInRange(const Arguments& arguments,
+  const char* name,
+  long long fallback,
+  long long low,
+  long long high)
+{
+  const long long value = arguments.integer(name, fallback);
+  if (value < low || value > high)
+  {
+    throw CliError(
+      std::string(name) + " must be " + std::to_string(low) + " to " + std::to_string(high), 2);
+  }
+  return value;
+}
+
 void runMap(const Arguments& arguments,
   long long sourceTets,
   long long targetTets,
@@ -384,24 +400,16 @@ int mapCommand(const std::vector<std::string>& args)
   const long long targetTets = std::max(1LL, std::llround(density * static_cast<double>(sourceTets)));
   // The filter's default and range (it would clamp; the command refuses instead).
   const vtkNew<vtkCrossVolMVCWarp> defaults;
-  const long long regions =
-    arguments.integer("--untangling-regions", defaults->GetMaximumUntanglingRegions());
-  if (regions < defaults->GetMaximumUntanglingRegionsMinValue() ||
-      regions > defaults->GetMaximumUntanglingRegionsMaxValue())
-  {
-    throw CliError("--untangling-regions must be " +
-                     std::to_string(defaults->GetMaximumUntanglingRegionsMinValue()) + " to " +
-                     std::to_string(defaults->GetMaximumUntanglingRegionsMaxValue()),
-      2);
-  }
-  const long long shapeSweeps = arguments.integer("--shape-sweeps", defaults->GetShapeSweeps());
-  if (shapeSweeps < defaults->GetShapeSweepsMinValue() ||
-      shapeSweeps > defaults->GetShapeSweepsMaxValue())
-  {
-    throw CliError("--shape-sweeps must be " + std::to_string(defaults->GetShapeSweepsMinValue()) +
-                     " to " + std::to_string(defaults->GetShapeSweepsMaxValue()),
-      2);
-  }
+  const long long regions = integerInRange(arguments,
+    "--untangling-regions",
+    defaults->GetMaximumUntanglingRegions(),
+    defaults->GetMaximumUntanglingRegionsMinValue(),
+    defaults->GetMaximumUntanglingRegionsMaxValue());
+  const long long shapeSweeps = integerInRange(arguments,
+    "--shape-sweeps",
+    defaults->GetShapeSweeps(),
+    defaults->GetShapeSweepsMinValue(),
+    defaults->GetShapeSweepsMaxValue());
 
   MapReport report;
   report.Stretch = !arguments.has("--no-stretch");
