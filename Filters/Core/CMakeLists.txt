@@ -36,6 +36,7 @@ set(crossvol_core_sources
   Stretching.cxx
   MaxMinProgram.cxx
   MeanValueInterpolation.cxx
+  IndependentPoints.cxx
   LocalShapeImprovement.cxx
   LocalUntangling.cxx
   Untangling.cxx

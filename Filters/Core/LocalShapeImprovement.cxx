@@ -2,6 +2,7 @@
 #include "LocalShapeImprovement.h"
 
 #include "ExactPredicates.h"
+#include "IndependentPoints.h"
 #include "MachineThreads.h"
 #include "Stopwatch.h"
 #include "TetStars.h"
@@ -210,72 +211,6 @@ Visit visit(const StarEnergy& energy, Id v, const Vec3& start, const LocalShapeO
   return result;
 }
 } // namespace
-
-/// The sweep's points in colour classes: no two points of one class share a tet, so they can
-/// move at the same time (each reads only its star, which no other point of its class is in).
-/// Greedy, in id order: the classes, and so the result, do not depend on the thread count.
-std::vector<std::vector<Id>> independentClasses(const std::vector<Id>& points,
-  const std::vector<Tet>& tets,
-  const TetStars& star,
-  std::vector<int>& colour)
-{
-  std::vector<std::vector<Id>> classes;
-  std::vector<char> taken;
-  for (Id v : points)
-  {
-    taken.assign(classes.size() + 1, 0);
-    for (Id i = star.Offsets[v]; i < star.Offsets[v + 1]; ++i)
-    {
-      for (Id u : tets[star.Tets[i]])
-      {
-        if (u != v && colour[u] >= 0)
-        {
-          taken[static_cast<std::size_t>(colour[u])] = 1;
-        }
-      }
-    }
-    const int c = static_cast<int>(std::find(taken.begin(), taken.end(), 0) - taken.begin());
-    if (c == static_cast<int>(classes.size()))
-    {
-      classes.emplace_back();
-    }
-    colour[v] = c;
-    classes[static_cast<std::size_t>(c)].push_back(v);
-  }
-  for (Id v : points)
-  {
-    colour[v] = -1;
-  }
-  return classes;
-}
-
-/// Runs visitOne(v) for every point of `points` on up to `threads` threads; returns the sum of
-/// its results.
-template<typename Visitor>
-std::pair<Id, Id> forEachPoint(const std::vector<Id>& points,
-  std::size_t threads,
-  const Visitor& visitOne)
-{
-  threads = std::max<std::size_t>(1, std::min(threads, points.size() / 64 + 1));
-  std::vector<std::pair<Id, Id>> sums(threads, { 0, 0 });
-  runInParts(threads,
-    [&](std::size_t part, std::size_t parts)
-    {
-      for (std::size_t i = part; i < points.size(); i += parts)
-      {
-        const std::pair<Id, Id> r = visitOne(points[i]);
-        sums[part].first += r.first;
-        sums[part].second += r.second;
-      }
-    });
-  std::pair<Id, Id> total{ 0, 0 };
-  for (const auto& sum : sums)
-  {
-    total.first += sum.first;
-    total.second += sum.second;
-  }
-  return total;
-}
 
 LocalShapeReport improveShapeLocally(const std::vector<Tet>& tets,
   const std::vector<Vec3>& reference,

@@ -2,6 +2,7 @@
 #include "LocalUntangling.h"
 
 #include "ExactPredicates.h"
+#include "IndependentPoints.h"
 #include "MaxMinProgram.h"
 #include "Stopwatch.h"
 #include "TetStars.h"
@@ -399,6 +400,10 @@ LocalUntanglingReport untangleLocally(const std::vector<Tet>& tets,
     static_cast<double>(options.maxSweeps) * (1 + std::max(options.kicks, 0));
   std::vector<char> active(positions.size(), 0);
   std::vector<char> listed(tets.size(), 0);
+  // The parallel sweeps' scratch (IndependentPoints.h).
+  const std::size_t threads = threadsToUse(options.threads);
+  std::vector<int> colour(positions.size(), -1);
+  std::vector<char> moved(positions.size(), 0);
   // The inverted tets are among `touched`: the list is rebuilt from it.
   const auto listInverted = [&](const std::vector<Id>& touched)
   {
@@ -478,19 +483,60 @@ LocalUntanglingReport untangleLocally(const std::vector<Tet>& tets,
     // This sweep's vertices: the movable ones of the inverted tets, in id order.
     const std::vector<Id> sweep = movablePointsOf(invertedTets, tets, directions, active);
     std::vector<Id> touched = invertedTets;
-    for (Id v : sweep)
+    const auto stepOne = [&](Id v)
     {
       const bool onSurface = freedom[v].kind == PointFreedom::Surface;
-      if (step(v,
-            tets,
-            stars,
-            directions[v],
-            options.box,
-            onSurface ? &options.surface : nullptr,
-            positions))
+      return step(v,
+        tets,
+        stars,
+        directions[v],
+        options.box,
+        onSurface ? &options.surface : nullptr,
+        positions);
+    };
+    if (static_cast<Id>(sweep.size()) < ParallelSweepPoints)
+    {
+      for (Id v : sweep)
       {
-        ++report.steps;
-        recountAround(v, touched);
+        if (stepOne(v))
+        {
+          ++report.steps;
+          recountAround(v, touched);
+        }
+      }
+    }
+    else
+    {
+      // One colour class after the other (IndependentPoints.h); the projection onto the target
+      // surface is not thread-safe (VTK's locator), so a class's Surface points step on this
+      // thread after its other points.
+      for (const std::vector<Id>& group : independentClasses(sweep, tets, stars, colour))
+      {
+        std::vector<Id> inside, onSurface;
+        for (Id v : group)
+        {
+          (freedom[v].kind == PointFreedom::Surface ? onSurface : inside).push_back(v);
+        }
+        forEachPoint(inside,
+          threads,
+          [&](Id v) -> std::pair<Id, Id>
+          {
+            moved[v] = stepOne(v) ? 1 : 0;
+            return { 0, 0 };
+          });
+        for (Id v : onSurface)
+        {
+          moved[v] = stepOne(v) ? 1 : 0;
+        }
+        for (Id v : group)
+        {
+          if (moved[v])
+          {
+            moved[v] = 0;
+            ++report.steps;
+            recountAround(v, touched);
+          }
+        }
       }
     }
     listInverted(touched);

@@ -75,6 +75,17 @@
 //   In the whole map (crossvol map, the boundary sliding) the hand's sweeps end with 0 of 50,058
 //   composed folds after 2 kicks and the eight's with 0 of 38,654 after 1 (WarpUntangling.h).
 //   The seed is fixed, so a run is reproducible.
+// - Parallel (2026-12-24): a sweep of ParallelSweepPoints (256) points or more runs in colour
+//   classes (IndependentPoints.h, greedy in id order) whose points share no tet, the points of a
+//   class on `threads` threads at once; Surface points step on the calling thread after the
+//   others of their class, because the projection (VTK's cell locator) is not thread-safe. A
+//   smaller sweep, as in the kicks' rounds, stays in id order on one thread. Either way the
+//   result does not depend on the thread count (tested); the order differs from plain id order,
+//   which changes where the sweeps stall. Measured on the hand with 21 anchors into its bent copy
+//   (the composed warp, 426,122 tets, stretched): the first round's largest sweeps had 4,357
+//   points, and the composed warp's untangling went from 13.5 s (26,569 folds, 28 kicks) to
+//   4.7 s (26,437, 9 kicks) on this machine's two cores; the eight with 48 anchors 2.3 -> 0.7 s,
+//   the cube 0.40 s.
 // - Bounded: `maxSweeps` sweeps per round (the first and each kick's), a round stops after
 //   `stallSweeps` sweeps without a new best, and at most `kicks` kicks.
 #pragma once
@@ -85,6 +96,10 @@
 
 namespace crossvol
 {
+/// A sweep of at least this many points runs in colour classes on several threads, a smaller
+/// one on the calling thread in id order (see the header).
+constexpr Id ParallelSweepPoints = 256;
+
 struct LocalUntanglingOptions
 {
   int maxSweeps = 300;
@@ -98,6 +113,7 @@ struct LocalUntanglingOptions
   unsigned kickSeed = 1;  ///< the kicks' random numbers (the same seed gives the same result)
   /// Where a Surface point's step ends (required when there are Surface points).
   SurfaceProjection surface;
+  int threads = 0; ///< threads for a sweep of ParallelSweepPoints or more (0: the machine's)
 };
 
 struct LocalUntanglingReport

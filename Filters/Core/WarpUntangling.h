@@ -136,15 +136,17 @@
 //   50,058 composed folds after 2 kicks (1,111 sweeps, 7.5 s), the eight's with **0** of 38,654
 //   after 1 kick (487 sweeps, 7.2 s), so no region runs and the shape sweeps follow (60 s and
 //   44 s; 31 s and 21 s since they run on both cores, 15 s and 9.4 s with their exact Hessian,
-//   LocalShapeImprovement.h). Anchor error and boundary fit stay at rounding level (4.4e-17 / 1.0e-16 and
-//   5.4e-17 / 6.9e-17). On the decompositions coarsened between patches (2026-12-24,
+//   LocalShapeImprovement.h). Anchor error and boundary fit stay at rounding level (4.4e-17
+//   / 1.0e-16 and 5.4e-17 / 6.9e-17). On the decompositions coarsened between patches (2026-12-24,
 //   VolumeDecomposition.h): the hand 426,122 tets, 26,569 composed folds -> 0 after 28 kicks (5
 //   kept, 6,287 sweeps, 13.8 s), shape sweeps 14.3 s, map stage 39.3 s; the eight 183,860 tets,
-//   15,555 -> 0 after 1 kick (2.3 s). Fewer folds can need more kicks: where the sweeps stall is
-//   chaotic. Tried first, on the swept warps saved with the boundary held: re-seating
-//   the points within 1-4 rings of each fold cluster by mean value interpolation of the ring's
-//   own map took the eight to 0 too but the hand from 186 to 977-3,805; kicks that shift one or
-//   two rings around the folds too, or by 10-30 %, left more (16-45 and 13-24 on the hand).
+//   15,555 -> 0 after 1 kick (2.3 s). With the large sweeps in parallel (LocalUntangling.h): the
+//   hand 26,437 -> 0 after 9 kicks (4.7 s), the eight 15,503 -> 0 after 1 (0.7 s). Fewer folds
+//   can need more kicks: where the sweeps stall is chaotic. Tried first, on the swept warps saved
+//   with the boundary held: re-seating the points within 1-4 rings of each fold cluster by mean
+//   value interpolation of the ring's own map took the eight to 0 too but the hand from 186 to
+//   977-3,805; kicks that shift one or two rings around the folds too, or by 10-30 %, left more
+//   (16-45 and 13-24 on the hand).
 // - First region (both methods): 4 vertex rings around the inverted tets instead of untangle's 2.
 //   The warp's folds lie along the whole skeleton, and a 2-ring region's held rim leaves too little
 //   room: on the centred sphere 2 rings took 15.8 s (79 eps updates), 4 rings 1.7 s (13), the same

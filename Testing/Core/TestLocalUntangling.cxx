@@ -6,6 +6,7 @@
 // mirrored boundary (stops by its stall rule, never worse), on bad input (refused), on a valid map
 // (left as it is) and when asked to stop; kicks (a collapsed interior the sweeps alone cannot
 // leave; kicked points stay on their line, plane or surface).
+#include "ExactPredicates.h"
 #include "LocalUntangling.h"
 #include "MaxMinProgram.h"
 
@@ -16,6 +17,7 @@
 
 #include <cmath>
 #include <random>
+#include <set>
 
 using namespace crossvol;
 using namespace crossvol::test;
@@ -250,6 +252,55 @@ std::vector<Vec3> boundaryPushedAlongTheSphere(const TetMesh& mesh,
   return points;
 }
 } // namespace
+
+TEST(LocalUntangling, ALargeSweepRunsInColourClassesAndTheResultDoesNotDependOnTheThreadCount)
+{
+  // Enough interior points pushed through their stars that the first sweeps have over
+  // ParallelSweepPoints points (colour classes, each on several threads), and the boundary
+  // pushed along the sphere so that Surface points (stepped on the calling thread) are among
+  // them: one thread and three must give the same positions bit for bit, and untangle. (A finer
+  // ball than ball()'s: its stars hold too few pushed points for a parallel sweep.)
+  const TetMesh mesh = test::meshedModel(test::loadSurface("sphere.off"), {}, 12000).mesh;
+  std::vector<Id> pushedInside, pushedOnSurface;
+  std::vector<Vec3> start = tangled(mesh, 400, pushedInside);
+  const std::vector<Vec3> surfacePushed = boundaryPushedAlongTheSphere(mesh, 5, pushedOnSurface);
+  std::vector<PointFreedom> freedom = freedomOfFlags(std::vector<char>(start.size(), 0));
+  for (Id v : mesh.boundaryVertices())
+  {
+    start[v] = surfacePushed[v];
+    freedom[v] = { PointFreedom::Surface, start[v] };
+  }
+  std::set<Id> sweepPoints;
+  for (const Tet& t : mesh.tets())
+  {
+    if (orientation(start[t[0]], start[t[1]], start[t[2]], start[t[3]]) <= 0)
+    {
+      sweepPoints.insert(t.begin(), t.end());
+    }
+  }
+  ASSERT_GE(static_cast<Id>(sweepPoints.size()), ParallelSweepPoints)
+    << "the first sweep must be a parallel one";
+  LocalUntanglingOptions options;
+  options.surface = ontoUnitSphere;
+  options.threads = 1;
+  std::vector<Vec3> one = start, three = start;
+  const LocalUntanglingReport first = untangleLocally(mesh.tets(), one, freedom, options);
+  options.threads = 3;
+  const LocalUntanglingReport second = untangleLocally(mesh.tets(), three, freedom, options);
+  ASSERT_EQ(first.error, "");
+  std::printf("parallel sweeps: %zu points in the first sweep, %d sweeps\n",
+    sweepPoints.size(),
+    first.sweeps);
+  EXPECT_EQ(first.invertedAfter, 0) << "of " << first.invertedBefore;
+  EXPECT_EQ(countNonPositive(mesh.tets(), one), 0);
+  EXPECT_EQ(first.steps, second.steps);
+  EXPECT_EQ(first.sweeps, second.sweeps);
+  EXPECT_EQ(one, three);
+  for (Id v : mesh.boundaryVertices())
+  {
+    ASSERT_NEAR(norm(one[v]), 1.0, 1e-15) << "surface point " << v << " left the sphere";
+  }
+}
 
 TEST(LocalUntangling, SurfacePointsSlideOnTheirSurfaceAndStayOnIt)
 {
