@@ -269,6 +269,9 @@ LocalShapeReport improveShapeLocally(const std::vector<Tet>& tets,
   report.worstAfter = report.worstBefore;
   const std::size_t threads = threadsToUse(options.threads);
   std::vector<int> colour(positions.size(), -1);
+  // Per point: its last visit moved it by no significant amount, and no point of its star has
+  // moved significantly since (see the header).
+  std::vector<char> settled(positions.size(), 0);
   while (report.sweeps < options.maxSweeps && report.poorAfter > 0)
   {
     ++report.sweeps;
@@ -286,17 +289,39 @@ LocalShapeReport improveShapeLocally(const std::vector<Tet>& tets,
     {
       const auto visitOne = [&](Id v) -> std::pair<Id, Id>
       {
+        if (settled[v])
+        {
+          return { 0, 1 }; // skipped (see the header)
+        }
         const Visit moved = visit(energy, v, positions[v], options);
         if (!(moved.after < moved.before && energy.starIsPositive(v, moved.position)))
         {
+          settled[v] = 1;
           return { 0, 0 };
         }
         positions[v] = { moved.position[0], moved.position[1], moved.position[2] };
-        return { 1, moved.after < (1.0 - options.tolerance) * moved.before ? 1 : 0 };
+        settled[v] = moved.after < (1.0 - options.tolerance) * moved.before ? 0 : 1;
+        return { 1, 0 };
       };
       const std::pair<Id, Id> counts = forEachPoint(group, threads, visitOne);
       report.moves += counts.first;
-      significant += counts.second;
+      report.skipped += counts.second;
+      // A significant move unsettles the points of its star, after the class (points of one
+      // class share such points, so not in parallel; no other point of the class is among them).
+      for (Id v : group)
+      {
+        if (!settled[v])
+        {
+          ++significant;
+          for (Id i = star.Offsets[v]; i < star.Offsets[v + 1]; ++i)
+          {
+            for (Id u : tets[star.Tets[i]])
+            {
+              settled[u] = 0;
+            }
+          }
+        }
+      }
     }
     report.poorAfter = findPoor(report.worstAfter);
     if (progress && !progress(static_cast<double>(report.sweeps) / options.maxSweeps))

@@ -43,6 +43,12 @@
 //   one thread, 20.6 s on this machine's two, L2 stretch 1.1573 / 450 (1.1585 / 734 in id order).
 //   Also measured there: 10 sweeps 15.1 s for 1.193 mean; 2 Newton steps 20.7 s for 1.178;
 //   poorEnergy 20 or 50: 1.196 / 1.249 (all in id order, on one thread, under load).
+// - Settled points are skipped (2026-12-24): a point whose last visit lowered its star's energy
+//   by less than `tolerance` (relative), or not at all, is not visited again until a point of
+//   its star moves by more. Its visit would start from nearly the same star and find nearly
+//   nothing. Measured on the hand with 21 anchors into its bent copy (the untangled warp,
+//   426,122 tets, 164,537 poor): 30 sweeps 8.8 -> 7.2 s, poor tets after 70,071 -> 69,813, L2
+//   stretch 1.05326 / 15,112 -> 1.05326 / 15,078.
 // - Bounded: `maxSweeps` sweeps, `newtonSteps` steps per visit, `lineSearchSteps` halvings per
 // step;
 //   a sweep that lowers no star's energy by more than `tolerance` (relative) ends the sweeps.
@@ -76,6 +82,7 @@ struct LocalShapeReport
   double worstAfter = 0;
   int sweeps = 0;
   Id moves = 0;         ///< vertex moves taken
+  Id skipped = 0;       ///< visits skipped because the point was settled (see above)
   bool aborted = false; ///< the progress callback asked to stop (the moves so far are kept)
   double seconds = 0;
 };

@@ -124,6 +124,30 @@ TEST(LocalShapeImprovement, ImprovesTheSweptBallAndKeepsItValid)
   }
 }
 
+TEST(LocalShapeImprovement, SettledPointsWaitUntilTheirStarChanges)
+{
+  // With a tolerance that most visits stay under, their points settle after one visit and are
+  // skipped in the next sweeps, while the few that move by more go on (and unsettle their
+  // stars). The result stays valid and no worse.
+  const TetMesh mesh = ball();
+  const std::vector<char> fixed = boundaryFlags(mesh);
+  std::vector<Vec3> points = sweptBall(mesh, fixed);
+  LocalShapeOptions options;
+  options.tolerance = 0.3;
+  const LocalShapeReport report =
+    improveShapeLocally(mesh.tets(), mesh.points(), points, fixed, options);
+  ASSERT_TRUE(report.error.empty()) << report.error;
+  std::printf("tolerance %g: %d sweeps, %d moves, %d visits skipped\n",
+    options.tolerance,
+    report.sweeps,
+    report.moves,
+    report.skipped);
+  EXPECT_GE(report.sweeps, 2);
+  EXPECT_GT(report.skipped, 0);
+  EXPECT_LE(report.worstAfter, report.worstBefore);
+  EXPECT_EQ(countNonPositive(mesh.tets(), points), 0);
+}
+
 TEST(LocalShapeImprovement, TheResultDoesNotDependOnTheThreadCount)
 {
   // The points of a sweep move in colour classes whose points share no tet (in parallel within
@@ -142,6 +166,7 @@ TEST(LocalShapeImprovement, TheResultDoesNotDependOnTheThreadCount)
   ASSERT_TRUE(first.error.empty()) << first.error;
   EXPECT_GT(first.moves, 0);
   EXPECT_EQ(first.moves, second.moves);
+  EXPECT_EQ(first.skipped, second.skipped);
   EXPECT_EQ(first.sweeps, second.sweeps);
   EXPECT_EQ(first.poorAfter, second.poorAfter);
   EXPECT_EQ(one, three);
