@@ -156,6 +156,12 @@ StretchingResult stretchSkeleton(ModelComplex& model, const StretchingOptions& o
   {
     shapes[t] = shapeOf(mesh, t);
   }
+  // Per point: whether its last visit moved it by less than the tolerance (or not at all), and
+  // how far its neighbours have moved since, summed (see the header).
+  std::vector<char> quiet(static_cast<std::size_t>(n), 0);
+  std::vector<double> drift(static_cast<std::size_t>(n), 0.0); // its neighbours' moves since
+
+  const double trivialMove = options.tolerance * diagonal;
   for (result.sweeps = 0; result.sweeps < options.maxSweeps; ++result.sweeps)
   {
     double largest = 0;
@@ -163,8 +169,9 @@ StretchingResult stretchSkeleton(ModelComplex& model, const StretchingOptions& o
     {
       for (Id v = 0; v < n; ++v)
       {
-        if (role[v] != pass)
+        if (role[v] != pass || (quiet[v] && drift[v] < trivialMove))
         {
+          result.skipped += role[v] == pass ? 1 : 0;
           continue;
         }
         Vec3 target;
@@ -187,14 +194,19 @@ StretchingResult stretchSkeleton(ModelComplex& model, const StretchingOptions& o
         }
         const Vec3 from = mesh.point(v);
         const Vec3 to = from + options.lambda * (target - from);
-        if (tryShapeKeepingMove(mesh, v, to, options.shapeFloor, shapes, after))
+        const bool moved = tryShapeKeepingMove(mesh, v, to, options.shapeFloor, shapes, after);
+        const double length = moved ? distance(from, to) : 0.0;
+        result.moves += moved ? 1 : 0;
+        result.refused += moved ? 0 : 1;
+        largest = std::max(largest, length);
+        quiet[v] = length < trivialMove ? 1 : 0;
+        drift[v] = 0;
+        if (length > 0)
         {
-          ++result.moves;
-          largest = std::max(largest, distance(from, to));
-        }
-        else
-        {
-          ++result.refused;
+          for (Id e : mesh.vertexEdges(v))
+          {
+            drift[mesh.otherVertex(e, v)] += length;
+          }
         }
       }
     }

@@ -25,6 +25,16 @@
 //   the check was three quarters of the stage's time in perf. The same result bit for bit;
 //   measured with crossvol map (2026-12-24): the eight with 48 anchors 36.0 s -> 19.8 s, the
 //   mapped mesh identical; the hand with 21 anchors 95.4 s -> 53.6 s, the same figures.
+// - Quiet points are skipped (2026-12-24): a point whose last visit moved it by less than the
+//   tolerance (or was refused) is not visited again until its neighbours have moved by the
+//   tolerance in all since (summed over their moves). Its target and its star then differ from
+//   that visit's by less than the tolerance, so its move would be trivial too; and a refused
+//   move is refused again on an unchanged star. Measured on the hand with 21 anchors (426,122
+//   tets, vtkCrossVolStretcher): 22.3 s -> 11.0 s (340 -> 327 sweeps), the bent copy 26.1 s ->
+//   11.3 s; the map after it: 26,558 composed folds (26,437), 0 after the untangling, L2 stretch
+//   1.0534 mean. Only the points' own moves counted, not the sum (a quiet point woke when a
+//   neighbour moved by more than the tolerance): 6.4 s, but one full sweep after convergence
+//   moved a point of the centred sphere by 7.6 tolerances (tested: under 4 with the sum).
 // - The floor trades smooth patches against fat tets, and smooth patches matter more to the
 //   composed warp: a jagged patch (made of tet faces) must be flattened onto its template face
 //   by both models' maps, each in its own way, and the tets next to it fold when those are
@@ -78,6 +88,7 @@ struct StretchingResult
   int sweeps = 0;
   Id moves = 0;      ///< accepted moves
   Id refused = 0;    ///< moves refused by the orientation or the shape guard
+  Id skipped = 0;    ///< visits skipped at quiet points (see above)
   double lastMove = 0; ///< largest move of the last sweep, over the diagonal
 };
 

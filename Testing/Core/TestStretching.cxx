@@ -69,6 +69,29 @@ TEST(Stretching, StraightensCurvesAndSmoothsPatchesOfTheCentredSphere)
   EXPECT_TRUE(violations.empty()) << formatViolations(violations);
 }
 
+// Quiet points (Stretching.h) are skipped until a point of their star moves by more than the
+// tolerance. The result must still be converged: one more sweep over every point (a fresh call,
+// in which no point is quiet yet) moves none by more than a few tolerances.
+TEST(Stretching, SkippingQuietPointsStillConverges)
+{
+  TemplateBuildResult built;
+  ModelComplex model = test::decomposedCentredSphere(built.psi);
+  ASSERT_FALSE(::testing::Test::HasFailure());
+  const StretchingResult result = stretchSkeleton(model);
+  ASSERT_LT(result.lastMove, StretchingOptions{}.tolerance) << "the test needs a converged run";
+  EXPECT_GT(result.skipped, 0);
+  StretchingOptions once;
+  once.maxSweeps = 1;
+  const StretchingResult check = stretchSkeleton(model, once);
+  std::printf("stretching: %d sweeps, %d visits skipped; one full sweep after it: largest move "
+              "%.2e of the diagonal\n",
+    result.sweeps,
+    result.skipped,
+    check.lastMove);
+  EXPECT_EQ(check.skipped, 0);
+  EXPECT_LT(check.lastMove, 4 * once.tolerance);
+}
+
 namespace
 {
 std::vector<double> shapes(const TetMesh& mesh)
