@@ -35,6 +35,9 @@
 //   1.0534 mean. Only the points' own moves counted, not the sum (a quiet point woke when a
 //   neighbour moved by more than the tolerance): 6.4 s, but one full sweep after convergence
 //   moved a point of the centred sphere by 7.6 tolerances (tested: under 4 with the sum).
+//   Tried after it and dropped: each role's points in colour classes (IndependentPoints.h, as
+//   the shape sweeps), a class's active points on two threads: 10.7 s and 11.9 s, no faster (a
+//   class's points lie all over the mesh, so each visit misses the cache that id order hits).
 // - The floor trades smooth patches against fat tets, and smooth patches matter more to the
 //   composed warp: a jagged patch (made of tet faces) must be flattened onto its template face
 //   by both models' maps, each in its own way, and the tets next to it fold when those are
