@@ -7,7 +7,6 @@
 #include "SkeletonParameterization.h"
 
 #include <vtkAlgorithm.h>
-#include <vtkSMPTools.h>
 
 #include <algorithm>
 #include <map>
@@ -161,34 +160,40 @@ std::string mapInteriors(const ModelComplex& model,
     // abort are checked between them; the result is the same on any backend.
     std::vector<char> valid(interior.size(), 0);
     std::vector<double> sums(interior.size(), 0.0);
-    constexpr size_t batch = 4096;
-    for (size_t first = 0; first < interior.size(); first += batch)
+    const auto interpolate = [&](vtkIdType begin, vtkIdType stop)
     {
-      const size_t last = std::min(interior.size(), first + batch);
-      vtkSMPTools::For(static_cast<vtkIdType>(first), static_cast<vtkIdType>(last), [&](vtkIdType begin, vtkIdType stop) {
-        for (vtkIdType k = begin; k < stop; ++k)
-        {
-          const Id v = interior[k];
-          Vec3 p{ 0, 0, 0 };
-          valid[k] = interpolator.interpolate(mesh.point(v), p, &sums[k]) ? 1 : 0;
-          image.domain[v] = p;
-          image.mapped[v] = 1;
-        }
-      });
-      for (size_t k = first; k < last; ++k)
+      for (vtkIdType k = begin; k < stop; ++k)
+      {
+        const Id v = interior[k];
+        Vec3 p{ 0, 0, 0 };
+        valid[k] = interpolator.interpolate(mesh.point(v), p, &sums[k]) ? 1 : 0;
+        image.domain[v] = p;
+        image.mapped[v] = 1;
+      }
+    };
+    const auto checkBatch = [&](vtkIdType first, vtkIdType last)
+    {
+      for (vtkIdType k = first; k < last; ++k)
       {
         if (!valid[k])
         {
-          return "the mean value coordinates of point " + idText(interior[k]) + " in C-poly " + idText(c) +
-                 " are degenerate (their weight sum is " + std::to_string(sums[k]) +
-                 (sums[k] < 0 ? ": the point lies outside the C-poly's boundary patches)" : ")");
+          error = "the mean value coordinates of point " + idText(interior[k]) + " in C-poly " +
+                  idText(c) + " are degenerate (their weight sum is " + std::to_string(sums[k]) +
+                  (sums[k] < 0 ? ": the point lies outside the C-poly's boundary patches)" : ")");
+          return false;
         }
       }
       done += static_cast<Id>(last - first);
       if (!progress(static_cast<double>(done) / static_cast<double>(std::max<Id>(toMap, 1))))
       {
-        return "aborted";
+        error = "aborted";
+        return false;
       }
+      return true;
+    };
+    if (!forInBatches(static_cast<vtkIdType>(interior.size()), 4096, interpolate, checkBatch))
+    {
+      return error;
     }
   }
   return {};

@@ -6,6 +6,9 @@
 #include "Types.h"
 
 #include <vtkAlgorithm.h>
+#include <vtkSMPTools.h>
+
+#include <algorithm>
 
 namespace crossvol::vtkbridge
 {
@@ -17,5 +20,25 @@ inline ProgressCallback progressOf(vtkAlgorithm* algorithm, double begin = 0.0, 
     algorithm->UpdateProgress(begin + (end - begin) * fraction);
     return !algorithm->CheckAbort();
   };
+}
+
+/// Runs `body` over the ids [0, n) on vtkSMPTools' backend, `batch` ids at a time (body as for
+/// vtkSMPTools::For: a callable on (begin, end), or a functor with Initialize and Reduce). After
+/// each batch, on the calling thread, between(first, last) is called: that is where progress,
+/// abort and per-batch checks go (VTK's progress and abort calls are not thread-safe inside the
+/// parallel loop). Returns false as soon as between does (the later batches do not run).
+template<typename Body, typename Between>
+bool forInBatches(vtkIdType n, vtkIdType batch, Body& body, const Between& between)
+{
+  for (vtkIdType first = 0; first < n; first += batch)
+  {
+    const vtkIdType last = std::min(n, first + batch);
+    vtkSMPTools::For(first, last, body);
+    if (!between(first, last))
+    {
+      return false;
+    }
+  }
+  return true;
 }
 } // namespace crossvol::vtkbridge

@@ -20,7 +20,6 @@
 #include <vtkObjectFactory.h>
 #include <vtkPointData.h>
 #include <vtkSMPThreadLocal.h>
-#include <vtkSMPTools.h>
 #include <vtkUnstructuredGrid.h>
 
 #include <algorithm>
@@ -217,16 +216,15 @@ int vtkCrossVolMVCWarp::RequestData(vtkInformation*,
                        locator.map(sourceImage.domain[v], cpolys, warped[v], misses[v], *scratch));
     }
   };
-  constexpr Id batch = 8192;
-  for (Id first = 0; first < n; first += batch)
+  const auto between = [this, n](vtkIdType, vtkIdType last)
   {
-    this->UpdateProgress(0.5 + 0.2 * static_cast<double>(first) / static_cast<double>(n));
-    if (this->CheckAbort())
-    {
-      vtkErrorMacro("Cannot warp: aborted");
-      return 1;
-    }
-    vtkSMPTools::For(first, std::min(n, first + batch), locate);
+    this->UpdateProgress(0.5 + 0.2 * static_cast<double>(last) / static_cast<double>(n));
+    return !this->CheckAbort();
+  };
+  if (!bridge::forInBatches(n, 8192, locate, between))
+  {
+    vtkErrorMacro("Cannot warp: aborted");
+    return 1;
   }
   for (Id v = 0; v < n; ++v)
   {

@@ -2,6 +2,7 @@
 #include "vtkCrossVolStructureTransfer.h"
 
 #include "CrossVolFieldData.h"
+#include "CrossVolProgress.h"
 
 #include <vtkCellData.h>
 #include <vtkCellType.h>
@@ -19,7 +20,6 @@
 #include <vtkPoints.h>
 #include <vtkPolyData.h>
 #include <vtkSMPThreadLocalObject.h>
-#include <vtkSMPTools.h>
 #include <vtkStaticCellLocator.h>
 #include <vtkTetra.h>
 #include <vtkUnsignedCharArray.h>
@@ -347,18 +347,17 @@ int vtkCrossVolStructureTransfer::RequestData(vtkInformation*,
   std::vector<unsigned char> located(static_cast<size_t>(n), 0);
   TransferPoints body(
     tets, input->GetPoints(), this->OutsidePolicy == ClampToNearestTet, transferred, located);
-  // In blocks, so that progress and abort are handled between the parallel loops (neither is
+  // In batches, so that progress and abort are handled between the parallel loops (neither is
   // thread-safe inside them).
-  const vtkIdType block = 4096;
-  for (vtkIdType begin = 0; begin < n; begin += block)
+  const auto between = [this, n](vtkIdType, vtkIdType last)
   {
-    vtkSMPTools::For(begin, std::min(n, begin + block), body);
-    this->UpdateProgress(0.1 + 0.85 * static_cast<double>(std::min(n, begin + block)) / static_cast<double>(n));
-    if (this->CheckAbort())
-    {
-      vtkErrorMacro("Cannot transfer: aborted");
-      return 1;
-    }
+    this->UpdateProgress(0.1 + 0.85 * static_cast<double>(last) / static_cast<double>(n));
+    return !this->CheckAbort();
+  };
+  if (!crossvol::vtkbridge::forInBatches(n, 4096, body, between))
+  {
+    vtkErrorMacro("Cannot transfer: aborted");
+    return 1;
   }
   this->UnlocatedPoints = static_cast<vtkIdType>(std::count(located.begin(), located.end(), 0));
 
