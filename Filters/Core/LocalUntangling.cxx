@@ -494,16 +494,26 @@ LocalUntanglingReport untangleLocally(const std::vector<Tet>& tets,
         onSurface ? &options.surface : nullptr,
         positions);
     };
-    if (static_cast<Id>(sweep.size()) < ParallelSweepPoints)
+    // The moved points' tets are recounted after their steps (a step reads positions only).
+    const auto recountMoved = [&](const std::vector<Id>& points)
     {
-      for (Id v : sweep)
+      for (Id v : points)
       {
-        if (stepOne(v))
+        if (moved[v])
         {
+          moved[v] = 0;
           ++report.steps;
           recountAround(v, touched);
         }
       }
+    };
+    if (static_cast<Id>(sweep.size()) < ParallelSweepPoints)
+    {
+      for (Id v : sweep)
+      {
+        moved[v] = stepOne(v) ? 1 : 0;
+      }
+      recountMoved(sweep);
     }
     else
     {
@@ -528,15 +538,7 @@ LocalUntanglingReport untangleLocally(const std::vector<Tet>& tets,
         {
           moved[v] = stepOne(v) ? 1 : 0;
         }
-        for (Id v : group)
-        {
-          if (moved[v])
-          {
-            moved[v] = 0;
-            ++report.steps;
-            recountAround(v, touched);
-          }
-        }
+        recountMoved(group);
       }
     }
     listInverted(touched);

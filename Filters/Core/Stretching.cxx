@@ -160,7 +160,6 @@ StretchingResult stretchSkeleton(ModelComplex& model, const StretchingOptions& o
   // how far its neighbours have moved since, summed (see the header).
   std::vector<char> quiet(static_cast<std::size_t>(n), 0);
   std::vector<double> drift(static_cast<std::size_t>(n), 0.0); // its neighbours' moves since
-
   const double trivialMove = options.tolerance * diagonal;
   for (result.sweeps = 0; result.sweeps < options.maxSweeps; ++result.sweeps)
   {
