@@ -21,8 +21,6 @@
 
 #include <algorithm>
 #include <iterator>
-#include <cstdio>
-#include <cstdlib>
 #include <map>
 #include <tuple>
 #include <memory>
