@@ -216,11 +216,8 @@ int vtkCrossVolMVCWarp::RequestData(vtkInformation*,
                        locator.map(sourceImage.domain[v], cpolys, warped[v], misses[v], *scratch));
     }
   };
-  const auto between = [this, n](vtkIdType, vtkIdType last)
-  {
-    this->UpdateProgress(0.5 + 0.2 * static_cast<double>(last) / static_cast<double>(n));
-    return !this->CheckAbort();
-  };
+  const auto between = [progress = bridge::progressOf(this, 0.5, 0.7), n](vtkIdType, vtkIdType last)
+  { return progress(static_cast<double>(last) / static_cast<double>(n)); };
   if (!bridge::forInBatches(n, 8192, locate, between))
   {
     vtkErrorMacro("Cannot warp: aborted");

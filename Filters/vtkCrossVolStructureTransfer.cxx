@@ -349,11 +349,9 @@ int vtkCrossVolStructureTransfer::RequestData(vtkInformation*,
     tets, input->GetPoints(), this->OutsidePolicy == ClampToNearestTet, transferred, located);
   // In batches, so that progress and abort are handled between the parallel loops (neither is
   // thread-safe inside them).
-  const auto between = [this, n](vtkIdType, vtkIdType last)
-  {
-    this->UpdateProgress(0.1 + 0.85 * static_cast<double>(last) / static_cast<double>(n));
-    return !this->CheckAbort();
-  };
+  const auto between = [progress = crossvol::vtkbridge::progressOf(this, 0.1, 0.95), n](
+                         vtkIdType, vtkIdType last)
+  { return progress(static_cast<double>(last) / static_cast<double>(n)); };
   if (!crossvol::vtkbridge::forInBatches(n, 4096, body, between))
   {
     vtkErrorMacro("Cannot transfer: aborted");
