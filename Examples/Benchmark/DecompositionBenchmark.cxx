@@ -8,6 +8,11 @@
 //
 //   crossvol_decomposition_benchmark MESH_DIR [--quick] [--boundary-only] [--only TEXT]
 //
+// Peak memory is each row's own: the kernel's high-water mark is restarted before each model's run
+// (both models are in memory for both rows); where it cannot be, the process's peak so far. The
+// patch profile's "largest" line is the most tets the construction had after a patch, before and
+// after its coarsening between patches (the second is what the construction's tet bound sees).
+//
 // Not a test: times are only reported. --quick runs fewer random anchor sets; --boundary-only
 // stops after the boundary stage (the oracle's boundary mode); --only runs the cases whose name
 // contains TEXT.
@@ -20,6 +25,7 @@
 #include "TetGenMeshing.h"
 #include "VolumeDecomposition.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <functional>
 #include <random>
@@ -122,6 +128,9 @@ bool runCase(const std::string& meshDir, const Case& c, bool boundaryOnly)
   int index = 0;
   for (ModelComplex* model : { &base, &deformed })
   {
+    // Each row's peak is its own model's run where the kernel can restart the high-water mark
+    // (resetPeakMemory; both models are in memory for both rows), else the process's so far.
+    const bool ownPeak = resetPeakMemory();
     std::string verdict = error;
     double tBoundary = 0;
     VolumeDecompositionResult volume;
@@ -156,7 +165,7 @@ bool runCase(const std::string& meshDir, const Case& c, bool boundaryOnly)
       volume.patchesBuilt,
       volume.patchesCut,
       volume.patchesSpanned,
-      peakMegabytes(),
+      ownPeak ? statusMegabytes("VmHWM:") : peakMegabytes(),
       verdict.empty() ? "PASS" : ("FAIL " + verdict).c_str());
     if (!volume.failedOrderError.empty())
     {
@@ -182,6 +191,12 @@ bool runCase(const std::string& meshDir, const Case& c, bool boundaryOnly)
         p.coarsenings,
         p.tetsCoarsenedAway,
         p.coarsenSeconds);
+      std::printf(
+        "    largest: %d tets after a patch, %d after its coarsening (%.2f times the start)\n",
+        p.largestTets,
+        p.largestKeptTets,
+        static_cast<double>(p.largestKeptTets) /
+          static_cast<double>(std::max<Id>(p.tetsAtStart, 1)));
       std::printf("    coarsening: %d -> %d tets by %d collapses in %.2f s (in the patch column)\n",
         volume.tetsBeforeCoarsening,
         model->mesh.numberOfTets(),

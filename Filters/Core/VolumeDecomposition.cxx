@@ -1043,6 +1043,7 @@ std::string buildInteriorPatches(ModelComplex& model,
       continue;
     }
     ++result.patchesBuilt;
+    profile.largestTets = std::max(profile.largestTets, model.mesh.numberOfTets());
     if (coarsenAbove != InvalidId && model.mesh.numberOfTets() > coarsenAbove)
     {
       const double done = 0.9 * result.patchesBuilt / std::max<Id>(missing, 1);
@@ -1059,6 +1060,7 @@ std::string buildInteriorPatches(ModelComplex& model,
       }
       coarsenAbove = static_cast<Id>(settings.growth * model.mesh.numberOfTets());
     }
+    profile.largestKeptTets = std::max(profile.largestKeptTets, model.mesh.numberOfTets());
     if (settings.maxTets > 0 && model.mesh.numberOfTets() > settings.maxTets)
     {
       return describeCell(psi, c) + ", after " + describeTemplateFace(psi, g) +

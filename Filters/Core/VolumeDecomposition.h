@@ -127,6 +127,8 @@ struct ConstructionProfile
   int coarsenings = 0; ///< coarsenings between patches (VolumeDecompositionOptions::coarsenGrowth)
   Id tetsCoarsenedAway = 0;  ///< tets those removed
   double coarsenSeconds = 0; ///< and their time (with the skeleton rebuilds after them)
+  Id largestTets = 0; ///< the most tets a built patch left (before a coarsening between patches)
+  Id largestKeptTets = 0; ///< the most tets after a patch and its coarsening: what the bound sees
 };
 
 /// When the interior curves are traced (VolumeDecomposition.h).
