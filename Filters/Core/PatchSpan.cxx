@@ -9,6 +9,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdlib>
 
 namespace crossvol
@@ -187,13 +188,15 @@ std::vector<Id> pinchesOffLoop(const TetMesh& mesh, const FaceSetTopology& topol
 }
 
 /// One face between two potentials: x_f = chain + sign[0] * y(node[0]) + sign[1] * y(node[1]).
+/// Kept small (20 bytes; a soft face's area lies in a parallel array): the terms are the span's
+/// largest arrays, one per face of the region, and a region can hold most of the mesh (on the
+/// hand, 21 anchors, the decomposition's memory peak was a span with 1.2M terms).
 struct FaceTerm
 {
   Id face;
   Id node[2];
-  int sign[2];
   int chain;
-  double area;
+  std::int8_t sign[2]; ///< -1, 0 or 1
 };
 
 /// The least-area span within `region` (PatchSpan.h, steps 1-3).
@@ -204,6 +207,8 @@ PatchResult spanInRegion(const TetMesh& mesh, const std::vector<Id>& loop, const
   result.stats.growthStrategy = SpanStrategy;
   Stopwatch stopwatch;
   std::vector<Id> regionTets, nodeOfTet(mesh.numberOfTets(), InvalidId);
+  regionTets.reserve(static_cast<std::size_t>(
+    std::count_if(region.begin(), region.end(), [](char r) { return r != 0; })));
   for (Id t = 0; t < mesh.numberOfTets(); ++t)
   {
     if (region[t])
@@ -226,37 +231,61 @@ PatchResult spanInRegion(const TetMesh& mesh, const std::vector<Id>& loop, const
   }
   // Every face of the region as a term; the outside is one more node whose potential stays 0.
   const Id outside = static_cast<Id>(regionTets.size());
+  // Counted first and reserved exactly: grown by push_back, the two arrays held up to twice their
+  // terms, and three times while reallocating.
   std::vector<FaceTerm> soft, hard;
-  for (Id t : regionTets)
+  std::vector<double> softArea; ///< by soft term
+  for (const bool counting : { true, false })
   {
-    for (int i = 0; i < 4; ++i)
+    std::size_t softCount = 0, hardCount = 0;
+    for (Id t : regionTets)
     {
-      const Id f = mesh.tetFace(t, i);
-      const std::array<Id, 2>& tets = mesh.faceTets(f);
-      const Id other = tets[0] == t ? tets[1] : tets[0];
-      const bool otherInside = other != InvalidId && region[other];
-      if (otherInside && other < t)
+      for (int i = 0; i < 4; ++i)
       {
-        continue; // taken from the other tet
-      }
-      FaceTerm term{ f, { nodeOfTet[t], otherInside ? nodeOfTet[other] : outside },
-        { faceSignInTet(mesh, t, f), otherInside ? faceSignInTet(mesh, other, f) : 0 }, chainOfFace[f], 0.0 };
-      if (otherInside && classes[f] == CutFace::Cuttable)
-      {
-        term.area = faceArea(mesh, f);
-        soft.push_back(term);
-      }
-      else
-      {
-        hard.push_back(term);
+        const Id f = mesh.tetFace(t, i);
+        const std::array<Id, 2>& tets = mesh.faceTets(f);
+        const Id other = tets[0] == t ? tets[1] : tets[0];
+        const bool otherInside = other != InvalidId && region[other];
+        if (otherInside && other < t)
+        {
+          continue; // taken from the other tet
+        }
+        const bool isSoft = otherInside && classes[f] == CutFace::Cuttable;
+        ++(isSoft ? softCount : hardCount);
+        if (counting)
+        {
+          continue;
+        }
+        const FaceTerm term{ f,
+          { nodeOfTet[t], otherInside ? nodeOfTet[other] : outside },
+          chainOfFace[f],
+          { static_cast<std::int8_t>(faceSignInTet(mesh, t, f)),
+            static_cast<std::int8_t>(otherInside ? faceSignInTet(mesh, other, f) : 0) } };
+        (isSoft ? soft : hard).push_back(term);
+        if (isSoft)
+        {
+          softArea.push_back(faceArea(mesh, f));
+        }
       }
     }
+    if (counting)
+    {
+      soft.reserve(softCount);
+      softArea.reserve(softCount);
+      hard.reserve(hardCount);
+    }
   }
+  // Mesh-sized or per region tet, and no longer needed: the terms hold their nodes and chains.
+  std::vector<int>().swap(chainOfFace);
+  std::vector<Id>().swap(nodeOfTet);
+  std::vector<Id>().swap(regionTets);
+  std::vector<std::pair<Id, int>>().swap(chain);
   // Step 3: faces that may not be used tie their tets' potentials. Nodes tied together form a
   // group with one shift; the outside's group never moves.
   // The ties as one array by node (CSR), in term order: a vector per node was 2 % of the hand's
   // patch stage in reallocations alone.
-  std::vector<std::size_t> firstTie(outside + 2, 0);
+  // Id offsets and term indices: a region's tets and faces are mesh ids, so they fit.
+  std::vector<Id> firstTie(outside + 2, 0);
   for (const FaceTerm& term : hard)
   {
     ++firstTie[term.node[0] + 1];
@@ -266,10 +295,10 @@ PatchResult spanInRegion(const TetMesh& mesh, const std::vector<Id>& loop, const
   {
     firstTie[u + 1] += firstTie[u];
   }
-  std::vector<std::pair<Id, std::size_t>> tieList(firstTie.back());
+  std::vector<std::pair<Id, Id>> tieList(firstTie.back());
   {
-    std::vector<std::size_t> next(firstTie.begin(), firstTie.end() - 1);
-    for (std::size_t k = 0; k < hard.size(); ++k)
+    std::vector<Id> next(firstTie.begin(), firstTie.end() - 1);
+    for (Id k = 0; k < static_cast<Id>(hard.size()); ++k)
     {
       tieList[next[hard[k].node[0]]++] = { hard[k].node[1], k };
       tieList[next[hard[k].node[1]]++] = { hard[k].node[0], k };
@@ -290,7 +319,7 @@ PatchResult spanInRegion(const TetMesh& mesh, const std::vector<Id>& loop, const
     {
       const Id u = stack.back();
       stack.pop_back();
-      for (std::size_t i = firstTie[u]; i < firstTie[u + 1]; ++i)
+      for (Id i = firstTie[u]; i < firstTie[u + 1]; ++i)
       {
         const auto& [w, k] = tieList[i];
         const FaceTerm& term = hard[k];
@@ -333,9 +362,9 @@ PatchResult spanInRegion(const TetMesh& mesh, const std::vector<Id>& loop, const
     return x;
   };
   double totalArea = 0;
-  for (const FaceTerm& term : soft)
+  for (double area : softArea)
   {
-    totalArea += term.area;
+    totalArea += area;
   }
   // Step 2: steepest descent over group shifts.
   bool optimal = false;
@@ -345,13 +374,22 @@ PatchResult spanInRegion(const TetMesh& mesh, const std::vector<Id>& loop, const
     double bestDelta = 0;
     int bestDirection = 0;
     std::vector<char> bestSet;
+    // The cut's edges are the soft faces on the surface between two groups (the same for both
+    // directions), counted for an exact reservation: reserving one per soft face made the cut
+    // the decomposition's memory peak on the hand (33 MB).
+    std::size_t edges = 0;
+    for (const FaceTerm& term : soft)
+    {
+      edges += group[term.node[0]] != group[term.node[1]] && value(term) == 0 ? 1 : 0;
+    }
     for (int direction : { 1, -1 })
     {
       MinimumCut cut(groups);
-      cut.reserveEdges(soft.size());
+      cut.reserveEdges(edges);
       std::fill(unary.begin(), unary.end(), 0.0);
-      for (const FaceTerm& term : soft)
+      for (std::size_t k = 0; k < soft.size(); ++k)
       {
+        const FaceTerm& term = soft[k];
         const Id a = group[term.node[0]], b = group[term.node[1]];
         if (a == b)
         {
@@ -360,12 +398,12 @@ PatchResult spanInRegion(const TetMesh& mesh, const std::vector<Id>& loop, const
         const long x = value(term);
         if (x == 0)
         {
-          cut.addEdge(a, b, term.area); // the face joins the surface when one side moves alone
+          cut.addEdge(a, b, softArea[k]); // the face joins the surface when one side moves alone
         }
         else
         {
           // |x + d| = |x| + sign(x) d for |x| >= 1 and d in {-1, 0, 1}: linear in each side's move.
-          const double slope = term.area * (x > 0 ? 1 : -1) * direction;
+          const double slope = softArea[k] * (x > 0 ? 1 : -1) * direction;
           unary[a] += slope * term.sign[0];
           unary[b] += slope * term.sign[1];
         }

@@ -140,6 +140,20 @@ bool forEachGroupOfEqualKeys(const std::vector<Key>& keys, Id numberOfPoints, Vi
   return true;
 }
 
+/// Makes room for one more element, growing by an eighth rather than doubling. Why: a split
+/// appends to the mesh's arrays (millions of entries), which build() sizes exactly, so doubling
+/// them at the first split after each rebuild (every coarsening between patches rebuilds the
+/// mesh) left up to half of their memory unused until the next rebuild. An eighth keeps the
+/// copies amortized (each element is copied about eight times over a growth from zero).
+template<class T>
+void roomForOneMore(std::vector<T>& values)
+{
+  if (values.size() == values.capacity())
+  {
+    values.reserve(values.size() + values.size() / 8 + 64);
+  }
+}
+
 /// Position of value in values, -1 when absent.
 int indexOf(const std::array<Id, 4>& values, Id value)
 {
@@ -247,6 +261,10 @@ std::string TetMesh::buildFaces()
       keys[4 * t + i] = faceKey(Tets[t], i);
     }
   }
+  // Interior faces are shared: about 2 per tet, plus half the boundary's (reserved for a
+  // boundary of up to an eighth of the tets; pushing back from empty left up to half unused).
+  Faces.reserve(2 * Tets.size() + Tets.size() / 16 + 64);
+  FaceTets.reserve(Faces.capacity());
   std::string error;
   forEachGroupOfEqualKeys(keys,
     numberOfPoints(),
@@ -300,6 +318,8 @@ void TetMesh::buildEdges()
       keys[6 * t + j] = edgeKey(Tets[t], j);
     }
   }
+  // Euler: V - E + F - T = 1 - genus for a solid, so E = V + F - T - 1 + genus.
+  Edges.reserve(Points.size() + Faces.size() - Tets.size() + 64);
   forEachGroupOfEqualKeys(keys,
     numberOfPoints(),
     [&](const SlotEntry* first, const SlotEntry* last)
@@ -577,6 +597,9 @@ public:
       return result;
     }
     P = M.numberOfPoints();
+    roomForOneMore(M.Points);
+    roomForOneMore(M.VertexTets);
+    roomForOneMore(M.VertexEdges);
     M.Points.push_back(p);
     M.VertexTets.emplace_back();
     M.VertexEdges.emplace_back();
@@ -641,6 +664,10 @@ private:
   Id appendTet()
   {
     const Id t = M.numberOfTets();
+    roomForOneMore(M.Tets);
+    roomForOneMore(M.TetNeighbors);
+    roomForOneMore(M.TetFaces);
+    roomForOneMore(M.TetEdges);
     M.Tets.emplace_back();
     M.TetNeighbors.emplace_back();
     M.TetFaces.emplace_back();
@@ -763,6 +790,8 @@ private:
       return face.parent;
     }
     const Id f = M.numberOfFaces();
+    roomForOneMore(M.Faces);
+    roomForOneMore(M.FaceTets);
     M.Faces.emplace_back();
     M.FaceTets.emplace_back();
     if (face.parent == InvalidId)
@@ -796,6 +825,7 @@ private:
     }
     else
     {
+      roomForOneMore(M.Edges);
       M.Edges.push_back(sorted(v, P));
       M.VertexEdges[v].push_back(e);
       if (SplitEdge != InvalidId && v == S[0])

@@ -964,7 +964,9 @@ std::string coarsenBetweenPatches(ModelComplex& model,
   const ProgressCallback& keepAbortable)
 {
   Stopwatch stopwatch;
+  // Rebuilt from scratch afterwards: freed first, as the coarsening is the stage's memory peak.
   region.reset();
+  skeleton = Skeleton();
   FreeVertexCoarseningOptions options;
   options.firstRemovablePoint = settings.firstRemovablePoint;
   const FreeVertexCoarseningResult coarsened = coarsenFreeVertices(model, options, keepAbortable);
@@ -974,7 +976,6 @@ std::string coarsenBetweenPatches(ModelComplex& model,
   }
   ++profile.coarsenings;
   profile.tetsCoarsenedAway += coarsened.tetsBefore - coarsened.tetsAfter;
-  skeleton = Skeleton();
   std::string error = buildSkeleton(model, psi, skeleton);
   error = error.empty() ? collectCurvePaths(model, psi, skeleton) : error;
   profile.coarsenSeconds += stopwatch.seconds();
@@ -1213,7 +1214,7 @@ VolumeDecompositionResult decomposeVolume(ModelComplex& model,
       options.retryGrowth,
       "cell by cell with the other coarsening schedule" });
   }
-  const ModelComplex input = attempts.size() > 1 ? model : ModelComplex{};
+  ModelComplex input = attempts.size() > 1 ? model : ModelComplex{};
   double start = 0;        // where the current attempt's progress begins
   double lastReported = 0; // an attempt goes on from where the one before stopped
   std::string errors;      // of the failed attempts, in order
@@ -1259,6 +1260,7 @@ VolumeDecompositionResult decomposeVolume(ModelComplex& model,
       result.error = attempts.size() == 1 ? result.error : errors;
     }
   }
+  input = ModelComplex(); // no more attempts: freed before the coarsening, the stage's peak
   result.tetsBeforeCoarsening = model.mesh.numberOfTets();
   if (result.error.empty() && options.coarsen)
   {
