@@ -56,7 +56,11 @@ enum class Refusal
 class CollapsibleMesh
 {
 public:
-  CollapsibleMesh(const ModelComplex& model, Id firstRemovablePoint, bool patchPoints)
+  CollapsibleMesh(const ModelComplex& model,
+    Id firstRemovablePoint,
+    bool patchPoints,
+    Id firstNewPoint,
+    const std::vector<Id>& unsettledPoints)
     : Points(model.mesh.points())
     , Tets(model.mesh.tets())
     , Alive(Tets.size(), 1)
@@ -81,6 +85,27 @@ public:
       for (Id v : Tets[t])
       {
         VertexTets[v].push_back(t);
+      }
+    }
+    if (firstNewPoint > 0)
+    {
+      NewStar.assign(Points.size(), 0);
+      for (const Tet& tet : Tets)
+      {
+        if (std::any_of(tet.begin(), tet.end(), [&](Id v) { return v >= firstNewPoint; }))
+        {
+          for (Id v : tet)
+          {
+            NewStar[v] = 1;
+          }
+        }
+      }
+      for (Id v : unsettledPoints)
+      {
+        if (v >= 0 && v < static_cast<Id>(Points.size()))
+        {
+          NewStar[v] = 1;
+        }
       }
     }
     for (const LabeledEdge& e : model.curveEdges)
@@ -171,6 +196,10 @@ public:
       if (pass > 0 && LastChange[v] < pass - 1 && LastChange[w] < pass - 1)
       {
         return;
+      }
+      if (pass == 0 && !NewStar.empty() && !NewStar[v] && !NewStar[w])
+      {
+        return; // tried by the earlier coarsening against the star it still has
       }
       const double length = distance(Points[v], Points[w]);
       if (length < maxLength)
@@ -295,7 +324,12 @@ public:
 
   /// The coarsened model: the first FirstRemovable points keep their ids, the others that remain
   /// are renumbered in order.
-  std::string write(const ModelComplex& model, ModelComplex& out)
+  /// `unsettled` gets the kept points (new ids) whose star pass `unsettledPass` changed (none
+  /// for -1).
+  std::string write(const ModelComplex& model,
+    ModelComplex& out,
+    int unsettledPass,
+    std::vector<Id>& unsettled)
   {
     // The adjacency is not needed any more: freed before the new mesh derives its own (peak
     // memory, with the model's old mesh freed by the caller).
@@ -309,6 +343,10 @@ public:
     {
       if (!Removed[v])
       {
+        if (unsettledPass >= 0 && LastChange[v] == unsettledPass)
+        {
+          unsettled.push_back(static_cast<Id>(points.size()));
+        }
         newId[v] = static_cast<Id>(points.size());
         points.push_back(Points[v]);
       }
@@ -679,6 +717,9 @@ private:
   std::vector<int> LastChange;   ///< per point: the last pass that changed its star (-1: none)
   std::vector<double> StarWorst; ///< per point: the worst shape of its star, NaN until measured
   std::vector<Id> Seen; ///< per point: the last point whose candidates listed it (candidates())
+  /// Per point: its star holds a point added since the earlier coarsening (firstNewPoint); empty
+  /// when there was none.
+  std::vector<char> NewStar;
   bool PatchPoints;
 };
 
@@ -721,10 +762,15 @@ FreeVertexCoarseningResult coarsenFreeVertices(ModelComplex& model,
   }
   result.maximumEdgeLength =
     options.edgeLengthFactor * medianInputEdgeLength(model.mesh, options.firstRemovablePoint);
-  CollapsibleMesh mesh(model, std::max<Id>(0, options.firstRemovablePoint), options.patchPoints);
+  CollapsibleMesh mesh(model,
+    std::max<Id>(0, options.firstRemovablePoint),
+    options.patchPoints,
+    std::max<Id>(0, options.firstNewPoint),
+    options.unsettledPoints);
   // The mesh holds copies of the points and tets: the model's adjacency (the largest part of the
   // peak memory) is freed now and derived again for the result, even when nothing collapsed.
   model.mesh = TetMesh();
+  Id lastCollapsed = 0;
   for (int pass = 0; pass < options.maxPasses; ++pass)
   {
     if (progress && !progress(static_cast<double>(pass) / options.maxPasses))
@@ -745,6 +791,7 @@ FreeVertexCoarseningResult coarsenFreeVertices(ModelComplex& model,
     }
     result.passes = pass + 1;
     result.collapses += collapsed;
+    lastCollapsed = collapsed;
     if (collapsed == 0)
     {
       break;
@@ -757,7 +804,9 @@ FreeVertexCoarseningResult coarsenFreeVertices(ModelComplex& model,
   result.refusedPatch = mesh.Refused.patch;
   result.patchCollapses = mesh.patchCollapses;
   ModelComplex coarse;
-  const std::string error = mesh.write(model, coarse);
+  const bool stoppedAtTheBound = result.passes == options.maxPasses && lastCollapsed > 0;
+  const std::string error =
+    mesh.write(model, coarse, stoppedAtTheBound ? result.passes - 1 : -1, result.unsettledPoints);
   if (!error.empty())
   {
     model = ModelComplex(); // half rebuilt: nothing to hand on

@@ -45,6 +45,7 @@
 #include "CellComplex.h"
 
 #include <string>
+#include <vector>
 
 namespace crossvol
 {
@@ -55,6 +56,16 @@ struct FreeVertexCoarseningOptions
     0.5;              ///< collapse edges shorter than this x the input's median edge length
   int maxPasses = 10; ///< passes over the candidate edges (each is O(candidates x star))
   bool patchPoints = true; ///< also collapse patch-interior points along their patch (see above)
+  /// Points from this id on were added since an earlier coarsening of the same model (0: there
+  /// was none; every edge is a candidate). The first pass then takes only the edges at a point
+  /// whose star holds one of them or one of unsettledPoints. Why: the other points' stars are as
+  /// that coarsening left them, and it tried every edge at them last against the star they still
+  /// have; the skeleton has only grown since, and its rules only refuse more, so those edges
+  /// would be refused again. On the hand (21 anchors) they were most of the first pass's
+  /// candidates in the coarsenings between patches (8k of 290k collapsed).
+  Id firstNewPoint = 0;
+  /// With firstNewPoint: the earlier coarsening's unsettledPoints (its ids are this model's).
+  std::vector<Id> unsettledPoints;
 };
 
 struct FreeVertexCoarseningResult
@@ -70,6 +81,10 @@ struct FreeVertexCoarseningResult
   /// Collapse attempts refused, by the first rule that refused them (in the order checked).
   Id refusedPatch = 0, refusedInverted = 0, refusedShape = 0, refusedSkeleton = 0, refusedLink = 0;
   Id patchCollapses = 0; ///< of the collapses, those of patch-interior points
+  /// When the passes stopped at maxPasses with collapses still going: the points (ids of the
+  /// coarsened model) whose stars the last pass changed, which a further pass would have tried
+  /// again (for a later coarsening's FreeVertexCoarseningOptions::unsettledPoints).
+  std::vector<Id> unsettledPoints;
 };
 
 /// Coarsens `model` in place, see above. Its tetDomain is either one C-poly id per tet (they

@@ -961,6 +961,7 @@ std::string coarsenBetweenPatches(ModelComplex& model,
   std::unique_ptr<PatchRegion>& region,
   const ConstructionSettings& settings,
   ConstructionProfile& profile,
+  CoarseningState& coarsened,
   const ProgressCallback& keepAbortable)
 {
   Stopwatch stopwatch;
@@ -969,13 +970,18 @@ std::string coarsenBetweenPatches(ModelComplex& model,
   skeleton = Skeleton();
   FreeVertexCoarseningOptions options;
   options.firstRemovablePoint = settings.firstRemovablePoint;
-  const FreeVertexCoarseningResult coarsened = coarsenFreeVertices(model, options, keepAbortable);
-  if (!coarsened.error.empty())
+  options.firstNewPoint = coarsened.points;
+  options.unsettledPoints = coarsened.unsettled;
+  FreeVertexCoarseningResult result = coarsenFreeVertices(model, options, keepAbortable);
+  if (!result.error.empty())
   {
-    return coarsened.error;
+    return result.error;
   }
+  // What the next coarsening need not try again (FreeVertexCoarseningOptions::firstNewPoint).
+  coarsened.points = model.mesh.numberOfPoints();
+  coarsened.unsettled = std::move(result.unsettledPoints);
   ++profile.coarsenings;
-  profile.tetsCoarsenedAway += coarsened.tetsBefore - coarsened.tetsAfter;
+  profile.tetsCoarsenedAway += result.tetsBefore - result.tetsAfter;
   std::string error = buildSkeleton(model, psi, skeleton);
   error = error.empty() ? collectCurvePaths(model, psi, skeleton) : error;
   profile.coarsenSeconds += stopwatch.seconds();
@@ -1049,8 +1055,8 @@ std::string buildInteriorPatches(ModelComplex& model,
     {
       const double done = 0.9 * result.patchesBuilt / std::max<Id>(missing, 1);
       const ProgressCallback keepAbortable = [&](double) { return !progress || progress(done); };
-      const std::string error =
-        coarsenBetweenPatches(model, psi, skeleton, region, settings, profile, keepAbortable);
+      const std::string error = coarsenBetweenPatches(
+        model, psi, skeleton, region, settings, profile, result.coarsened, keepAbortable);
       if (error == "aborted")
       {
         return error;
@@ -1267,6 +1273,8 @@ VolumeDecompositionResult decomposeVolume(ModelComplex& model,
     Stopwatch stopwatch;
     FreeVertexCoarseningOptions coarsening;
     coarsening.firstRemovablePoint = inputPoints;
+    coarsening.firstNewPoint = result.coarsened.points;
+    coarsening.unsettledPoints = std::move(result.coarsened.unsettled);
     // The construction's progress is where it stopped (its last step); the coarsening only
     // keeps the stage abortable, its passes are too uneven to advance a fraction by.
     const ProgressCallback keepAbortable = [&](double)

@@ -108,6 +108,7 @@
 #include "CellComplex.h"
 
 #include <string>
+#include <vector>
 
 namespace crossvol
 {
@@ -138,6 +139,14 @@ enum class CurveOrder
   AllFirst        ///< every missing curve before any interior patch (the CurveTracer filter's)
 };
 
+/// What a coarsening left for the next one of the same model (FreeVertexCoarseningOptions::
+/// firstNewPoint): its point count, and the points it left unsettled.
+struct CoarseningState
+{
+  Id points = 0;
+  std::vector<Id> unsettled;
+};
+
 struct VolumeDecompositionResult
 {
   std::string error; ///< empty on success; else the template face / cell that failed and why
@@ -155,6 +164,9 @@ struct VolumeDecompositionResult
   ConstructionProfile profile;
   Id tetsBeforeCoarsening = 0; ///< tets when every C-poly was labelled (FreeVertexCoarsening.h)
   Id coarseningCollapses = 0;  ///< points (free and patch-interior) the coarsening removed
+  /// After the last coarsening between patches (0 points: none): what the final coarsening need
+  /// not try again (FreeVertexCoarseningOptions::firstNewPoint, unsettledPoints).
+  CoarseningState coarsened;
   double coarsenSeconds = 0;
 };
 

@@ -15,6 +15,7 @@
 #include <gtest/gtest.h>
 
 #include <map>
+#include <random>
 #include <set>
 
 using namespace crossvol;
@@ -247,6 +248,91 @@ TEST(FreeVertexCoarsening, AModelWithoutCPolyIdsCollapsesTheSameEdges)
   EXPECT_EQ(unlabelled.patchFaces.size(), labelled.patchFaces.size());
   EXPECT_TRUE(unlabelled.tetDomain.empty());
   EXPECT_EQ(static_cast<Id>(labelled.tetDomain.size()), labelled.mesh.numberOfTets());
+}
+
+namespace
+{
+Id refusals(const FreeVertexCoarseningResult& r)
+{
+  return r.refusedInverted + r.refusedShape + r.refusedSkeleton + r.refusedLink + r.refusedPatch;
+}
+
+/// Coarsens a copy of `model` twice, once trying every edge and once with `firstNewPoint` and
+/// `unsettled` (FreeVertexCoarseningOptions), and expects the same collapses from fewer attempts.
+void expectTheSameCollapses(const ModelComplex& model,
+  FreeVertexCoarseningOptions options,
+  Id firstNewPoint,
+  const std::vector<Id>& unsettled)
+{
+  ModelComplex full = model, restricted = model;
+  const FreeVertexCoarseningResult everyEdge = coarsenFreeVertices(full, options);
+  options.firstNewPoint = firstNewPoint;
+  options.unsettledPoints = unsettled;
+  const FreeVertexCoarseningResult changedStars = coarsenFreeVertices(restricted, options);
+  ASSERT_EQ(everyEdge.error, "");
+  ASSERT_EQ(changedStars.error, "");
+  std::printf(
+    "second coarsening: %d collapses from %d refused attempts trying every edge, %d from %d "
+    "trying the changed stars\n",
+    everyEdge.collapses,
+    refusals(everyEdge),
+    changedStars.collapses,
+    refusals(changedStars));
+  EXPECT_GT(changedStars.collapses, 0);
+  EXPECT_EQ(changedStars.collapses, everyEdge.collapses);
+  EXPECT_EQ(restricted.mesh.tets(), full.mesh.tets());
+  EXPECT_EQ(restricted.mesh.points(), full.mesh.points());
+  EXPECT_LT(refusals(changedStars), refusals(everyEdge));
+}
+} // namespace
+
+// A second coarsening of the same model only tries the edges at points whose stars changed since
+// the first (FreeVertexCoarseningOptions::firstNewPoint): a refused collapse has no side effect
+// and is refused again against the same star, so it collapses exactly what trying every edge
+// collapses. Both after new points (tet splits) and after a first coarsening that stopped at its
+// pass bound (unsettledPoints).
+TEST(FreeVertexCoarsening, ASecondCoarseningTriesOnlyTheChangedStarsAndCollapsesTheSame)
+{
+  const TemplateComplex psi = test::kuhnGridTemplate(2);
+  ModelComplex model = test::randomlyRefinedModel(psi, 3000, 7);
+  makeSkeletonFull(model);
+  model.tetDomain.clear(); // as between the Peeler's patches (the tet splits below add tets)
+  FreeVertexCoarseningOptions options;
+  options.firstRemovablePoint = static_cast<Id>(psi.positions.size());
+  options.edgeLengthFactor = 100; // every edge is a candidate, whatever the median
+
+  // Stopped at the pass bound with collapses still going: the unsettled points carry on.
+  {
+    ModelComplex stopped = model;
+    FreeVertexCoarseningOptions twoPasses = options;
+    twoPasses.maxPasses = 2;
+    const FreeVertexCoarseningResult first = coarsenFreeVertices(stopped, twoPasses);
+    ASSERT_EQ(first.error, "");
+    ASSERT_EQ(first.passes, 2);
+    EXPECT_FALSE(first.unsettledPoints.empty());
+    expectTheSameCollapses(stopped, options, stopped.mesh.numberOfPoints(), first.unsettledPoints);
+  }
+
+  // Run to the end, then new free points.
+  options.maxPasses = 100;
+  const FreeVertexCoarseningResult first = coarsenFreeVertices(model, options);
+  ASSERT_EQ(first.error, "");
+  ASSERT_LT(first.passes, options.maxPasses);
+  EXPECT_TRUE(first.unsettledPoints.empty());
+  const Id oldPoints = model.mesh.numberOfPoints();
+  std::mt19937 random(5);
+  for (int k = 0; k < 10; ++k)
+  {
+    const Id t = static_cast<Id>(random() % static_cast<unsigned>(model.mesh.numberOfTets()));
+    const Tet& tet = model.mesh.tet(t);
+    Vec3 centroid{ 0, 0, 0 };
+    for (Id v : tet)
+    {
+      centroid = centroid + 0.25 * model.mesh.point(v);
+    }
+    ASSERT_TRUE(model.mesh.splitTet(t, centroid).ok);
+  }
+  expectTheSameCollapses(model, options, oldPoints, {});
 }
 
 // On a real decomposition (the cube with its corners and centre, 20k TetGen tets): the Peeler's
