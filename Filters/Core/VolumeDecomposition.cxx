@@ -897,15 +897,17 @@ constexpr int MaxAlternatives = 3;
 constexpr int MaxFailedGrowths = 3;
 /// The patch construction stops when its refinements (room next to curves and patches, closing and
 /// pinch refinements, the curves' virtual-edge splits) have taken the mesh over MaxTetGrowth times
-/// the tets it started with, and over MinTetBound. Measured (with the bound at 24 times, 2M): the
-/// largest constructions that succeeded ended at 2.08M tets (the hand's random seed 8, bent copy,
-/// after the last full-skeleton pass), 1.49M (seed 3, bent copy) and 1.41M (the bent hand, 15.6
-/// times its 90k start); the homer random sets up to 1.30M, 4.6 times; the genus-2 eight with 48
-/// anchors 0.70M, 60 times its 12k (its curves and patches crowd a coarse mesh: hence a floor, not
-/// a factor alone). The ones that failed on the bound went far beyond that first: homer's seed 8
-/// refined to 5.5M tets (2.1 GB, 26 minutes, 24 times its 182k start) and then failed anyway.
+/// the tets it started with, and over MinTetBound (after a patch and its coarsening between
+/// patches). Measured with the coarsening between patches (benchmark, 2026-12-24, the most tets
+/// after a patch and its coarsening, ConstructionProfile::largestKeptTets): the constructions that
+/// succeeded ended at most at 1.27M tets (the hand's random seed 7 base, 23.6 times its 54k start),
+/// then 0.81M (seed 7 copy) and 0.68M (homer's seed 6 copy); the genus-2 eight with 48 anchors at
+/// 183k, 15.5 times its 12k (its curves and patches crowd a coarse mesh: hence a floor, not a
+/// factor alone). The one that fails there, homer's seed 8, passes 1.4M tets at its 44th patch
+/// and grows on to over 3M (4.2M before a coarsening); with the floor at 3M (until 2026-12-24) its
+/// first attempt took minutes. 2M keeps 1.6 times the largest success.
 constexpr Id MaxTetGrowth = 8;
-constexpr Id MinTetBound = 3000000;
+constexpr Id MinTetBound = 2000000;
 
 /// Traces the interior curves of cell c's faces that have none yet (traceInteriorCurves:
 /// shortest first, so that long ones route around short ones), as the paper does for a C-poly
@@ -1070,6 +1072,7 @@ std::string buildInteriorPatches(ModelComplex& model,
     profile.largestKeptTets = std::max(profile.largestKeptTets, model.mesh.numberOfTets());
     if (settings.maxTets > 0 && model.mesh.numberOfTets() > settings.maxTets)
     {
+      result.stoppedAtTetBound = true;
       return describeCell(psi, c) + ", after " + describeTemplateFace(psi, g) +
              ": the refinement around the skeleton reached " +
              std::to_string(model.mesh.numberOfTets()) + " tets, over the bound of " +
@@ -1077,6 +1080,7 @@ std::string buildInteriorPatches(ModelComplex& model,
     }
     if (model.mesh.numberOfTets() > std::max(MaxTetGrowth * startTets, MinTetBound))
     {
+      result.stoppedAtTetBound = true;
       return describeCell(psi, c) + ", after " + describeTemplateFace(psi, g) + ": the refinement around the skeleton reached " +
              std::to_string(model.mesh.numberOfTets()) + " tets, over " + std::to_string(MaxTetGrowth) + " times the " +
              std::to_string(startTets) + " it started with (and over " + std::to_string(MinTetBound) + "); add anchors where the curves crowd, or start from a finer mesh";
@@ -1225,6 +1229,7 @@ VolumeDecompositionResult decomposeVolume(ModelComplex& model,
   double lastReported = 0; // an attempt goes on from where the one before stopped
   std::string errors;      // of the failed attempts, in order
   double failedSeconds = 0;
+  bool skippedSchedule = false; // the third attempt, after a first one that hit the tet bound
   for (std::size_t k = 0; k < attempts.size(); ++k)
   {
     ModelComplex attempt;
@@ -1246,6 +1251,16 @@ VolumeDecompositionResult decomposeVolume(ModelComplex& model,
     between.firstRemovablePoint = inputPoints;
     between.maxTets = options.maxTets;
     result = decomposeInOrder(attempt, psi, attempts[k].order, between, attemptProgress);
+    if (k == 0 && result.stoppedAtTetBound && attempts.size() > 1 &&
+        attempts.back().growth > attempts[0].growth)
+    {
+      // The other schedule coarsens less often, so it would only be denser where the paper's
+      // order already ran into the tet bound: on homer's seed 8 (benchmark) it did, after
+      // minutes, and no random set passed that way (the one the third attempt saved, the hand's
+      // seed 9 copy, had failed at a growth).
+      attempts.pop_back();
+      skippedSchedule = true;
+    }
     const bool last = k + 1 == attempts.size();
     if (result.error.empty() || result.error == "aborted" || last)
     {
@@ -1259,11 +1274,17 @@ VolumeDecompositionResult decomposeVolume(ModelComplex& model,
       break;
     }
     errors += (errors.empty() ? "" : "; ") + std::string(attempts[k].name) + ": " + result.error;
+    result.failedOrderSeconds = failedSeconds; // the attempts before this one, when it is the last
     failedSeconds += result.curveSeconds + result.patchSeconds + result.labelSeconds;
     start = lastReported;
     if (last)
     {
-      result.error = attempts.size() == 1 ? result.error : errors;
+      result.error = attempts.size() == 1 && !skippedSchedule ? result.error : errors;
+      if (skippedSchedule)
+      {
+        result.error += "; the other coarsening schedule was not tried: it coarsens less often "
+                        "than the first attempt's, which ran into the tet bound";
+      }
     }
   }
   input = ModelComplex(); // no more attempts: freed before the coarsening, the stage's peak

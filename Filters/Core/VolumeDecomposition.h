@@ -38,7 +38,8 @@
 //   Both are valid constructions of the same template (the oracle judges the result), so the
 //   second try costs time, never correctness. Where both fail, the paper's order is tried once
 //   more with the other coarsening schedule (VolumeDecompositionOptions::retryGrowth): three
-//   constructions at most.
+//   constructions at most. Not when that schedule coarsens less often and the first attempt
+//   ran into the tet bound (it would only be denser; homer's seed 8 spent minutes on it).
 // - Room is an invariant, not a repair (SkeletonRefinement.h): the skeleton is made full before
 //   tracing, after tracing, and before every patch within RoomRings (3) edge rings of its loop
 //   (no mesh edge or face there joins skeleton vertices without being skeleton), so there is a
@@ -69,10 +70,12 @@
 // - Coarsening between patches (VolumeDecompositionOptions::coarsenGrowth, 1.25 by default):
 //   when a built patch leaves the mesh over 1.25 times the tets it had at the last coarsening (at
 //   first: when the patches started), the collapses of FreeVertexCoarsening.h run on the model as
-//   it is (no C-poly ids yet), and the skeleton is rebuilt. Their rules keep the skeleton full
-//   where it is, so the room made near the loops stays, and every later cut, span and refinement
-//   pass works on the smaller mesh. Measured (benchmark, hand 125k, 21 anchors, base / bent copy:
-//   tets, patch stage, peak; another benchmark beside it):
+//   it is (no C-poly ids yet), and the skeleton is rebuilt. Each coarsening's first pass tries
+//   only the edges whose stars changed since the one before (CoarseningState,
+//   FreeVertexCoarseningOptions::firstNewPoint: the same collapses). Their rules keep the skeleton
+//   full where it is, so the room made near the loops stays, and every later cut, span and
+//   refinement pass works on the smaller mesh. Measured (benchmark, hand 125k, 21 anchors, base /
+//   bent copy: tets, patch stage, peak; another benchmark beside it):
 //     never (only at the end)  561k / 673k, 22.2 s / 127 s (the bent copy's first order failed),
 //     402 / 711 MB growth 2                 485k / 460k, 14.3 s / 12.6 s, 300 / 353 MB growth 1.5
 //     476k / 432k, 15.7 s / 11.3 s, 283 / 335 MB growth 1.25              427k / 398k, 14.2 s
@@ -153,8 +156,11 @@ struct VolumeDecompositionResult
   CurveOrder curveOrder = CurveOrder::WithTheirCells; ///< the order of the construction that gave the result
   std::string
     failedOrderError; ///< when a later attempt gave the result: why the ones before it failed
-  double failedOrderSeconds = 0; ///< and how long it took (not in the stage times below)
+  double failedOrderSeconds = 0; ///< and how long they took (not in the stage times below; on a
+                                 ///< failure: the attempts before the last)
   double coarsenGrowthUsed = 0;  ///< the coarsening growth of the construction that gave the result
+  bool stoppedAtTetBound =
+    false; ///< the last construction ran into the tet bound (its error says which)
   Id curvesTraced = 0;
   Id patchesBuilt = 0;
   Id patchesCut = 0; ///< of those, found as a least-area cut (PatchCut.h) rather than grown
@@ -184,14 +190,15 @@ struct VolumeDecompositionOptions
   /// skeleton full where it is, so the room made for the next patches stays.
   double coarsenGrowth = 1.25;
   /// Where both curve orders fail, the paper's order once more with this growth instead (0 or
-  /// equal to coarsenGrowth: no third try). Why: which faces fail depends chaotically on the
-  /// mesh, and the coarsening schedule changes it; on the benchmark's random sets the growths
-  /// 1.25 and 2 each passed models the other failed (the hand's seed 7 base passes only with 1.25,
-  /// its seed 9 bent copy only with 2).
+  /// equal to coarsenGrowth: no third try; nor when it is larger and the first try ran into the
+  /// tet bound: it coarsens less often, so it would only be denser). Why: which faces fail depends
+  /// chaotically on the mesh, and the coarsening schedule changes it; on the benchmark's random
+  /// sets the growths 1.25 and 2 each passed models the other failed (the hand's seed 7 base passes
+  /// only with 1.25, its seed 9 bent copy only with 2).
   double retryGrowth = 2.0;
   /// Stop a construction with an error once a built patch leaves more tets than this (after the
   /// coarsening between patches), on top of the built-in bound (8 times the tets at the start
-  /// and over 3M). 0: the built-in bound only. A memory cap for the caller.
+  /// and over 2M). 0: the built-in bound only. A memory cap for the caller.
   Id maxTets = 0;
 };
 

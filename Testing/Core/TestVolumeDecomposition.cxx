@@ -200,10 +200,16 @@ TEST(VolumeDecomposition, FailedConstructionsAreRetriedInTheOtherOrderAndSchedul
     EXPECT_EQ(result.failedOrderError, "");
     EXPECT_EQ(result.failedOrderSeconds, 0.0);
   }
+  // Every attempt runs into the caller's tet bound. The other schedule coarsens more often here
+  // (1.25 after 2), so it is tried too.
   VolumeDecompositionOptions capped;
   capped.maxTets = model.mesh.numberOfTets() + 1; // the first patches' refinements pass it
+  capped.coarsenGrowth = 2.0;
+  capped.retryGrowth = 1.25;
   ModelComplex decomposed = model;
   const VolumeDecompositionResult failed = decomposeVolume(decomposed, cube.psi, {}, capped);
+  EXPECT_TRUE(failed.stoppedAtTetBound);
+  EXPECT_GT(failed.failedOrderSeconds, 0.0); // the two attempts before the last
   EXPECT_TRUE(test::contains(failed.error, "with the curves traced cell by cell: "))
     << failed.error;
   EXPECT_TRUE(test::contains(failed.error, "; with all curves traced first: ")) << failed.error;
@@ -212,6 +218,17 @@ TEST(VolumeDecomposition, FailedConstructionsAreRetriedInTheOtherOrderAndSchedul
   EXPECT_TRUE(test::contains(
     failed.error, "over the bound of " + std::to_string(capped.maxTets) + " asked for"))
     << failed.error;
+  // The default schedules: the other one coarsens less often (2 after 1.25), so after a first
+  // attempt that hit the bound it is not tried, and the error says so.
+  capped.coarsenGrowth = 1.25;
+  capped.retryGrowth = 2.0;
+  decomposed = model;
+  const VolumeDecompositionResult skipped = decomposeVolume(decomposed, cube.psi, {}, capped);
+  EXPECT_TRUE(test::contains(skipped.error, "; with all curves traced first: ")) << skipped.error;
+  EXPECT_FALSE(test::contains(skipped.error, "; cell by cell with the other coarsening schedule: "))
+    << skipped.error;
+  EXPECT_TRUE(test::contains(skipped.error, "the other coarsening schedule was not tried"))
+    << skipped.error;
   // Without the fallback schedule: two attempts.
   capped.retryGrowth = 0;
   decomposed = model;
