@@ -165,7 +165,7 @@ bool runCase(const std::string& meshDir, const Case& c, bool boundaryOnly)
       volume.patchesBuilt,
       volume.patchesCut,
       volume.patchesSpanned,
-      ownPeak ? statusMegabytes("VmHWM:") : peakMegabytes(),
+      ownPeak && statusMegabytes("VmHWM:") >= 0 ? statusMegabytes("VmHWM:") : peakMegabytes(),
       verdict.empty() ? "PASS" : ("FAIL " + verdict).c_str());
     if (!volume.failedOrderError.empty())
     {

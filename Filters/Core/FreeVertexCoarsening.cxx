@@ -59,8 +59,7 @@ public:
   CollapsibleMesh(const ModelComplex& model,
     Id firstRemovablePoint,
     bool patchPoints,
-    Id firstNewPoint,
-    const std::vector<Id>& unsettledPoints)
+    const CoarseningRecord& previous)
     : Points(model.mesh.points())
     , Tets(model.mesh.tets())
     , Alive(Tets.size(), 1)
@@ -87,26 +86,36 @@ public:
         VertexTets[v].push_back(t);
       }
     }
-    if (firstNewPoint > 0)
+    if (previous.points > 0)
     {
+      // What changed since the previous coarsening, at the ends of an edge (CoarseningRecord).
       NewStar.assign(Points.size(), 0);
-      for (const Tet& tet : Tets)
-      {
-        if (std::any_of(tet.begin(), tet.end(), [&](Id v) { return v >= firstNewPoint; }))
-        {
-          for (Id v : tet)
-          {
-            NewStar[v] = 1;
-          }
-        }
-      }
-      for (Id v : unsettledPoints)
+      const auto mark = [&](Id v)
       {
         if (v >= 0 && v < static_cast<Id>(Points.size()))
         {
           NewStar[v] = 1;
         }
+      };
+      for (const Tet& tet : Tets)
+      {
+        if (std::any_of(tet.begin(), tet.end(), [&](Id v) { return v >= previous.points; }))
+        {
+          std::for_each(tet.begin(), tet.end(), mark);
+        }
       }
+      for (std::size_t f = std::max<Id>(previous.patchFaces, 0); f < model.patchFaces.size(); ++f)
+      {
+        const Triangle& t = model.patchFaces[f].vertices;
+        std::for_each(t.begin(), t.end(), mark);
+      }
+      for (std::size_t e = std::max<Id>(previous.curveEdges, 0); e < model.curveEdges.size(); ++e)
+      {
+        const EdgeVertices& ends = model.curveEdges[e].vertices;
+        std::for_each(ends.begin(), ends.end(), mark);
+      }
+      std::for_each(previous.unsettledPoints.begin(), previous.unsettledPoints.end(), mark);
+      PreviousMaximumLength = previous.maximumEdgeLength;
     }
     for (const LabeledEdge& e : model.curveEdges)
     {
@@ -197,10 +206,6 @@ public:
       {
         return;
       }
-      if (pass == 0 && !NewStar.empty() && !NewStar[v] && !NewStar[w])
-      {
-        return; // tried by the earlier coarsening against the star it still has
-      }
       const double length = distance(Points[v], Points[w]);
       if (length < maxLength)
       {
@@ -240,6 +245,15 @@ public:
     std::sort(edges.begin(), edges.end());
     edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
     return edges;
+  }
+
+  /// Whether the previous coarsening tried the edge a-b last against the stars and skeleton it
+  /// has now, and refused it (CoarseningRecord): then it would be refused again. Only in the first
+  /// pass (later ones retry only changed stars anyway); LastChange covers this pass's collapses.
+  bool settledBefore(Id a, Id b, double length) const
+  {
+    return !NewStar.empty() && CurrentPass == 0 && length < PreviousMaximumLength && !NewStar[a] &&
+           !NewStar[b] && LastChange[a] < 0 && LastChange[b] < 0;
   }
 
   /// Collapses a onto b when every rule of the header holds; returns whether it did.
@@ -717,9 +731,10 @@ private:
   std::vector<int> LastChange;   ///< per point: the last pass that changed its star (-1: none)
   std::vector<double> StarWorst; ///< per point: the worst shape of its star, NaN until measured
   std::vector<Id> Seen; ///< per point: the last point whose candidates listed it (candidates())
-  /// Per point: its star holds a point added since the earlier coarsening (firstNewPoint); empty
+  /// Per point: something changed at it since the previous coarsening (CoarseningRecord); empty
   /// when there was none.
   std::vector<char> NewStar;
+  double PreviousMaximumLength = 0;
   bool PatchPoints;
 };
 
@@ -762,11 +777,8 @@ FreeVertexCoarseningResult coarsenFreeVertices(ModelComplex& model,
   }
   result.maximumEdgeLength =
     options.edgeLengthFactor * medianInputEdgeLength(model.mesh, options.firstRemovablePoint);
-  CollapsibleMesh mesh(model,
-    std::max<Id>(0, options.firstRemovablePoint),
-    options.patchPoints,
-    std::max<Id>(0, options.firstNewPoint),
-    options.unsettledPoints);
+  CollapsibleMesh mesh(
+    model, std::max<Id>(0, options.firstRemovablePoint), options.patchPoints, options.previous);
   // The mesh holds copies of the points and tets: the model's adjacency (the largest part of the
   // peak memory) is freed now and derived again for the result, even when nothing collapsed.
   model.mesh = TetMesh();
@@ -783,6 +795,10 @@ FreeVertexCoarseningResult coarsenFreeVertices(ModelComplex& model,
     for (const auto& candidate : mesh.candidates(result.maximumEdgeLength, pass))
     {
       const EdgeVertices& ends = candidate.second;
+      if (mesh.settledBefore(ends[0], ends[1], candidate.first))
+      {
+        continue;
+      }
       // A collapse elsewhere may have removed either end or joined them through another edge.
       if (mesh.tryCollapse(ends[0], ends[1]) || mesh.tryCollapse(ends[1], ends[0]))
       {
@@ -805,8 +821,8 @@ FreeVertexCoarseningResult coarsenFreeVertices(ModelComplex& model,
   result.patchCollapses = mesh.patchCollapses;
   ModelComplex coarse;
   const bool stoppedAtTheBound = result.passes == options.maxPasses && lastCollapsed > 0;
-  const std::string error =
-    mesh.write(model, coarse, stoppedAtTheBound ? result.passes - 1 : -1, result.unsettledPoints);
+  const std::string error = mesh.write(
+    model, coarse, stoppedAtTheBound ? result.passes - 1 : -1, result.record.unsettledPoints);
   if (!error.empty())
   {
     model = ModelComplex(); // half rebuilt: nothing to hand on
@@ -815,6 +831,10 @@ FreeVertexCoarseningResult coarsenFreeVertices(ModelComplex& model,
   }
   model = std::move(coarse);
   result.tetsAfter = model.mesh.numberOfTets();
+  result.record.points = model.mesh.numberOfPoints();
+  result.record.patchFaces = static_cast<Id>(model.patchFaces.size());
+  result.record.curveEdges = static_cast<Id>(model.curveEdges.size());
+  result.record.maximumEdgeLength = result.maximumEdgeLength;
   // (result.error may be "aborted": the model is then coarsened as far as the passes got.)
   return result;
 }

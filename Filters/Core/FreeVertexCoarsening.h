@@ -49,6 +49,28 @@
 
 namespace crossvol
 {
+/// What a coarsening leaves for a later one of the same model, whose first pass then skips an
+/// edge when neither end's star changed since (no new point in it, no new patch face or curve edge
+/// at either end, not left unsettled, not changed by a collapse in this pass) and it is shorter
+/// than the bound used then. Why: a refused collapse has no side effect, and what could let it
+/// pass since then touches an end of the edge: a new point in a star, a new patch face or curve
+/// edge that the collapse would create or that makes an end a patch point (new skeleton points
+/// elsewhere in the stars only refuse more). So that edge was tried then against what it sees
+/// now and would be refused again. The collapses are the same as when every edge is tried (tested
+/// bit for bit), from fewer attempts: on the hand (21 anchors) the first pass of the coarsenings
+/// between patches tried up to 290k edges to collapse 8k.
+/// The ids are the model's as that coarsening left it; later changes must only append points,
+/// patch faces and curve edges, or change entries through new points (as the splits do).
+struct CoarseningRecord
+{
+  Id points = 0;                ///< points after it (0: there was none)
+  Id patchFaces = 0;            ///< patch faces after it
+  Id curveEdges = 0;            ///< curve edges after it
+  double maximumEdgeLength = 0; ///< its length bound
+  std::vector<Id>
+    unsettledPoints; ///< when it stopped at maxPasses: the stars its last pass changed
+};
+
 struct FreeVertexCoarseningOptions
 {
   Id firstRemovablePoint = 0; ///< points below this id are never removed (the input's points)
@@ -56,16 +78,10 @@ struct FreeVertexCoarseningOptions
     0.5;              ///< collapse edges shorter than this x the input's median edge length
   int maxPasses = 10; ///< passes over the candidate edges (each is O(candidates x star))
   bool patchPoints = true; ///< also collapse patch-interior points along their patch (see above)
-  /// Points from this id on were added since an earlier coarsening of the same model (0: there
-  /// was none; every edge is a candidate). The first pass then takes only the edges at a point
-  /// whose star holds one of them or one of unsettledPoints. Why: the other points' stars are as
-  /// that coarsening left them, and it tried every edge at them last against the star they still
-  /// have; the skeleton has only grown since, and its rules only refuse more, so those edges
-  /// would be refused again. On the hand (21 anchors) they were most of the first pass's
-  /// candidates in the coarsenings between patches (8k of 290k collapsed).
-  Id firstNewPoint = 0;
-  /// With firstNewPoint: the earlier coarsening's unsettledPoints (its ids are this model's).
-  std::vector<Id> unsettledPoints;
+  /// The coarsening of this model before this one, when there was one (previous.points > 0):
+  /// its first pass then tries only the edges that coarsening could not have refused against
+  /// the same stars (CoarseningRecord).
+  CoarseningRecord previous;
 };
 
 struct FreeVertexCoarseningResult
@@ -81,10 +97,7 @@ struct FreeVertexCoarseningResult
   /// Collapse attempts refused, by the first rule that refused them (in the order checked).
   Id refusedPatch = 0, refusedInverted = 0, refusedShape = 0, refusedSkeleton = 0, refusedLink = 0;
   Id patchCollapses = 0; ///< of the collapses, those of patch-interior points
-  /// When the passes stopped at maxPasses with collapses still going: the points (ids of the
-  /// coarsened model) whose stars the last pass changed, which a further pass would have tried
-  /// again (for a later coarsening's FreeVertexCoarseningOptions::unsettledPoints).
-  std::vector<Id> unsettledPoints;
+  CoarseningRecord record; ///< for a later coarsening of the coarsened model (options.previous)
 };
 
 /// Coarsens `model` in place, see above. Its tetDomain is either one C-poly id per tet (they

@@ -284,7 +284,8 @@ PatchResult spanInRegion(const TetMesh& mesh, const std::vector<Id>& loop, const
   // group with one shift; the outside's group never moves.
   // The ties as one array by node (CSR), in term order: a vector per node was 2 % of the hand's
   // patch stage in reallocations alone.
-  // Id offsets and term indices: a region's tets and faces are mesh ids, so they fit.
+  // Id offsets and term indices: two ties per hard face, and a mesh's faces are Ids, so up to
+  // a billion faces fit.
   std::vector<Id> firstTie(outside + 2, 0);
   for (const FaceTerm& term : hard)
   {

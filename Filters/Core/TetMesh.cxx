@@ -262,8 +262,9 @@ std::string TetMesh::buildFaces()
     }
   }
   // Interior faces are shared: about 2 per tet, plus half the boundary's (reserved for a
-  // boundary of up to an eighth of the tets; pushing back from empty left up to half unused).
-  Faces.reserve(2 * Tets.size() + Tets.size() / 16 + 64);
+  // boundary of up to half the tets, as on coarse meshes; pushing back from empty left up to
+  // half unused).
+  Faces.reserve(2 * Tets.size() + Tets.size() / 4 + 64);
   FaceTets.reserve(Faces.capacity());
   std::string error;
   forEachGroupOfEqualKeys(keys,
@@ -318,7 +319,8 @@ void TetMesh::buildEdges()
       keys[6 * t + j] = edgeKey(Tets[t], j);
     }
   }
-  // Euler: V - E + F - T = 1 - genus for a solid, so E = V + F - T - 1 + genus.
+  // Euler: V - E + F - T = 1 - genus for a solid, so E = V + F - T - 1 + genus (room for a
+  // genus up to 65; F >= 2T, so no unsigned wrap).
   Edges.reserve(Points.size() + Faces.size() - Tets.size() + 64);
   forEachGroupOfEqualKeys(keys,
     numberOfPoints(),

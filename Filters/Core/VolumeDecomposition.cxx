@@ -905,9 +905,12 @@ constexpr int MaxFailedGrowths = 3;
 /// 183k, 15.5 times its 12k (its curves and patches crowd a coarse mesh: hence a floor, not a
 /// factor alone). The one that fails there, homer's seed 8, passes 1.4M tets at its 44th patch
 /// and grows on to over 3M (4.2M before a coarsening); with the floor at 3M (until 2026-12-24) its
-/// first attempt took minutes. 2M keeps 1.6 times the largest success.
+/// first attempt took minutes. 2M keeps 1.6 times the largest success. Without the coarsening
+/// between patches (coarsenGrowth 0) the floor stays 3M: the largest success measured that way
+/// ended at 2.08M (the hand's seed 8 bent copy, 2026-12-22).
 constexpr Id MaxTetGrowth = 8;
 constexpr Id MinTetBound = 2000000;
+constexpr Id MinTetBoundUncoarsened = 3000000;
 
 /// Traces the interior curves of cell c's faces that have none yet (traceInteriorCurves:
 /// shortest first, so that long ones route around short ones), as the paper does for a C-poly
@@ -963,7 +966,7 @@ std::string coarsenBetweenPatches(ModelComplex& model,
   std::unique_ptr<PatchRegion>& region,
   const ConstructionSettings& settings,
   ConstructionProfile& profile,
-  CoarseningState& coarsened,
+  CoarseningRecord& coarsened,
   const ProgressCallback& keepAbortable)
 {
   Stopwatch stopwatch;
@@ -972,16 +975,13 @@ std::string coarsenBetweenPatches(ModelComplex& model,
   skeleton = Skeleton();
   FreeVertexCoarseningOptions options;
   options.firstRemovablePoint = settings.firstRemovablePoint;
-  options.firstNewPoint = coarsened.points;
-  options.unsettledPoints = coarsened.unsettled;
+  options.previous = std::move(coarsened);
   FreeVertexCoarseningResult result = coarsenFreeVertices(model, options, keepAbortable);
+  coarsened = std::move(result.record); // what the next coarsening need not try again
   if (!result.error.empty())
   {
     return result.error;
   }
-  // What the next coarsening need not try again (FreeVertexCoarseningOptions::firstNewPoint).
-  coarsened.points = model.mesh.numberOfPoints();
-  coarsened.unsettled = std::move(result.unsettledPoints);
   ++profile.coarsenings;
   profile.tetsCoarsenedAway += result.tetsBefore - result.tetsAfter;
   std::string error = buildSkeleton(model, psi, skeleton);
@@ -1078,12 +1078,16 @@ std::string buildInteriorPatches(ModelComplex& model,
              std::to_string(model.mesh.numberOfTets()) + " tets, over the bound of " +
              std::to_string(settings.maxTets) + " asked for";
     }
-    if (model.mesh.numberOfTets() > std::max(MaxTetGrowth * startTets, MinTetBound))
+    const Id floor = settings.growth > 0 ? MinTetBound : MinTetBoundUncoarsened;
+    if (model.mesh.numberOfTets() > std::max(MaxTetGrowth * startTets, floor))
     {
       result.stoppedAtTetBound = true;
-      return describeCell(psi, c) + ", after " + describeTemplateFace(psi, g) + ": the refinement around the skeleton reached " +
-             std::to_string(model.mesh.numberOfTets()) + " tets, over " + std::to_string(MaxTetGrowth) + " times the " +
-             std::to_string(startTets) + " it started with (and over " + std::to_string(MinTetBound) + "); add anchors where the curves crowd, or start from a finer mesh";
+      return describeCell(psi, c) + ", after " + describeTemplateFace(psi, g) +
+             ": the refinement around the skeleton reached " +
+             std::to_string(model.mesh.numberOfTets()) + " tets, over " +
+             std::to_string(MaxTetGrowth) + " times the " + std::to_string(startTets) +
+             " it started with (and over " + std::to_string(floor) +
+             "); add anchors where the curves crowd, or start from a finer mesh";
     }
     std::fill(failed.begin(), failed.end(), 0);
     firstFailure.clear();
@@ -1294,8 +1298,7 @@ VolumeDecompositionResult decomposeVolume(ModelComplex& model,
     Stopwatch stopwatch;
     FreeVertexCoarseningOptions coarsening;
     coarsening.firstRemovablePoint = inputPoints;
-    coarsening.firstNewPoint = result.coarsened.points;
-    coarsening.unsettledPoints = std::move(result.coarsened.unsettled);
+    coarsening.previous = std::move(result.coarsened);
     // The construction's progress is where it stopped (its last step); the coarsening only
     // keeps the stage abortable, its passes are too uneven to advance a fraction by.
     const ProgressCallback keepAbortable = [&](double)

@@ -71,8 +71,8 @@
 //   when a built patch leaves the mesh over 1.25 times the tets it had at the last coarsening (at
 //   first: when the patches started), the collapses of FreeVertexCoarsening.h run on the model as
 //   it is (no C-poly ids yet), and the skeleton is rebuilt. Each coarsening's first pass tries
-//   only the edges whose stars changed since the one before (CoarseningState,
-//   FreeVertexCoarseningOptions::firstNewPoint: the same collapses). Their rules keep the skeleton
+//   only the edges whose stars changed since the one before (CoarseningRecord in
+//   FreeVertexCoarsening.h: the same collapses). Their rules keep the skeleton
 //   full where it is, so the room made near the loops stays, and every later cut, span and
 //   refinement pass works on the smaller mesh. Measured (benchmark, hand 125k, 21 anchors, base /
 //   bent copy: tets, patch stage, peak; another benchmark beside it):
@@ -109,6 +109,7 @@
 #pragma once
 
 #include "CellComplex.h"
+#include "FreeVertexCoarsening.h"
 
 #include <string>
 #include <vector>
@@ -142,14 +143,6 @@ enum class CurveOrder
   AllFirst        ///< every missing curve before any interior patch (the CurveTracer filter's)
 };
 
-/// What a coarsening left for the next one of the same model (FreeVertexCoarseningOptions::
-/// firstNewPoint): its point count, and the points it left unsettled.
-struct CoarseningState
-{
-  Id points = 0;
-  std::vector<Id> unsettled;
-};
-
 struct VolumeDecompositionResult
 {
   std::string error; ///< empty on success; else the template face / cell that failed and why
@@ -170,9 +163,9 @@ struct VolumeDecompositionResult
   ConstructionProfile profile;
   Id tetsBeforeCoarsening = 0; ///< tets when every C-poly was labelled (FreeVertexCoarsening.h)
   Id coarseningCollapses = 0;  ///< points (free and patch-interior) the coarsening removed
-  /// After the last coarsening between patches (0 points: none): what the final coarsening need
-  /// not try again (FreeVertexCoarseningOptions::firstNewPoint, unsettledPoints).
-  CoarseningState coarsened;
+  /// The last coarsening between patches (none: 0 points), for the final one's first pass
+  /// (FreeVertexCoarseningOptions::previous).
+  CoarseningRecord coarsened;
   double coarsenSeconds = 0;
 };
 
@@ -198,7 +191,8 @@ struct VolumeDecompositionOptions
   double retryGrowth = 2.0;
   /// Stop a construction with an error once a built patch leaves more tets than this (after the
   /// coarsening between patches), on top of the built-in bound (8 times the tets at the start
-  /// and over 2M). 0: the built-in bound only. A memory cap for the caller.
+  /// and over 2M; 3M without coarsening between patches). 0: the built-in bound only. A memory
+  /// cap for the caller.
   Id maxTets = 0;
 };
 

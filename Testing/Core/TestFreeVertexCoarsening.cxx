@@ -257,82 +257,110 @@ Id refusals(const FreeVertexCoarseningResult& r)
   return r.refusedInverted + r.refusedShape + r.refusedSkeleton + r.refusedLink + r.refusedPatch;
 }
 
-/// Coarsens a copy of `model` twice, once trying every edge and once with `firstNewPoint` and
-/// `unsettled` (FreeVertexCoarseningOptions), and expects the same collapses from fewer attempts.
+/// Coarsens a copy of `model` twice, once trying every edge and once after `previous`
+/// (FreeVertexCoarseningOptions::previous), and expects the same collapses from fewer attempts.
 void expectTheSameCollapses(const ModelComplex& model,
   FreeVertexCoarseningOptions options,
-  Id firstNewPoint,
-  const std::vector<Id>& unsettled)
+  const CoarseningRecord& previous)
 {
   ModelComplex full = model, restricted = model;
   const FreeVertexCoarseningResult everyEdge = coarsenFreeVertices(full, options);
-  options.firstNewPoint = firstNewPoint;
-  options.unsettledPoints = unsettled;
+  options.previous = previous;
   const FreeVertexCoarseningResult changedStars = coarsenFreeVertices(restricted, options);
   ASSERT_EQ(everyEdge.error, "");
   ASSERT_EQ(changedStars.error, "");
-  std::printf(
-    "second coarsening: %d collapses from %d refused attempts trying every edge, %d from %d "
-    "trying the changed stars\n",
-    everyEdge.collapses,
-    refusals(everyEdge),
-    changedStars.collapses,
-    refusals(changedStars));
   EXPECT_GT(changedStars.collapses, 0);
   EXPECT_EQ(changedStars.collapses, everyEdge.collapses);
   EXPECT_EQ(restricted.mesh.tets(), full.mesh.tets());
   EXPECT_EQ(restricted.mesh.points(), full.mesh.points());
   EXPECT_LT(refusals(changedStars), refusals(everyEdge));
 }
+
+/// Splits `count` random tets at their centroids and `count` random edges off the skeleton at
+/// their midpoints (which also moves the median input edge, hence the length bound).
+void refineAtRandom(ModelComplex& model, int count, unsigned seed)
+{
+  std::set<std::pair<Id, Id>> skeletonEdges;
+  const auto addEdge = [&](Id a, Id b) {
+    skeletonEdges.insert({ std::min(a, b), std::max(a, b) });
+  };
+  for (const LabeledFace& f : model.patchFaces)
+  {
+    for (int i = 0; i < 3; ++i)
+    {
+      addEdge(f.vertices[i], f.vertices[(i + 1) % 3]);
+    }
+  }
+  for (const LabeledEdge& e : model.curveEdges)
+  {
+    addEdge(e.vertices[0], e.vertices[1]);
+  }
+  std::mt19937 random(seed);
+  for (int k = 0; k < count; ++k)
+  {
+    const Id t = static_cast<Id>(random() % static_cast<unsigned>(model.mesh.numberOfTets()));
+    Vec3 centroid{ 0, 0, 0 };
+    for (Id v : model.mesh.tet(t))
+    {
+      centroid = centroid + 0.25 * model.mesh.point(v);
+    }
+    ASSERT_TRUE(model.mesh.splitTet(t, centroid).ok);
+    const Id e = static_cast<Id>(random() % static_cast<unsigned>(model.mesh.numberOfEdges()));
+    const EdgeVertices ends = model.mesh.edgeVertices(e);
+    if (!skeletonEdges.count({ std::min(ends[0], ends[1]), std::max(ends[0], ends[1]) }))
+    {
+      model.mesh.splitEdge(e, 0.5 * (model.mesh.point(ends[0]) + model.mesh.point(ends[1])));
+    }
+  }
+}
 } // namespace
 
-// A second coarsening of the same model only tries the edges at points whose stars changed since
-// the first (FreeVertexCoarseningOptions::firstNewPoint): a refused collapse has no side effect
-// and is refused again against the same star, so it collapses exactly what trying every edge
-// collapses. Both after new points (tet splits) and after a first coarsening that stopped at its
-// pass bound (unsettledPoints).
-TEST(FreeVertexCoarsening, ASecondCoarseningTriesOnlyTheChangedStarsAndCollapsesTheSame)
+// A later coarsening of the same model tries in its first pass only the edges the one before it
+// could not have refused against the same stars (CoarseningRecord): a refused collapse has no side
+// effect, so it collapses exactly what trying every edge collapses (bit for bit), from fewer
+// attempts. After new points (tet and edge splits, several seeds, with and without a length
+// bound) and after a first coarsening that stopped at its pass bound (unsettledPoints).
+TEST(FreeVertexCoarsening, ALaterCoarseningTriesOnlyWhatChangedAndCollapsesTheSame)
 {
   const TemplateComplex psi = test::kuhnGridTemplate(2);
-  ModelComplex model = test::randomlyRefinedModel(psi, 3000, 7);
-  makeSkeletonFull(model);
-  model.tetDomain.clear(); // as between the Peeler's patches (the tet splits below add tets)
+  ModelComplex refined = test::randomlyRefinedModel(psi, 3000, 7);
+  makeSkeletonFull(refined);
+  refined.tetDomain.clear(); // as between the Peeler's patches (the splits below add tets)
   FreeVertexCoarseningOptions options;
   options.firstRemovablePoint = static_cast<Id>(psi.positions.size());
   options.edgeLengthFactor = 100; // every edge is a candidate, whatever the median
 
   // Stopped at the pass bound with collapses still going: the unsettled points carry on.
   {
-    ModelComplex stopped = model;
+    ModelComplex stopped = refined;
     FreeVertexCoarseningOptions twoPasses = options;
     twoPasses.maxPasses = 2;
     const FreeVertexCoarseningResult first = coarsenFreeVertices(stopped, twoPasses);
     ASSERT_EQ(first.error, "");
     ASSERT_EQ(first.passes, 2);
-    EXPECT_FALSE(first.unsettledPoints.empty());
-    expectTheSameCollapses(stopped, options, stopped.mesh.numberOfPoints(), first.unsettledPoints);
+    EXPECT_FALSE(first.record.unsettledPoints.empty());
+    expectTheSameCollapses(stopped, options, first.record);
   }
 
-  // Run to the end, then new free points.
+  // Run to the end, then new points.
   options.maxPasses = 100;
-  const FreeVertexCoarseningResult first = coarsenFreeVertices(model, options);
-  ASSERT_EQ(first.error, "");
-  ASSERT_LT(first.passes, options.maxPasses);
-  EXPECT_TRUE(first.unsettledPoints.empty());
-  const Id oldPoints = model.mesh.numberOfPoints();
-  std::mt19937 random(5);
-  for (int k = 0; k < 10; ++k)
+  for (double factor : { 100.0, 1.0 })
   {
-    const Id t = static_cast<Id>(random() % static_cast<unsigned>(model.mesh.numberOfTets()));
-    const Tet& tet = model.mesh.tet(t);
-    Vec3 centroid{ 0, 0, 0 };
-    for (Id v : tet)
+    options.edgeLengthFactor = factor;
+    ModelComplex model = refined;
+    const FreeVertexCoarseningResult first = coarsenFreeVertices(model, options);
+    ASSERT_EQ(first.error, "");
+    ASSERT_LT(first.passes, options.maxPasses);
+    EXPECT_TRUE(first.record.unsettledPoints.empty());
+    EXPECT_EQ(first.record.points, model.mesh.numberOfPoints());
+    for (unsigned seed = 1; seed <= 6; ++seed)
     {
-      centroid = centroid + 0.25 * model.mesh.point(v);
+      SCOPED_TRACE("length factor " + std::to_string(factor) + ", seed " + std::to_string(seed));
+      ModelComplex later = model;
+      refineAtRandom(later, 12, seed);
+      expectTheSameCollapses(later, options, first.record);
     }
-    ASSERT_TRUE(model.mesh.splitTet(t, centroid).ok);
   }
-  expectTheSameCollapses(model, options, oldPoints, {});
 }
 
 // On a real decomposition (the cube with its corners and centre, 20k TetGen tets): the Peeler's
