@@ -86,7 +86,12 @@ public:
         VertexTets[v].push_back(t);
       }
     }
-    if (previous.points > 0)
+    // A record that does not fit this model (more points, patch faces or curve edges than it
+    // has) is not its own: then every edge is tried.
+    const bool fits = previous.points <= static_cast<Id>(Points.size()) &&
+                      previous.patchFaces <= static_cast<Id>(model.patchFaces.size()) &&
+                      previous.curveEdges <= static_cast<Id>(model.curveEdges.size());
+    if (previous.points > 0 && fits)
     {
       // What changed since the previous coarsening, at the ends of an edge (CoarseningRecord).
       NewStar.assign(Points.size(), 0);
@@ -831,7 +836,9 @@ FreeVertexCoarseningResult coarsenFreeVertices(ModelComplex& model,
   }
   model = std::move(coarse);
   result.tetsAfter = model.mesh.numberOfTets();
-  result.record.points = model.mesh.numberOfPoints();
+  // No record where no pass ran or one was aborted: its edges were not all tried.
+  const bool tried = result.passes > 0 && result.error.empty();
+  result.record.points = tried ? model.mesh.numberOfPoints() : 0;
   result.record.patchFaces = static_cast<Id>(model.patchFaces.size());
   result.record.curveEdges = static_cast<Id>(model.curveEdges.size());
   result.record.maximumEdgeLength = result.maximumEdgeLength;

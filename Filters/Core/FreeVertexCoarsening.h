@@ -63,7 +63,7 @@ namespace crossvol
 /// patch faces and curve edges, or change entries through new points (as the splits do).
 struct CoarseningRecord
 {
-  Id points = 0;                ///< points after it (0: there was none)
+  Id points = 0; ///< points after it (0: none, or none to go by: no pass ran or it was aborted)
   Id patchFaces = 0;            ///< patch faces after it
   Id curveEdges = 0;            ///< curve edges after it
   double maximumEdgeLength = 0; ///< its length bound

@@ -342,6 +342,18 @@ TEST(FreeVertexCoarsening, ALaterCoarseningTriesOnlyWhatChangedAndCollapsesTheSa
     expectTheSameCollapses(stopped, options, first.record);
   }
 
+  // No pass, or an aborted one, leaves no record to go by.
+  {
+    ModelComplex untouched = refined;
+    FreeVertexCoarseningOptions noPass = options;
+    noPass.maxPasses = 0;
+    EXPECT_EQ(coarsenFreeVertices(untouched, noPass).record.points, 0);
+    const FreeVertexCoarseningResult aborted =
+      coarsenFreeVertices(untouched, options, [](double) { return false; });
+    EXPECT_EQ(aborted.error, "aborted");
+    EXPECT_EQ(aborted.record.points, 0);
+  }
+
   // Run to the end, then new points.
   options.maxPasses = 100;
   for (double factor : { 100.0, 1.0 })
