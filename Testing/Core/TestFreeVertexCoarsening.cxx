@@ -396,16 +396,25 @@ ModelComplex cubeWithBoundary(TemplateComplex& psi)
   return error.empty() ? model : ModelComplex();
 }
 
+/// A copy of `model` decomposed by the Peeler without any coarsening (empty where that fails).
+ModelComplex decomposedUncoarsened(const ModelComplex& model, const TemplateComplex& psi)
+{
+  ModelComplex decomposed = model;
+  VolumeDecompositionOptions uncoarsened;
+  uncoarsened.coarsen = false;
+  const std::string error = decomposeVolume(decomposed, psi, {}, uncoarsened).error;
+  EXPECT_EQ(error, "");
+  return error.empty() ? decomposed : ModelComplex();
+}
+
 TEST(FreeVertexCoarsening, TheCubesDecompositionLosesItsRefinementsAndStaysValid)
 {
   TemplateComplex psi;
   ModelComplex model = cubeWithBoundary(psi);
   ASSERT_GT(model.mesh.numberOfTets(), 0);
   const Id inputPoints = model.mesh.numberOfPoints();
-  VolumeDecompositionOptions uncoarsened;
-  uncoarsened.coarsen = false;
-  ModelComplex before = model;
-  ASSERT_EQ(decomposeVolume(before, psi, {}, uncoarsened).error, "");
+  const ModelComplex before = decomposedUncoarsened(model, psi);
+  ASSERT_GT(before.mesh.numberOfTets(), 0);
   VolumeDecompositionOptions atTheEnd; // not between the patches: the same construction
   atTheEnd.coarsenGrowth = 0;
   const VolumeDecompositionResult result = decomposeVolume(model, psi, {}, atTheEnd);
@@ -485,5 +494,33 @@ TEST(FreeVertexCoarsening, AbortingLeavesAValidModel)
     {
       EXPECT_LT(after.mesh.numberOfTets(), before.mesh.numberOfTets());
     }
+  }
+}
+
+// The same on a real decomposition (the cube with its corners and centre, not coarsened while it
+// was built), coarsened to the end and then split at random: there a collapse early in the first
+// pass lets later edges collapse whose ends the record does not mark, so skipping them needs the
+// check on this pass's changes too (without it the tets differ for seeds 1 and 2).
+TEST(FreeVertexCoarsening, OnTheCubesDecompositionALaterCoarseningCollapsesTheSame)
+{
+  TemplateComplex psi;
+  ModelComplex model = cubeWithBoundary(psi);
+  ASSERT_GT(model.mesh.numberOfTets(), 0);
+  const Id inputPoints = model.mesh.numberOfPoints();
+  model = decomposedUncoarsened(model, psi);
+  ASSERT_GT(model.mesh.numberOfTets(), 0);
+  model.tetDomain.clear(); // as between the patches: the splits below add tets
+  FreeVertexCoarseningOptions options;
+  options.firstRemovablePoint = inputPoints;
+  options.maxPasses = 100;
+  const FreeVertexCoarseningResult first = coarsenFreeVertices(model, options);
+  ASSERT_EQ(first.error, "");
+  ASSERT_LT(first.passes, options.maxPasses);
+  for (unsigned seed = 1; seed <= 4; ++seed)
+  {
+    SCOPED_TRACE("seed " + std::to_string(seed));
+    ModelComplex later = model;
+    refineAtRandom(later, 300, seed);
+    expectTheSameCollapses(later, options, first.record);
   }
 }
