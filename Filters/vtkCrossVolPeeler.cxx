@@ -32,6 +32,7 @@ std::string vtkCrossVolPeeler::RunStage(crossvol::ModelComplex& model, const cro
   this->NumberOfSplits = model.mesh.numberOfPoints() - pointsBefore;
   this->NumberOfCurves = result.curvesTraced;
   this->NumberOfPatches = result.patchesBuilt;
+  this->PatchesRebuiltForAnchors = result.patchesRebuiltForAnchors;
   this->CurveSeconds = result.curveSeconds;
   this->PatchSeconds = result.patchSeconds;
   this->LabelSeconds = result.labelSeconds;
@@ -50,6 +51,7 @@ void vtkCrossVolPeeler::AddFieldData(vtkFieldData* fieldData) const
   namespace bridge = crossvol::vtkbridge;
   bridge::addFieldValue(fieldData, "NumberOfCurves", this->NumberOfCurves);
   bridge::addFieldValue(fieldData, "NumberOfPatches", this->NumberOfPatches);
+  bridge::addFieldValue(fieldData, "PatchesRebuiltForAnchors", this->PatchesRebuiltForAnchors);
   bridge::addFieldValue(fieldData, "CurveSeconds", this->CurveSeconds);
   bridge::addFieldValue(fieldData, "PatchSeconds", this->PatchSeconds);
   bridge::addFieldValue(fieldData, "LabelSeconds", this->LabelSeconds);
@@ -69,6 +71,7 @@ void vtkCrossVolPeeler::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "NumberOfCurves: " << this->NumberOfCurves << "\n";
   os << indent << "NumberOfPatches: " << this->NumberOfPatches << "\n";
+  os << indent << "PatchesRebuiltForAnchors: " << this->PatchesRebuiltForAnchors << "\n";
   os << indent << "CurveSeconds: " << this->CurveSeconds << "\n";
   os << indent << "PatchSeconds: " << this->PatchSeconds << "\n";
   os << indent << "LabelSeconds: " << this->LabelSeconds << "\n";

@@ -22,8 +22,10 @@
  * order; 1 when that failed and the construction was redone with every curve traced first, see
  * Filters/Core/VolumeDecomposition.h), `FailedOrderSeconds` (the time of the failed tries: where
  * both orders fail, the cell order is tried once more with another coarsening schedule),
- * `CoarseningGrowthUsed` (that of the construction that gave the output), and the coarsening's
- * `TetsBeforeCoarsening`, `NumberOfCollapses`, `CoarsenSeconds` and `CoarseningsBetweenPatches`.
+ * `CoarseningGrowthUsed` (that of the construction that gave the output), the coarsening's
+ * `TetsBeforeCoarsening`, `NumberOfCollapses`, `CoarsenSeconds` and `CoarseningsBetweenPatches`,
+ * and `PatchesRebuiltForAnchors` (last patches of a cell rebuilt so that the cell encloses no
+ * anchor but its corners: the paper's non-blocking, section 3.3).
  *
  * Errors (a model whose boundary is not decomposed, a curve or patch that cannot be built, a
  * C-poly that encloses a foreign anchor) are reported with the core's message, which names the
@@ -47,6 +49,7 @@ public:
   /// seconds spent on curves, patches and C-poly labelling.
   vtkGetMacro(NumberOfCurves, vtkIdType);
   vtkGetMacro(NumberOfPatches, vtkIdType);
+  vtkGetMacro(PatchesRebuiltForAnchors, vtkIdType);
   vtkGetMacro(CurveSeconds, double);
   vtkGetMacro(PatchSeconds, double);
   vtkGetMacro(LabelSeconds, double);
@@ -93,6 +96,7 @@ protected:
 
   vtkIdType NumberOfCurves = 0;
   vtkIdType NumberOfPatches = 0;
+  vtkIdType PatchesRebuiltForAnchors = 0;
   double CurveSeconds = 0;
   double PatchSeconds = 0;
   double LabelSeconds = 0;

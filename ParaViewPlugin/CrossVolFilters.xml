@@ -139,7 +139,8 @@
         template face id), and labels every tet with its C-poly (DomainId = template cell id). Field data:
         NumberOfSplits (points added), NumberOfCurves, NumberOfPatches, CurveSeconds, PatchSeconds, LabelSeconds,
         CurvesTracedFirst (1 when the paper's cell-by-cell curve order failed and every curve was traced first), FailedOrderSeconds,
-        CoarseningGrowthUsed, TetsBeforeCoarsening, NumberOfCollapses, CoarsenSeconds, CoarseningsBetweenPatches.
+        CoarseningGrowthUsed, TetsBeforeCoarsening, NumberOfCollapses, CoarsenSeconds, CoarseningsBetweenPatches,
+        PatchesRebuiltForAnchors (a cell's last patch rebuilt so that the cell encloses no anchor but its corners).
       </Documentation>
       <InputProperty name="Input" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>

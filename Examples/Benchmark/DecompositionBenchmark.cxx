@@ -178,6 +178,11 @@ bool runCase(const std::string& meshDir, const Case& c, bool boundaryOnly)
                                                   : "the curves cell by cell",
         volume.coarsenGrowthUsed);
     }
+    if (volume.patchesRebuiltForAnchors > 0)
+    {
+      std::printf("    %d patches rebuilt so as not to enclose an anchor (paper section 3.3)\n",
+        volume.patchesRebuiltForAnchors);
+    }
     const ConstructionProfile& p = volume.profile;
     if (p.tetsAtStart > 0)
     {

@@ -47,6 +47,7 @@ set(crossvol_core_sources
   BoundarySkeletonLocation.cxx
   MinimumCut.cxx
   PatchCut.cxx
+  NonBlocking.cxx
   PatchCutSetup.cxx
   PatchSpan.cxx
   LoopSectors.cxx

@@ -228,4 +228,18 @@ PatchResult cutPatch(const TetMesh& mesh, const std::vector<Id>& loop, const Pat
   }
   return result;
 }
+PatchResult cutPatchWithin(const TetMesh& mesh,
+  const std::vector<Id>& loop,
+  const PatchCutInput& input,
+  const std::vector<char>& region)
+{
+  PatchResult result;
+  const std::vector<Id> loopEdges = loopEdgeIds(mesh, loop, result.error);
+  if (!result.error.empty())
+  {
+    result.stats.growthStrategy = CutStrategy;
+    return result;
+  }
+  return cutInRegion(mesh, loopEdges, input, region);
+}
 } // namespace crossvol

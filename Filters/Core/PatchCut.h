@@ -85,4 +85,12 @@ std::string notADiskBoundedBy(const FaceSetTopology& topology, const std::vector
 /// joined by mesh edges). On success `faces` is a disk bounded exactly by the loop's edges, made of
 /// Cuttable faces; stats.growthStrategy is CutStrategy.
 PatchResult cutPatch(const TetMesh& mesh, const std::vector<Id>& loopVertices, const PatchCutInput& input);
+
+/// The same cut among the tets of `region` alone (per tet, non-zero inside), in one go: for a
+/// caller that knows where the patch must lie (the rebuilt last patch of a cell, NonBlocking.h),
+/// whose seeds the nested regions around the loop might leave out.
+PatchResult cutPatchWithin(const TetMesh& mesh,
+  const std::vector<Id>& loopVertices,
+  const PatchCutInput& input,
+  const std::vector<char>& region);
 } // namespace crossvol

@@ -7,15 +7,16 @@
 #include "CPolyLabelling.h"
 #include "CurvePaths.h"
 #include "DecompositionSkeleton.h"
-#include "LoopSectors.h"
-#include "PatchCutSetup.h"
-#include "PatchSpan.h"
-#include "InteriorCurveTracer.h"
 #include "ExactPredicates.h"
 #include "FaceSetTopology.h"
+#include "InteriorCurveTracer.h"
+#include "LoopSectors.h"
+#include "NonBlocking.h"
 #include "PatchConstruction.h"
 #include "PatchCut.h"
+#include "PatchCutSetup.h"
 #include "PatchRegion.h"
+#include "PatchSpan.h"
 #include "SkeletonRefinement.h"
 #include "TetRing.h"
 
@@ -82,6 +83,20 @@ void addPatchFace(const TetMesh& mesh, Id meshFace, Id templateFace, Skeleton& s
   }
 }
 
+/// Appends the mesh faces of f's new patch to the model and the skeleton.
+void addPatch(ModelComplex& model, Id f, const std::vector<Id>& meshFaces, Skeleton& skeleton)
+{
+  for (Id meshFace : meshFaces)
+  {
+    model.patchFaces.push_back({ model.mesh.faceVertices(meshFace), f });
+    if (skeleton.meshFaceOfPatchFace.size() + 1 == model.patchFaces.size())
+    {
+      skeleton.meshFaceOfPatchFace.push_back(meshFace);
+    }
+    addPatchFace(model.mesh, meshFace, f, skeleton);
+  }
+}
+
 std::string buildSkeleton(const ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton)
 {
   const TetMesh& mesh = model.mesh;
@@ -101,6 +116,14 @@ std::string buildSkeleton(const ModelComplex& model, const TemplateComplex& psi,
     }
     faceGuess[k] = meshFace;
     addPatchFace(mesh, meshFace, f.domain, skeleton);
+  }
+  // Anchors are skeleton vertices before their curves exist (an interior anchor's come with its
+  // first cell): no patch may pass through one, which would make it a point of a face it is no
+  // corner of.
+  for (Id v = 0; v < static_cast<Id>(model.anchorOfPoint.size()) && v < mesh.numberOfPoints(); ++v)
+  {
+    skeleton.vertexOnSkeleton[v] =
+      skeleton.vertexOnSkeleton[v] || model.anchorOfPoint[v] != InvalidId;
   }
   std::vector<Id>& edgeGuess = skeleton.meshEdgeOfCurveEdge;
   edgeGuess.resize(model.curveEdges.size(), InvalidId);
@@ -824,15 +847,7 @@ std::string attemptPatch(ModelComplex& model, const TemplateComplex& psi, Skelet
   {
     return describeTemplateFace(psi, f) + ": " + patch.error;
   }
-  for (Id meshFace : patch.faces)
-  {
-    model.patchFaces.push_back({ model.mesh.faceVertices(meshFace), f });
-    if (skeleton.meshFaceOfPatchFace.size() + 1 == model.patchFaces.size())
-    {
-      skeleton.meshFaceOfPatchFace.push_back(meshFace);
-    }
-    addPatchFace(model.mesh, meshFace, f, skeleton);
-  }
+  addPatch(model, f, patch.faces, skeleton);
   return {};
 }
 
@@ -990,6 +1005,168 @@ std::string coarsenBetweenPatches(ModelComplex& model,
   return error;
 }
 
+/// Layers of the grown solid beyond the ring around the enclosed anchors (NonBlocking.h): the
+/// new patch keeps that far from their free neighbours.
+constexpr int ExclusionLayers = 2;
+
+/// Where the first of f's patch faces starts in model.patchFaces: f's patch is the list's tail
+/// (attemptPatch appends it). InvalidId when some face after it is another's.
+Id firstFaceOfLastPatch(const ModelComplex& model, Id f)
+{
+  std::size_t first = model.patchFaces.size();
+  while (first > 0 && model.patchFaces[first - 1].domain == f)
+  {
+    --first;
+  }
+  const bool others = std::any_of(model.patchFaces.begin(),
+    model.patchFaces.begin() + static_cast<std::ptrdiff_t>(first),
+    [&](const LabeledFace& face) { return face.domain == f; });
+  return first == model.patchFaces.size() || others ? InvalidId : static_cast<Id>(first);
+}
+
+/// Paper section 3.3, Fig. 10: f's patch, just built, must not close a cell around an anchor that
+/// is not the cell's corner. Where it does, the patch is rebuilt inside that cell as the
+/// least-area cut between the cell's other patches and a solid grown from the patch past the
+/// anchors (growTowardsAnchors), which joins the anchors to the other side of f. An error names
+/// the cell and the anchor when that fails or leaves an anchor enclosed. `rebuilt` counts the
+/// rebuilt patches.
+std::string keepAnchorsOutside(ModelComplex& model,
+  const TemplateComplex& psi,
+  Skeleton& skeleton,
+  std::unique_ptr<PatchRegion>& region,
+  Id f,
+  Id& rebuilt)
+{
+  for (Id c : psi.FaceCells[f])
+  {
+    const std::vector<Id>& faces = psi.cellFaces[c];
+    if (!std::all_of(faces.begin(), faces.end(), [&](Id g) { return skeleton.faceBuilt[g] != 0; }))
+    {
+      continue;
+    }
+    const Id first = firstFaceOfLastPatch(model, f);
+    if (first == InvalidId)
+    {
+      return describeTemplateFace(psi, f) + ": its patch is not the last one built";
+    }
+    const TetMesh& mesh = model.mesh;
+    std::vector<char> inside =
+      closedCellTets(mesh, psi, skeleton, c, skeleton.meshFaceOfPatchFace[first]);
+    if (inside.empty())
+    {
+      return describeCell(psi, c) + ": its patches do not close it";
+    }
+    const std::vector<Id> enclosed = enclosedForeignAnchors(model, psi, c, inside);
+    if (enclosed.empty())
+    {
+      continue;
+    }
+    const std::string blocking =
+      describeCell(psi, c) + " encloses anchor " +
+      std::to_string(model.anchorOfPoint[enclosed.front()]) +
+      (enclosed.size() > 1 ? " (and " + std::to_string(enclosed.size() - 1) + " more)" : "") +
+      ", which is not its corner; rebuilding its last patch, " + describeTemplateFace(psi, f) +
+      ", without it failed: ";
+    // The grown solid starts at the cell's tets on the patch and may touch the patch's own
+    // vertices off its loop and the anchors.
+    const std::vector<Id> loop = faceLoop(psi, skeleton, f);
+    const std::vector<char> onLoop = loopFlags(mesh, loop);
+    std::vector<char> passable(static_cast<std::size_t>(mesh.numberOfPoints()), 0);
+    std::vector<Id> start, beyond; // the tets on the patch inside the cell, and outside it
+    for (std::size_t k = static_cast<std::size_t>(first); k < model.patchFaces.size(); ++k)
+    {
+      const Id meshFace = skeleton.meshFaceOfPatchFace[k];
+      for (Id v : mesh.faceVertices(meshFace))
+      {
+        passable[v] = !onLoop[v];
+      }
+      for (Id t : mesh.faceTets(meshFace))
+      {
+        if (t != InvalidId)
+        {
+          (inside[t] ? start : beyond).push_back(t);
+        }
+      }
+    }
+    for (Id a : enclosed)
+    {
+      passable[a] = 1;
+    }
+    std::vector<char> grown;
+    std::string error =
+      growTowardsAnchors(mesh, skeleton, inside, start, passable, enclosed, ExclusionLayers, grown);
+    if (!error.empty())
+    {
+      return blocking + error;
+    }
+    // Without the old patch, the cut sees the cell's other patches as seams and their sides.
+    model.patchFaces.resize(static_cast<std::size_t>(first));
+    skeleton.meshFaceOfPatchFace.resize(static_cast<std::size_t>(first));
+    region.reset();
+    error = buildSkeleton(model, psi, skeleton);
+    PatchCutInput input;
+    error = error.empty() ? patchCutInput(model, psi, skeleton, f, loop, input) : error;
+    if (!error.empty())
+    {
+      return blocking + error;
+    }
+    // The side the cell's own patches seed is the cell's; the grown solid takes the other.
+    CutSide cellSide = CutSide::Free;
+    for (Id t = 0; t < mesh.numberOfTets(); ++t)
+    {
+      if (inside[t] && input.tets[t] != CutSide::Free)
+      {
+        if (cellSide != CutSide::Free && input.tets[t] != cellSide)
+        {
+          return blocking + "the cell's patches seed both sides of the loop";
+        }
+        cellSide = input.tets[t];
+      }
+    }
+    if (cellSide == CutSide::Free)
+    {
+      return blocking + "the cell's patches seed no side of the loop";
+    }
+    const CutSide otherSide = cellSide == CutSide::Source ? CutSide::Sink : CutSide::Source;
+    // The cut may reuse the old patch's faces (near the loop it must end on the loop's edges): the
+    // tets beyond them are the other side too, and the graph is the cell with them.
+    for (Id t : beyond)
+    {
+      grown[t] = 1;
+      inside[t] = 1;
+    }
+    for (Id t = 0; t < mesh.numberOfTets(); ++t)
+    {
+      if (grown[t])
+      {
+        if (input.tets[t] == cellSide)
+        {
+          return blocking + "the grown solid reaches the cell's other patches";
+        }
+        input.tets[t] = otherSide;
+      }
+    }
+    const PatchResult patch = cutPatchWithin(mesh, loop, input, inside);
+    if (!patch.ok())
+    {
+      return blocking + patch.error;
+    }
+    if (!foreignContacts(mesh, skeleton, loop, patch.faces).empty())
+    {
+      return blocking + "the cut touches another curve or patch";
+    }
+    addPatch(model, f, patch.faces, skeleton);
+    ++rebuilt;
+    inside = closedCellTets(mesh, psi, skeleton, c, patch.faces.front());
+    if (inside.empty() || !enclosedForeignAnchors(model, psi, c, inside).empty())
+    {
+      return blocking + (inside.empty() ? "the new patch does not close it"
+                                        : "the new patch encloses an anchor too");
+    }
+  }
+  return {};
+}
+
 /// Builds every missing interior patch, face by face from the front (nextFrontFace). Bounded: a
 /// face that fails is skipped until the next success, at most MaxAlternatives + 1 failures in a
 /// row, every success builds a face, at most MaxFailedGrowths growths fail, and a face gets
@@ -1052,6 +1229,14 @@ std::string buildInteriorPatches(ModelComplex& model,
       continue;
     }
     ++result.patchesBuilt;
+    {
+      const std::string blocked =
+        keepAnchorsOutside(model, psi, skeleton, region, g, result.patchesRebuiltForAnchors);
+      if (!blocked.empty())
+      {
+        return blocked;
+      }
+    }
     profile.largestTets = std::max(profile.largestTets, model.mesh.numberOfTets());
     if (coarsenAbove != InvalidId && model.mesh.numberOfTets() > coarsenAbove)
     {
@@ -1118,8 +1303,9 @@ std::string findBlockedAnchor(const ModelComplex& model, const TemplateComplex& 
     if (inside && !std::binary_search(corners.begin(), corners.end(), anchor))
     {
       return describeCell(psi, c) + " encloses anchor " + std::to_string(anchor) +
-             ", which is not its corner (blocking; rebuilding the last patch in the restricted region is "
-             "not implemented yet)";
+             ", which is not its corner (blocking, paper section 3.3: the check when a patch "
+             "closes a cell, "
+             "keepAnchorsOutside, missed it)";
     }
   }
   return {};

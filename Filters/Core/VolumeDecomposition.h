@@ -16,7 +16,8 @@
 //      MaxFailedGrowths lasts (failed growing is the expensive part). The first failure is
 //      reported when none succeeds;
 //   2. label the pieces between the patches with their cells (labelCPolys);
-//   3. check non-blocking: no anchor strictly inside a C-poly it is not a corner of.
+//   3. check non-blocking: no anchor strictly inside a C-poly it is not a corner of (a last
+//      check: step 1 already keeps anchors out of every cell a patch closes, see below).
 // A model that came through the CurveTracer filter has all its curves already; step 1 then
 // traces none.
 //
@@ -104,8 +105,16 @@
 //   to it stays connected) and the patch is built again, in bounded rounds. When both disks of the
 //   membrane have mesh-boundary faces, the one with less is taken and its surface vertices become
 //   contacts.
-// - Blocking is only detected (an error naming the cell and the anchor); the paper's remedy,
-//   rebuilding the last patch in the restricted region, is still to come.
+// - Non-blocking (paper section 3.3, NonBlocking.h): when a patch closes a cell (its last face),
+//   the cell's tets are flooded; an anchor that is not its corner and lies strictly inside (in the
+//   paper's order an interior anchor is no curve's end until its first cell) gets the patch
+//   rebuilt inside the cell, as the least-area cut between the cell's other patches and a ball
+//   grown from the anchor to the old patch (the paper's Fig. 10 grows from the patch; see
+//   NonBlocking.h for why from the anchor). The old patch's faces and the tets beyond them are
+//   on the ball's side, so near the loop the new patch keeps them. Where that fails, or leaves an
+//   anchor inside, the construction stops there with an error naming the cell and the anchor
+//   (then the other curve order is tried). Anchors are skeleton vertices from the start, so no
+//   patch passes through one before its curves exist.
 #pragma once
 
 #include "CellComplex.h"
@@ -158,6 +167,9 @@ struct VolumeDecompositionResult
   Id patchesBuilt = 0;
   Id patchesCut = 0; ///< of those, found as a least-area cut (PatchCut.h) rather than grown
   Id patchesSpanned = 0; ///< of those, found as a least-area span (PatchSpan.h)
+  /// Patches rebuilt because they closed a cell around an anchor that is not its corner (paper
+  /// section 3.3; keepAnchorsOutside in VolumeDecomposition.cxx, NonBlocking.h)
+  Id patchesRebuiltForAnchors = 0;
   Id newPoints = 0; ///< points created by the curve tracer's refinements
   double curveSeconds = 0, patchSeconds = 0, labelSeconds = 0;
   ConstructionProfile profile;

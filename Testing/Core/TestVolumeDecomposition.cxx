@@ -7,6 +7,8 @@
 #include "AnchorSampling.h"
 #include "BoundaryDecomposition.h"
 #include "DecompositionValidator.h"
+#include "ExactPredicates.h"
+#include "NonBlocking.h"
 #include "TetGenMeshing.h"
 #include "VolumeDecomposition.h"
 
@@ -260,4 +262,121 @@ TEST(VolumeDecomposition, AbortingStopsWithAMessage)
   const VolumeDecompositionResult result = decomposeVolume(model, built.psi, [&](double) { return ++calls < 2; });
   EXPECT_TRUE(test::contains(result.error, "aborted"));
   EXPECT_EQ(calls, 2); // stopped at once
+}
+
+namespace
+{
+/// The unit cube's five-tet template (corner tets at the odd corners 1, 2, 4, 7 around the
+/// central tet 0, 3, 5, 6) with the central tet split 1 -> 4 at anchor 8, placed at the centre.
+/// Anchor id = point index (corner x + 2 y + 4 z).
+TemplateComplex cubeWithSplitCentreTemplate()
+{
+  std::vector<Vec3> points;
+  for (Id v = 0; v < 8; ++v)
+  {
+    points.push_back({ double(v & 1), double((v >> 1) & 1), double((v >> 2) & 1) });
+  }
+  points.push_back({ 0.5, 0.5, 0.5 });
+  std::vector<Tet> tets{ { 1, 0, 5, 3 },
+    { 2, 0, 3, 6 },
+    { 4, 0, 6, 5 },
+    { 7, 3, 5, 6 },
+    { 8, 3, 6, 5 },
+    { 0, 8, 6, 5 },
+    { 0, 3, 8, 5 },
+    { 0, 3, 6, 8 } };
+  for (Tet& t : tets)
+  {
+    if (orientation(points[t[0]], points[t[1]], points[t[2]], points[t[3]]) < 0)
+    {
+      std::swap(t[2], t[3]);
+    }
+  }
+  TemplateComplex psi;
+  const std::string error = psi.buildFromTets({ 0, 1, 2, 3, 4, 5, 6, 7, 8 }, points, tets);
+  EXPECT_EQ(error, "");
+  return psi;
+}
+} // namespace
+
+// Paper section 3.3 (NonBlocking.h): the template puts anchor 8 in the central tet, the model
+// inside the corner tet of corner 1. That corner cell is closed first (three boundary faces), and
+// its least-area inner face, flat, encloses the anchor; it is rebuilt around a ball grown from the
+// anchor, so the construction passes in the paper's order. Without the rebuilding it failed three
+// cells later (anchor 8's curves could not leave the corner cell) and passed only with every
+// curve traced first.
+TEST(VolumeDecomposition, AnAnchorInsideAnotherCellIsNotEnclosed)
+{
+  const TemplateComplex psi = cubeWithSplitCentreTemplate();
+  ASSERT_EQ(psi.cellFaces.size(), 8u);
+  const SurfaceMesh cube = test::cubeSurface();
+  std::vector<Anchor> anchors;
+  for (Id v = 0; v < 8; ++v)
+  {
+    anchors.push_back({ v, cube.points[v] });
+  }
+  // Inside the corner tet of corner 1 (y + z < x), 0.2 from its inner face x = y + z.
+  const Vec3 inner{ 0.75, 0.2, 0.2 };
+  anchors.push_back({ 8, inner });
+  ModelComplex model = test::meshedModel(cube, anchors, aroundTets(20000));
+  ASSERT_EQ(decomposeBoundary(model, psi).error, "");
+  const VolumeDecompositionResult result = decomposeVolume(model, psi);
+  ASSERT_EQ(result.error, "");
+  EXPECT_EQ(result.curveOrder, CurveOrder::WithTheirCells);
+  EXPECT_EQ(result.failedOrderError, "");
+  EXPECT_EQ(result.patchesRebuiltForAnchors, 1);
+  const auto violations = validateDecomposition(model, psi, ValidationScope::Full);
+  EXPECT_TRUE(violations.empty()) << formatViolations(violations);
+  // Anchor 8 is where the model has it, in the four cells of the central tet's split only.
+  Id point = InvalidId;
+  for (Id v = 0; v < model.mesh.numberOfPoints(); ++v)
+  {
+    point = model.anchorOfPoint[v] == 8 ? v : point;
+  }
+  ASSERT_NE(point, InvalidId);
+  EXPECT_LT(distance(model.mesh.point(point), inner), 1e-12);
+  std::set<Id> cells;
+  for (Id t : model.mesh.vertexTets(point))
+  {
+    cells.insert(model.tetDomain[t]);
+  }
+  for (Id c : cells)
+  {
+    EXPECT_TRUE(std::binary_search(psi.cellAnchors[c].begin(), psi.cellAnchors[c].end(), 8))
+      << "cell " << c;
+  }
+  EXPECT_EQ(cells.size(), 4u);
+  // The check's pieces on the result: every cell's flood from a face of one of its patches is its
+  // C-poly, which encloses no foreign anchor; the four central cells together enclose anchor 8,
+  // no corner of cell 0.
+  Skeleton skeleton;
+  skeleton.patchOfFace.assign(model.mesh.numberOfFaces(), InvalidId);
+  for (const LabeledFace& face : model.patchFaces)
+  {
+    skeleton
+      .patchOfFace[model.mesh.findFace(face.vertices[0], face.vertices[1], face.vertices[2])] =
+      face.domain;
+  }
+  std::vector<char> central(model.mesh.numberOfTets(), 0);
+  for (Id c = 0; c < static_cast<Id>(psi.cellFaces.size()); ++c)
+  {
+    const Id g = psi.cellFaces[c].front();
+    Id meshFace = InvalidId;
+    for (const LabeledFace& face : model.patchFaces)
+    {
+      meshFace = face.domain == g
+                   ? model.mesh.findFace(face.vertices[0], face.vertices[1], face.vertices[2])
+                   : meshFace;
+    }
+    const std::vector<char> flooded = closedCellTets(model.mesh, psi, skeleton, c, meshFace);
+    ASSERT_EQ(flooded.size(), static_cast<std::size_t>(model.mesh.numberOfTets())) << "cell " << c;
+    for (Id t = 0; t < model.mesh.numberOfTets(); ++t)
+    {
+      ASSERT_EQ(flooded[t] != 0, model.tetDomain[t] == c) << "cell " << c << ", tet " << t;
+      central[t] = central[t] || (flooded[t] && cells.count(c));
+    }
+    EXPECT_TRUE(enclosedForeignAnchors(model, psi, c, flooded).empty()) << "cell " << c;
+  }
+  EXPECT_FALSE(cells.count(0));
+  EXPECT_EQ(enclosedForeignAnchors(model, psi, 0, central), std::vector<Id>{ point });
 }

@@ -69,7 +69,8 @@ void expectOneCPoly(vtkAlgorithmOutput* input, vtkAlgorithmOutput* psi)
          "PatchSeconds",
          "LabelSeconds",
          "CurvesTracedFirst",
-         "FailedOrderSeconds" })
+         "FailedOrderSeconds",
+         "PatchesRebuiltForAnchors" })
   {
     EXPECT_NE(output->GetFieldData()->GetArray(name), nullptr) << name;
   }
