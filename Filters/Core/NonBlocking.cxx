@@ -73,7 +73,9 @@ std::vector<Id> enclosedForeignAnchors(const ModelComplex& model,
 {
   const std::vector<Id>& corners = psi.cellAnchors[cell];
   std::vector<Id> enclosed;
-  for (Id v = 0; v < static_cast<Id>(model.anchorOfPoint.size()); ++v)
+  const Id points =
+    std::min(static_cast<Id>(model.anchorOfPoint.size()), model.mesh.numberOfPoints());
+  for (Id v = 0; v < points; ++v)
   {
     const Id anchor = model.anchorOfPoint[v];
     const std::vector<Id>& tets = model.mesh.vertexTets(v);
@@ -116,9 +118,18 @@ std::string growTowardsAnchors(const TetMesh& mesh,
     }
     return true;
   };
+  if (std::none_of(start.begin(), start.end(), clear))
+  {
+    return "every tet on the patch touches its loop or another curve or patch";
+  }
   std::vector<char> inBall(grown.size(), 0);
   for (Id a : anchors)
   {
+    const std::vector<Id>& star = mesh.vertexTets(a);
+    if (!std::all_of(star.begin(), star.end(), clear))
+    {
+      return "anchor point " + std::to_string(a) + " is next to another curve or patch of the cell";
+    }
     // What must be in: the anchor's star and its neighbours' stars that are clear of the rest of
     // the skeleton (a neighbour next to the cell's border keeps its star on both sides).
     std::vector<Id> wanted, ball;
@@ -178,7 +189,8 @@ std::string growTowardsAnchors(const TetMesh& mesh,
     }
     if (!reached)
     {
-      return "growing from anchor " + std::to_string(a) + " took " + std::to_string(ball.size()) +
+      return "growing from anchor point " + std::to_string(a) + " took " +
+             std::to_string(ball.size()) +
              " tets without reaching the patch (other curves or patches are in the way)";
     }
     for (Id t : ball)

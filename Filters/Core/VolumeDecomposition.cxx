@@ -1024,19 +1024,23 @@ Id firstFaceOfLastPatch(const ModelComplex& model, Id f)
   return first == model.patchFaces.size() || others ? InvalidId : static_cast<Id>(first);
 }
 
-/// Paper section 3.3, Fig. 10: f's patch, just built, must not close a cell around an anchor that
-/// is not the cell's corner. Where it does, the patch is rebuilt inside that cell as the
-/// least-area cut between the cell's other patches and a solid grown from the patch past the
-/// anchors (growTowardsAnchors), which joins the anchors to the other side of f. An error names
-/// the cell and the anchor when that fails or leaves an anchor enclosed. `rebuilt` counts the
-/// rebuilt patches.
-std::string keepAnchorsOutside(ModelComplex& model,
-  const TemplateComplex& psi,
-  Skeleton& skeleton,
-  std::unique_ptr<PatchRegion>& region,
-  Id f,
-  Id& rebuilt)
+/// A closed cell of face f (its last patch just built) that encloses anchors it has no corner at.
+struct Enclosure
 {
+  Id cell = InvalidId;      ///< InvalidId: none
+  std::vector<char> inside; ///< per tet: the cell's (closedCellTets)
+  std::vector<Id> anchors;  ///< the enclosed anchors' points (enclosedForeignAnchors)
+  Id firstFace = InvalidId; ///< where f's patch starts in model.patchFaces
+  std::string error;        ///< the cell's tets could not be told (not an enclosure)
+};
+
+/// The first closed cell of f that encloses a foreign anchor; every closed cell of f is checked.
+Enclosure findEnclosure(const ModelComplex& model,
+  const TemplateComplex& psi,
+  const Skeleton& skeleton,
+  Id f)
+{
+  Enclosure found;
   for (Id c : psi.FaceCells[f])
   {
     const std::vector<Id>& faces = psi.cellFaces[c];
@@ -1044,125 +1048,177 @@ std::string keepAnchorsOutside(ModelComplex& model,
     {
       continue;
     }
-    const Id first = firstFaceOfLastPatch(model, f);
-    if (first == InvalidId)
+    found.firstFace = firstFaceOfLastPatch(model, f);
+    if (found.firstFace == InvalidId)
     {
-      return describeTemplateFace(psi, f) + ": its patch is not the last one built";
+      found.error = describeTemplateFace(psi, f) + ": its patch is not the last one built";
+      return found;
     }
-    const TetMesh& mesh = model.mesh;
-    std::vector<char> inside =
-      closedCellTets(mesh, psi, skeleton, c, skeleton.meshFaceOfPatchFace[first]);
-    if (inside.empty())
+    found.inside =
+      closedCellTets(model.mesh, psi, skeleton, c, skeleton.meshFaceOfPatchFace[found.firstFace]);
+    if (found.inside.empty())
     {
-      return describeCell(psi, c) + ": its patches do not close it";
+      found.error = describeCell(psi, c) + ": its patches do not close it";
+      return found;
     }
-    const std::vector<Id> enclosed = enclosedForeignAnchors(model, psi, c, inside);
-    if (enclosed.empty())
+    found.anchors = enclosedForeignAnchors(model, psi, c, found.inside);
+    if (!found.anchors.empty())
     {
-      continue;
+      found.cell = c;
+      return found;
     }
-    const std::string blocking =
-      describeCell(psi, c) + " encloses anchor " +
-      std::to_string(model.anchorOfPoint[enclosed.front()]) +
-      (enclosed.size() > 1 ? " (and " + std::to_string(enclosed.size() - 1) + " more)" : "") +
-      ", which is not its corner; rebuilding its last patch, " + describeTemplateFace(psi, f) +
-      ", without it failed: ";
-    // The grown solid starts at the cell's tets on the patch and may touch the patch's own
-    // vertices off its loop and the anchors.
-    const std::vector<Id> loop = faceLoop(psi, skeleton, f);
-    const std::vector<char> onLoop = loopFlags(mesh, loop);
-    std::vector<char> passable(static_cast<std::size_t>(mesh.numberOfPoints()), 0);
-    std::vector<Id> start, beyond; // the tets on the patch inside the cell, and outside it
-    for (std::size_t k = static_cast<std::size_t>(first); k < model.patchFaces.size(); ++k)
+  }
+  return Enclosure{};
+}
+
+std::string describeEnclosure(const ModelComplex& model,
+  const TemplateComplex& psi,
+  const Enclosure& found)
+{
+  return describeCell(psi, found.cell) + " encloses anchor " +
+         std::to_string(model.anchorOfPoint[found.anchors.front()]) +
+         (found.anchors.size() > 1 ? " (and " + std::to_string(found.anchors.size() - 1) + " more)"
+                                   : "") +
+         ", which is not its corner";
+}
+
+/// Rebuilds f's patch inside the enclosing cell: the least-area cut between the cell's other
+/// patches and a ball grown from the anchors to the old patch (growTowardsAnchors), with the old
+/// patch's faces and the tets beyond them on the ball's side. An error says why it could not.
+std::string rebuildAroundAnchors(ModelComplex& model,
+  const TemplateComplex& psi,
+  Skeleton& skeleton,
+  std::unique_ptr<PatchRegion>& region,
+  Id f,
+  Enclosure found)
+{
+  const TetMesh& mesh = model.mesh;
+  const Id first = found.firstFace;
+  std::vector<char>& inside = found.inside;
+  const std::vector<Id>& enclosed = found.anchors;
+  // The grown solid starts at the cell's tets on the patch and may touch the patch's own
+  // vertices off its loop and the anchors.
+  const std::vector<Id> loop = faceLoop(psi, skeleton, f);
+  const std::vector<char> onLoop = loopFlags(mesh, loop);
+  std::vector<char> passable(static_cast<std::size_t>(mesh.numberOfPoints()), 0);
+  std::vector<Id> start, beyond; // the tets on the patch inside the cell, and outside it
+  for (std::size_t k = static_cast<std::size_t>(first); k < model.patchFaces.size(); ++k)
+  {
+    const Id meshFace = skeleton.meshFaceOfPatchFace[k];
+    for (Id v : mesh.faceVertices(meshFace))
     {
-      const Id meshFace = skeleton.meshFaceOfPatchFace[k];
-      for (Id v : mesh.faceVertices(meshFace))
+      passable[v] = !onLoop[v];
+    }
+    for (Id t : mesh.faceTets(meshFace))
+    {
+      if (t != InvalidId)
       {
-        passable[v] = !onLoop[v];
-      }
-      for (Id t : mesh.faceTets(meshFace))
-      {
-        if (t != InvalidId)
-        {
-          (inside[t] ? start : beyond).push_back(t);
-        }
-      }
-    }
-    for (Id a : enclosed)
-    {
-      passable[a] = 1;
-    }
-    std::vector<char> grown;
-    std::string error =
-      growTowardsAnchors(mesh, skeleton, inside, start, passable, enclosed, ExclusionLayers, grown);
-    if (!error.empty())
-    {
-      return blocking + error;
-    }
-    // Without the old patch, the cut sees the cell's other patches as seams and their sides.
-    model.patchFaces.resize(static_cast<std::size_t>(first));
-    skeleton.meshFaceOfPatchFace.resize(static_cast<std::size_t>(first));
-    region.reset();
-    error = buildSkeleton(model, psi, skeleton);
-    PatchCutInput input;
-    error = error.empty() ? patchCutInput(model, psi, skeleton, f, loop, input) : error;
-    if (!error.empty())
-    {
-      return blocking + error;
-    }
-    // The side the cell's own patches seed is the cell's; the grown solid takes the other.
-    CutSide cellSide = CutSide::Free;
-    for (Id t = 0; t < mesh.numberOfTets(); ++t)
-    {
-      if (inside[t] && input.tets[t] != CutSide::Free)
-      {
-        if (cellSide != CutSide::Free && input.tets[t] != cellSide)
-        {
-          return blocking + "the cell's patches seed both sides of the loop";
-        }
-        cellSide = input.tets[t];
+        (inside[t] ? start : beyond).push_back(t);
       }
     }
-    if (cellSide == CutSide::Free)
+  }
+  for (Id a : enclosed)
+  {
+    passable[a] = 1;
+  }
+  std::vector<char> grown;
+  std::string error =
+    growTowardsAnchors(mesh, skeleton, inside, start, passable, enclosed, ExclusionLayers, grown);
+  if (!error.empty())
+  {
+    return error;
+  }
+  // Without the old patch, the cut sees the cell's other patches as seams and their sides.
+  model.patchFaces.resize(static_cast<std::size_t>(first));
+  skeleton.meshFaceOfPatchFace.resize(static_cast<std::size_t>(first));
+  region.reset();
+  error = buildSkeleton(model, psi, skeleton);
+  PatchCutInput input;
+  error = error.empty() ? patchCutInput(model, psi, skeleton, f, loop, input) : error;
+  if (!error.empty())
+  {
+    return error;
+  }
+  // The side the cell's own patches seed is the cell's; the grown solid takes the other.
+  CutSide cellSide = CutSide::Free;
+  for (Id t = 0; t < mesh.numberOfTets(); ++t)
+  {
+    if (inside[t] && input.tets[t] != CutSide::Free)
     {
-      return blocking + "the cell's patches seed no side of the loop";
-    }
-    const CutSide otherSide = cellSide == CutSide::Source ? CutSide::Sink : CutSide::Source;
-    // The cut may reuse the old patch's faces (near the loop it must end on the loop's edges): the
-    // tets beyond them are the other side too, and the graph is the cell with them.
-    for (Id t : beyond)
-    {
-      grown[t] = 1;
-      inside[t] = 1;
-    }
-    for (Id t = 0; t < mesh.numberOfTets(); ++t)
-    {
-      if (grown[t])
+      if (cellSide != CutSide::Free && input.tets[t] != cellSide)
       {
-        if (input.tets[t] == cellSide)
-        {
-          return blocking + "the grown solid reaches the cell's other patches";
-        }
-        input.tets[t] = otherSide;
+        return "the cell's patches seed both sides of the loop";
       }
+      cellSide = input.tets[t];
     }
-    const PatchResult patch = cutPatchWithin(mesh, loop, input, inside);
-    if (!patch.ok())
+  }
+  if (cellSide == CutSide::Free)
+  {
+    return "the cell's patches seed no side of the loop";
+  }
+  const CutSide otherSide = cellSide == CutSide::Source ? CutSide::Sink : CutSide::Source;
+  // The cut may reuse the old patch's faces (near the loop it must end on the loop's edges): the
+  // tets beyond them are the other side too, and the graph is the cell with them.
+  for (Id t : beyond)
+  {
+    grown[t] = 1;
+    inside[t] = 1;
+  }
+  for (Id t = 0; t < mesh.numberOfTets(); ++t)
+  {
+    if (grown[t])
     {
-      return blocking + patch.error;
+      if (input.tets[t] == cellSide)
+      {
+        return "the grown solid reaches the cell's other patches";
+      }
+      input.tets[t] = otherSide;
     }
-    if (!foreignContacts(mesh, skeleton, loop, patch.faces).empty())
-    {
-      return blocking + "the cut touches another curve or patch";
-    }
-    addPatch(model, f, patch.faces, skeleton);
-    ++rebuilt;
-    inside = closedCellTets(mesh, psi, skeleton, c, patch.faces.front());
-    if (inside.empty() || !enclosedForeignAnchors(model, psi, c, inside).empty())
-    {
-      return blocking + (inside.empty() ? "the new patch does not close it"
-                                        : "the new patch encloses an anchor too");
-    }
+  }
+  const PatchResult patch = cutPatchWithin(mesh, loop, input, inside);
+  if (!patch.ok())
+  {
+    return patch.error;
+  }
+  if (!foreignContacts(mesh, skeleton, loop, patch.faces).empty())
+  {
+    return "the cut touches another curve or patch";
+  }
+  addPatch(model, f, patch.faces, skeleton);
+  return {};
+}
+
+/// Paper section 3.3, Fig. 10: f's patch, just built, must not close a cell around an anchor that
+/// is not the cell's corner. Where it does, the patch is rebuilt inside that cell
+/// (rebuildAroundAnchors), which joins the anchors to the other side of f, and every closed cell
+/// of f is checked again: where the other cell is closed too, the anchors may now be its foreign
+/// ones, and rebuilding f cannot help. An error names the cell and the anchor. `rebuilt` counts
+/// the rebuilt patches.
+std::string keepAnchorsOutside(ModelComplex& model,
+  const TemplateComplex& psi,
+  Skeleton& skeleton,
+  std::unique_ptr<PatchRegion>& region,
+  Id f,
+  Id& rebuilt)
+{
+  const Enclosure found = findEnclosure(model, psi, skeleton, f);
+  if (!found.error.empty() || found.cell == InvalidId)
+  {
+    return found.error;
+  }
+  const std::string blocking = describeEnclosure(model, psi, found);
+  const std::string error = rebuildAroundAnchors(model, psi, skeleton, region, f, found);
+  if (!error.empty())
+  {
+    return blocking + "; rebuilding its last patch, " + describeTemplateFace(psi, f) +
+           ", without it failed: " + error;
+  }
+  ++rebuilt;
+  const Enclosure after = findEnclosure(model, psi, skeleton, f);
+  if (!after.error.empty() || after.cell != InvalidId)
+  {
+    return blocking + "; after rebuilding its last patch, " + describeTemplateFace(psi, f) + ", " +
+           (after.error.empty() ? describeEnclosure(model, psi, after) : after.error);
   }
   return {};
 }
