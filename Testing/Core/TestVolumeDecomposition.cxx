@@ -380,3 +380,26 @@ TEST(VolumeDecomposition, AnAnchorInsideAnotherCellIsNotEnclosed)
   EXPECT_FALSE(cells.count(0));
   EXPECT_EQ(enclosedForeignAnchors(model, psi, 0, central), std::vector<Id>{ point });
 }
+
+// The same with anchor 8 in the corner cell 0.0005 from the cube's face y = 0 (edges there are
+// about 0.05): the ball around it keeps clear of the boundary patches, and the rebuilt patch
+// passes between them and the anchor.
+TEST(VolumeDecomposition, AnAnchorNextToTheBoundaryOfAnotherCellIsNotEnclosed)
+{
+  const TemplateComplex psi = cubeWithSplitCentreTemplate();
+  const SurfaceMesh cube = test::cubeSurface();
+  std::vector<Anchor> anchors;
+  for (Id v = 0; v < 8; ++v)
+  {
+    anchors.push_back({ v, cube.points[v] });
+  }
+  anchors.push_back({ 8, { 0.9, 0.0005, 0.3 } });
+  ModelComplex model = test::meshedModel(cube, anchors, aroundTets(20000));
+  ASSERT_EQ(decomposeBoundary(model, psi).error, "");
+  const VolumeDecompositionResult result = decomposeVolume(model, psi);
+  ASSERT_EQ(result.error, "");
+  EXPECT_EQ(result.curveOrder, CurveOrder::WithTheirCells) << result.failedOrderError;
+  EXPECT_EQ(result.patchesRebuiltForAnchors, 1);
+  const auto violations = validateDecomposition(model, psi, ValidationScope::Full);
+  EXPECT_TRUE(violations.empty()) << formatViolations(violations);
+}
