@@ -33,6 +33,7 @@ std::string vtkCrossVolPeeler::RunStage(crossvol::ModelComplex& model, const cro
   this->NumberOfCurves = result.curvesTraced;
   this->NumberOfPatches = result.patchesBuilt;
   this->PatchesRebuiltForAnchors = result.patchesRebuiltForAnchors;
+  this->CurvesMoved = result.profile.curvesMoved;
   this->CurveSeconds = result.curveSeconds;
   this->PatchSeconds = result.patchSeconds;
   this->LabelSeconds = result.labelSeconds;
@@ -52,6 +53,7 @@ void vtkCrossVolPeeler::AddFieldData(vtkFieldData* fieldData) const
   bridge::addFieldValue(fieldData, "NumberOfCurves", this->NumberOfCurves);
   bridge::addFieldValue(fieldData, "NumberOfPatches", this->NumberOfPatches);
   bridge::addFieldValue(fieldData, "PatchesRebuiltForAnchors", this->PatchesRebuiltForAnchors);
+  bridge::addFieldValue(fieldData, "CurvesMoved", this->CurvesMoved);
   bridge::addFieldValue(fieldData, "CurveSeconds", this->CurveSeconds);
   bridge::addFieldValue(fieldData, "PatchSeconds", this->PatchSeconds);
   bridge::addFieldValue(fieldData, "LabelSeconds", this->LabelSeconds);
@@ -72,6 +74,7 @@ void vtkCrossVolPeeler::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfCurves: " << this->NumberOfCurves << "\n";
   os << indent << "NumberOfPatches: " << this->NumberOfPatches << "\n";
   os << indent << "PatchesRebuiltForAnchors: " << this->PatchesRebuiltForAnchors << "\n";
+  os << indent << "CurvesMoved: " << this->CurvesMoved << "\n";
   os << indent << "CurveSeconds: " << this->CurveSeconds << "\n";
   os << indent << "PatchSeconds: " << this->PatchSeconds << "\n";
   os << indent << "LabelSeconds: " << this->LabelSeconds << "\n";

@@ -24,8 +24,9 @@
  * both orders fail, the cell order is tried once more with another coarsening schedule),
  * `CoarseningGrowthUsed` (that of the construction that gave the output), the coarsening's
  * `TetsBeforeCoarsening`, `NumberOfCollapses`, `CoarsenSeconds` and `CoarseningsBetweenPatches`,
- * and `PatchesRebuiltForAnchors` (last patches of a cell rebuilt so that the cell encloses no
- * anchor but its corners: the paper's non-blocking, section 3.3).
+ * `PatchesRebuiltForAnchors` (last patches of a cell rebuilt so that the cell encloses no
+ * anchor but its corners: the paper's non-blocking, section 3.3) and `CurvesMoved` (curves taken
+ * out of a patch's way and traced again around it).
  *
  * Errors (a model whose boundary is not decomposed, a curve or patch that cannot be built, a
  * C-poly that encloses a foreign anchor) are reported with the core's message, which names the
@@ -50,6 +51,7 @@ public:
   vtkGetMacro(NumberOfCurves, vtkIdType);
   vtkGetMacro(NumberOfPatches, vtkIdType);
   vtkGetMacro(PatchesRebuiltForAnchors, vtkIdType);
+  vtkGetMacro(CurvesMoved, vtkIdType);
   vtkGetMacro(CurveSeconds, double);
   vtkGetMacro(PatchSeconds, double);
   vtkGetMacro(LabelSeconds, double);
@@ -97,6 +99,7 @@ protected:
   vtkIdType NumberOfCurves = 0;
   vtkIdType NumberOfPatches = 0;
   vtkIdType PatchesRebuiltForAnchors = 0;
+  vtkIdType CurvesMoved = 0;
   double CurveSeconds = 0;
   double PatchSeconds = 0;
   double LabelSeconds = 0;

@@ -140,7 +140,8 @@
         NumberOfSplits (points added), NumberOfCurves, NumberOfPatches, CurveSeconds, PatchSeconds, LabelSeconds,
         CurvesTracedFirst (1 when the paper's cell-by-cell curve order failed and every curve was traced first), FailedOrderSeconds,
         CoarseningGrowthUsed, TetsBeforeCoarsening, NumberOfCollapses, CoarsenSeconds, CoarseningsBetweenPatches,
-        PatchesRebuiltForAnchors (a cell's last patch rebuilt so that the cell encloses no anchor but its corners).
+        PatchesRebuiltForAnchors (a cell's last patch rebuilt so that the cell encloses no anchor but its corners),
+        CurvesMoved (curves taken out of a patch's way and traced again around it).
       </Documentation>
       <InputProperty name="Input" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>

@@ -178,6 +178,11 @@ bool runCase(const std::string& meshDir, const Case& c, bool boundaryOnly)
                                                   : "the curves cell by cell",
         volume.coarsenGrowthUsed);
     }
+    if (volume.profile.curvesMoved > 0)
+    {
+      std::printf(
+        "    %d curves taken out of a patch's way and traced again\n", volume.profile.curvesMoved);
+    }
     if (volume.patchesRebuiltForAnchors > 0)
     {
       std::printf("    %d patches rebuilt so as not to enclose an anchor (paper section 3.3)\n",

@@ -85,6 +85,9 @@ struct PatchResult
   std::vector<EdgeVertices> uncoveredEnds;
   /// When a least-area span touched itself (PatchSpan.h): the vertices off the loop where.
   std::vector<Id> pinchVertices;
+  /// When a least-area span was no disk (e.g. a surface with a handle): its faces, so that the
+  /// caller can look for the curve it wraps (VolumeDecomposition.cxx, spanWithoutACurve).
+  std::vector<Id> rejectedFaces;
   PatchStats stats;
   bool ok() const { return error.empty(); }
 };

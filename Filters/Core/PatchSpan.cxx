@@ -481,6 +481,7 @@ PatchResult spanInRegion(const TetMesh& mesh, const std::vector<Id>& loop, const
   if (!notDisk.empty())
   {
     result.error = "the least-area span is " + notDisk;
+    result.rejectedFaces = std::move(patch);
     return result;
   }
   result.faces = std::move(patch);

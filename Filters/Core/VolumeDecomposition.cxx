@@ -726,6 +726,173 @@ std::string spanWithRoom(ModelComplex& model, const TemplateComplex& psi, Skelet
   }
 }
 
+/// How many curves near a failed span are taken out, one at a time, before the span is given up
+/// (spanWithoutACurve).
+constexpr int MaxCurvesToMove = 3;
+
+/// Where f's least-area span fails (no disk: a handle; or no surface at all avoids the faces it
+/// may not use), a curve traced earlier may run through where the patch must be: a curve through
+/// the loop leaves no surface, one the span wraps gives a handle. Curves traced before the
+/// patches (the CurveTracer filter's order, and the fallback order) are often in the way of later
+/// patches: on the sphere with 12, 16 and 24 anchors and the eight with 48, every curve traced
+/// first, the construction failed so in both coarsening schedules. A curve with no built patch
+/// around it can still be moved: it is taken out and f spanned again. When that is a disk the
+/// patch is kept; when it only touches itself, the curve stays out and the span gets room as any
+/// span does (spanWithRoom). The curve is traced again before its cell's next patch
+/// (traceCurvesOfCell), around the patches built by then. Candidates: the interior curves off f's
+/// loop with no built patch, with a point on or next to the rejected span (most such points
+/// first), or, where there was no span, in the loop's box (nearest its centroid first: a least-area
+/// surface lies in the convex hull of its boundary); at most MaxCurvesToMove tried, each alone.
+/// (Keeping out every curve whose removal raised the span's Euler characteristic, so that a span
+/// with two handles could lose both, was tried: with every curve traced first the eight with 48
+/// anchors ended at 283k tets instead of 261k and the sphere with 16 at 112k instead of 63k, the
+/// others the same.) Returns
+/// a fatal error (the skeleton could not be rebuilt), else empty; `patch` is f's span when it is
+/// ok, and `meshChanged` is set when the room refined the mesh.
+std::string spanWithoutACurve(ModelComplex& model,
+  const TemplateComplex& psi,
+  Skeleton& skeleton,
+  std::unique_ptr<PatchRegion>& region,
+  Id f,
+  const std::vector<Id>& loop,
+  PatchResult& patch,
+  bool& meshChanged,
+  ConstructionProfile& profile)
+{
+  if (patch.ok() || !patch.pinchVertices.empty())
+  {
+    return {};
+  }
+  const TetMesh& mesh = model.mesh;
+  // Where the span was found, the points on or next to it; where none was (no chain avoids the
+  // obstacles: a curve through the loop leaves none), those in the loop's box, nearest its
+  // centroid first (a least-area surface lies in the convex hull of its boundary).
+  std::vector<double> weight(static_cast<std::size_t>(mesh.numberOfPoints()), 0.0);
+  if (!patch.rejectedFaces.empty())
+  {
+    for (Id face : patch.rejectedFaces)
+    {
+      for (Id v : mesh.faceVertices(face))
+      {
+        weight[v] = 1;
+        for (Id e : mesh.vertexEdges(v))
+        {
+          weight[mesh.otherVertex(e, v)] = 1;
+        }
+      }
+    }
+  }
+  else
+  {
+    Vec3 low = mesh.point(loop.front()), high = low, centroid{ 0, 0, 0 };
+    for (Id v : loop)
+    {
+      for (int k = 0; k < 3; ++k)
+      {
+        low[k] = std::min(low[k], mesh.point(v)[k]);
+        high[k] = std::max(high[k], mesh.point(v)[k]);
+      }
+      centroid = centroid + (1.0 / static_cast<double>(loop.size())) * mesh.point(v);
+    }
+    const double size = std::max(distance(low, high), 1e-300);
+    for (Id v = 0; v < mesh.numberOfPoints(); ++v)
+    {
+      const Vec3& p = mesh.point(v);
+      const bool inBox = p[0] >= low[0] && p[0] <= high[0] && p[1] >= low[1] && p[1] <= high[1] &&
+                         p[2] >= low[2] && p[2] <= high[2];
+      weight[v] = inBox ? 1.0 - distance(p, centroid) / size : 0.0; // in (0, 1]: nearer weighs more
+    }
+  }
+  std::map<Id, double> score; // template edge -> the weight of its curve's points
+  const std::array<std::pair<Id, bool>, 3> own = loopEdges(psi, f);
+  for (const LabeledEdge& edge : model.curveEdges)
+  {
+    const Id e = edge.domain;
+    const bool movable =
+      !psi.isBoundaryEdge(e) &&
+      std::none_of(
+        own.begin(), own.end(), [&](const std::pair<Id, bool>& o) { return o.first == e; }) &&
+      std::none_of(psi.EdgeFaces[e].begin(),
+        psi.EdgeFaces[e].end(),
+        [&](Id g) { return skeleton.faceBuilt[g] != 0; });
+    if (movable)
+    {
+      score[e] =
+        std::max(score[e], std::max(weight[edge.vertices[0]], weight[edge.vertices[1]])) +
+        (patch.rejectedFaces.empty() ? 0.0 : weight[edge.vertices[0]] + weight[edge.vertices[1]]);
+    }
+  }
+  std::vector<std::pair<double, Id>> candidates; // (-score, edge)
+  for (const auto& [e, points] : score)
+  {
+    if (points > 0)
+    {
+      candidates.push_back({ -points, e });
+    }
+  }
+  std::sort(candidates.begin(), candidates.end());
+  candidates.resize(std::min<std::size_t>(candidates.size(), MaxCurvesToMove));
+  const std::string firstError = patch.error;
+  for (const auto& [negativeScore, e] : candidates)
+  {
+    (void)negativeScore;
+    std::vector<LabeledEdge> kept;
+    for (const LabeledEdge& edge : model.curveEdges)
+    {
+      if (edge.domain != e)
+      {
+        kept.push_back(edge);
+      }
+    }
+    std::vector<LabeledEdge> all = std::move(model.curveEdges);
+    model.curveEdges = std::move(kept);   // the mesh stays, so the PatchRegion's buffers too
+    skeleton.meshEdgeOfCurveEdge.clear(); // a guess per entry: the entries moved
+    std::string error = buildSkeleton(model, psi, skeleton);
+    error = error.empty() ? collectCurvePaths(model, psi, skeleton) : error;
+    std::vector<CutFace> classes;
+    error = error.empty() ? patchFaceClasses(model, psi, skeleton, f, loop, classes) : error;
+    Stopwatch spanning;
+    PatchResult moved = error.empty() ? spanPatch(mesh, loop, classes) : PatchResult{};
+    profile.spanSeconds += spanning.seconds();
+    if (error.empty() && moved.ok() && foreignContacts(mesh, skeleton, loop, moved.faces).empty())
+    {
+      patch = std::move(moved);
+      ++profile.curvesMoved;
+      return {};
+    }
+    const auto putBack = [&]()
+    {
+      model.curveEdges = std::move(all);
+      skeleton.meshEdgeOfCurveEdge.clear();
+      std::string rebuilt = buildSkeleton(model, psi, skeleton);
+      return rebuilt.empty() ? collectCurvePaths(model, psi, skeleton) : rebuilt;
+    };
+    if (error.empty() && !moved.pinchVertices.empty())
+    {
+      // Without the curve the span only touches itself: the curve stays out, and the span gets
+      // the room it needs there as any span does (spanWithRoom, which may refine the mesh).
+      const std::string fatal =
+        spanWithRoom(model, psi, skeleton, region, f, loop, patch, meshChanged, profile);
+      if (!fatal.empty() || patch.ok() || meshChanged)
+      {
+        // Where the mesh was refined the curve's edges may be split: it stays out either way
+        // and is traced again with its cell.
+        profile.curvesMoved += fatal.empty() ? 1 : 0;
+        return fatal;
+      }
+      patch.error = firstError;
+      return putBack(); // nothing changed but the skeleton: as it was
+    }
+    error = putBack();
+    if (!error.empty())
+    {
+      return error; // cannot happen: the skeleton as it was
+    }
+  }
+  patch.error = firstError;
+  return {};
+}
+
 std::string attemptPatch(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton,
   std::unique_ptr<PatchRegion>& region, Id f, PatchMethods methods, PatchResult& patch, ConstructionProfile& profile)
 {
@@ -788,6 +955,15 @@ std::string attemptPatch(ModelComplex& model, const TemplateComplex& psi, Skelet
         if (!fatal.empty())
         {
           return describeTemplateFace(psi, f) + ": " + fatal;
+        }
+        if (!patch.ok())
+        {
+          const std::string moveFatal =
+            spanWithoutACurve(model, psi, skeleton, region, f, loop, patch, meshChanged, profile);
+          if (!moveFatal.empty())
+          {
+            return describeTemplateFace(psi, f) + ": " + moveFatal;
+          }
         }
         if (patch.ok())
         {
@@ -1243,6 +1419,7 @@ std::string buildInteriorPatches(ModelComplex& model,
   int failures = 0;
   int failedGrowthsLeft = MaxFailedGrowths;
   Id coarsenAbove = settings.growth > 0 ? static_cast<Id>(settings.growth * startTets) : InvalidId;
+  Id curvesMovedBefore = profile.curvesMoved;
   while (true)
   {
     const auto [c, g] = nextFrontFace(psi, skeleton, failed);
@@ -1267,7 +1444,10 @@ std::string buildInteriorPatches(ModelComplex& model,
       const std::string untraced = traceCurvesOfCell(model, psi, skeleton, region, c, result);
       if (!untraced.empty())
       {
-        return untraced;
+        return untraced + (profile.curvesMoved > 0
+                              ? " (after " + std::to_string(profile.curvesMoved) +
+                                  " curves were taken out of a patch's way)"
+                              : std::string());
       }
     }
     const int refinements = grow && failures == 0 && !grownBefore[g] ? MaxClosingRefinements : 0;
@@ -1294,6 +1474,13 @@ std::string buildInteriorPatches(ModelComplex& model,
       }
     }
     profile.largestTets = std::max(profile.largestTets, model.mesh.numberOfTets());
+    if (profile.curvesMoved != curvesMovedBefore)
+    {
+      // Points of the curves taken out are free now: collapses refused before may pass, so the
+      // next coarsening tries every edge (CoarseningRecord).
+      result.coarsened = CoarseningRecord{};
+      curvesMovedBefore = profile.curvesMoved;
+    }
     if (coarsenAbove != InvalidId && model.mesh.numberOfTets() > coarsenAbove)
     {
       const double done = 0.9 * result.patchesBuilt / std::max<Id>(missing, 1);

@@ -105,6 +105,13 @@
 //   to it stays connected) and the patch is built again, in bounded rounds. When both disks of the
 //   membrane have mesh-boundary faces, the one with less is taken and its surface vertices become
 //   contacts.
+// - Curves in a patch's way: where a face's span fails (a handle, or no surface avoids the
+//   obstacles) and an interior curve near it has no built patch yet, that curve is taken out, the
+//   face spanned without it, and the curve traced again before its cell's next patch, around the
+//   new patch (spanWithoutACurve). Curves traced before the patches are in the way of later ones
+//   often: with every curve traced first (the CurveTracer filter's output) the sphere with 12, 16
+//   and 24 anchors and the eight with 48 failed in both coarsening schedules and now pass.
+//   Taking out a curve with a built patch would break that patch's loop, so those stay.
 // - Non-blocking (paper section 3.3, NonBlocking.h): when a patch closes a cell (its last face),
 //   the cell's tets are flooded; an anchor that is not its corner and lies strictly inside (in the
 //   paper's order an interior anchor is no curve's end until its first cell) gets the patch
@@ -143,6 +150,9 @@ struct ConstructionProfile
   double coarsenSeconds = 0; ///< and their time (with the skeleton rebuilds after them)
   Id largestTets = 0; ///< the most tets a built patch left (before a coarsening between patches)
   Id largestKeptTets = 0; ///< the most tets after a patch and its coarsening: what the bound sees
+  /// Curves taken out because a face's span failed around them, to be traced again around the
+  /// new patch (spanWithoutACurve in VolumeDecomposition.cxx)
+  Id curvesMoved = 0;
 };
 
 /// When the interior curves are traced (VolumeDecomposition.h).

@@ -8,6 +8,7 @@
 #include "BoundaryDecomposition.h"
 #include "DecompositionValidator.h"
 #include "ExactPredicates.h"
+#include "InteriorCurveTracer.h"
 #include "NonBlocking.h"
 #include "TetGenMeshing.h"
 #include "VolumeDecomposition.h"
@@ -401,5 +402,30 @@ TEST(VolumeDecomposition, AnAnchorNextToTheBoundaryOfAnotherCellIsNotEnclosed)
   EXPECT_EQ(result.curveOrder, CurveOrder::WithTheirCells) << result.failedOrderError;
   EXPECT_EQ(result.patchesRebuiltForAnchors, 1);
   const auto violations = validateDecomposition(model, psi, ValidationScope::Full);
+  EXPECT_TRUE(violations.empty()) << formatViolations(violations);
+}
+
+// The CurveTracer filter's output: every curve traced before any interior patch. On the sphere
+// with 16 anchors such curves run where later patches must be: without moving them, face 24's
+// loop bounded no surface avoiding them ("no surface spanning the loop in the region avoids the
+// faces it may not use") in both coarsening schedules; with curves moved it decomposes.
+TEST(VolumeDecomposition, CurvesTracedFirstAreMovedOutOfThePatchesWay)
+{
+  const SurfaceMesh sphere = test::loadSurface("sphere.off");
+  ModelComplex model =
+    test::meshedModel(sphere, farthestPointAnchors(sphere, 16), MeshingOptions{});
+  const TemplateBuildResult built = buildTemplate(model);
+  ASSERT_EQ(built.error, "");
+  ASSERT_EQ(decomposeBoundary(model, built.psi).error, "");
+  const CurveTracingResult traced = traceMissingInteriorCurves(model, built.psi);
+  ASSERT_EQ(traced.error, "");
+  const VolumeDecompositionResult result = decomposeVolume(model, built.psi);
+  ASSERT_EQ(result.error, "");
+  EXPECT_EQ(result.failedOrderError, "");
+  EXPECT_GT(result.profile.curvesMoved, 0);
+  EXPECT_GE(result.curvesTraced, result.profile.curvesMoved); // each traced again at least once
+  EXPECT_EQ(result.patchesBuilt, interiorCount(built.psi, true));
+  // The moved curves were traced again: each template edge has its curve.
+  const auto violations = validateDecomposition(model, built.psi, ValidationScope::Full);
   EXPECT_TRUE(violations.empty()) << formatViolations(violations);
 }

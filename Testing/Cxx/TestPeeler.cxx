@@ -70,7 +70,8 @@ void expectOneCPoly(vtkAlgorithmOutput* input, vtkAlgorithmOutput* psi)
          "LabelSeconds",
          "CurvesTracedFirst",
          "FailedOrderSeconds",
-         "PatchesRebuiltForAnchors" })
+         "PatchesRebuiltForAnchors",
+         "CurvesMoved" })
   {
     EXPECT_NE(output->GetFieldData()->GetArray(name), nullptr) << name;
   }

@@ -11,7 +11,7 @@ from vtkmodules.vtkCommonDataModel import VTK_TETRA
 FIGURES = ("NumberOfSplits", "NumberOfCurves", "NumberOfPatches", "CurveSeconds", "PatchSeconds",
            "LabelSeconds", "CurvesTracedFirst", "FailedOrderSeconds", "TetsBeforeCoarsening",
            "NumberOfCollapses", "CoarsenSeconds", "CoarseningsBetweenPatches",
-           "CoarseningGrowthUsed", "PatchesRebuiltForAnchors")
+           "CoarseningGrowthUsed", "PatchesRebuiltForAnchors", "CurvesMoved")
 
 
 @pytest.fixture
