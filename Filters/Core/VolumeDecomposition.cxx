@@ -817,9 +817,11 @@ std::string spanWithoutACurve(ModelComplex& model,
         [&](Id g) { return skeleton.faceBuilt[g] != 0; });
     if (movable)
     {
+      // Next to a rejected span: how many of the curve's points are; else its point nearest the
+      // loop's centroid.
+      const double w0 = weight[edge.vertices[0]], w1 = weight[edge.vertices[1]];
       score[e] =
-        std::max(score[e], std::max(weight[edge.vertices[0]], weight[edge.vertices[1]])) +
-        (patch.rejectedFaces.empty() ? 0.0 : weight[edge.vertices[0]] + weight[edge.vertices[1]]);
+        patch.rejectedFaces.empty() ? std::max(score[e], std::max(w0, w1)) : score[e] + w0 + w1;
     }
   }
   std::vector<std::pair<double, Id>> candidates; // (-score, edge)
