@@ -174,14 +174,9 @@ std::string notADiskBoundedBy(const FaceSetTopology& topology, const std::vector
          (topology.isManifold() ? "" : ", non-manifold") + ")";
 }
 
-std::vector<char> regionAroundLoop(const TetMesh& mesh, const std::vector<Id>& loop, double margin)
+void loopBox(const TetMesh& mesh, const std::vector<Id>& loop, Vec3& low, Vec3& high)
 {
-  std::vector<char> inside(mesh.numberOfTets(), 1);
-  if (!std::isfinite(margin))
-  {
-    return inside;
-  }
-  Vec3 low = mesh.point(loop[0]), high = low;
+  low = high = mesh.point(loop.front());
   for (Id v : loop)
   {
     for (int k = 0; k < 3; ++k)
@@ -190,6 +185,17 @@ std::vector<char> regionAroundLoop(const TetMesh& mesh, const std::vector<Id>& l
       high[k] = std::max(high[k], mesh.point(v)[k]);
     }
   }
+}
+
+std::vector<char> regionAroundLoop(const TetMesh& mesh, const std::vector<Id>& loop, double margin)
+{
+  std::vector<char> inside(mesh.numberOfTets(), 1);
+  if (!std::isfinite(margin))
+  {
+    return inside;
+  }
+  Vec3 low, high;
+  loopBox(mesh, loop, low, high);
   const double grow = margin * distance(low, high);
   for (Id t = 0; t < mesh.numberOfTets(); ++t)
   {
@@ -205,7 +211,6 @@ std::vector<char> regionAroundLoop(const TetMesh& mesh, const std::vector<Id>& l
   }
   return inside;
 }
-
 
 PatchResult cutPatch(const TetMesh& mesh, const std::vector<Id>& loop, const PatchCutInput& input)
 {

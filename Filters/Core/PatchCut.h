@@ -69,6 +69,9 @@ inline constexpr const char* CutStrategy = "minimum cut";
 /// 167 / 101 s instead of 176 / 120 s (base / bent copy).
 inline constexpr double LoopRegionMargins[] = { 0.1, 1.0, std::numeric_limits<double>::infinity() };
 
+/// The bounding box of the loop's points (a non-empty loop).
+void loopBox(const TetMesh& mesh, const std::vector<Id>& loop, Vec3& low, Vec3& high);
+
 /// Per tet: 1 when its centroid lies in the loop's bounding box grown by `margin` times the box's
 /// diagonal (every tet for an infinite margin).
 std::vector<char> regionAroundLoop(const TetMesh& mesh, const std::vector<Id>& loop, double margin);

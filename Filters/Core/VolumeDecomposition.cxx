@@ -784,14 +784,10 @@ std::string spanWithoutACurve(ModelComplex& model,
   }
   else
   {
-    Vec3 low = mesh.point(loop.front()), high = low, centroid{ 0, 0, 0 };
+    Vec3 low, high, centroid{ 0, 0, 0 };
+    loopBox(mesh, loop, low, high);
     for (Id v : loop)
     {
-      for (int k = 0; k < 3; ++k)
-      {
-        low[k] = std::min(low[k], mesh.point(v)[k]);
-        high[k] = std::max(high[k], mesh.point(v)[k]);
-      }
       centroid = centroid + (1.0 / static_cast<double>(loop.size())) * mesh.point(v);
     }
     const double size = std::max(distance(low, high), 1e-300);
