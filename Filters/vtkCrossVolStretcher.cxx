@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 #include "vtkCrossVolStretcher.h"
 
+#include "CrossVolProgress.h"
+
 #include "CrossVolFieldData.h"
 #include "Stretching.h"
 
@@ -32,11 +34,12 @@ std::string vtkCrossVolStretcher::RunStage(crossvol::ModelComplex& model, const 
   options.lambda = this->Lambda;
   options.maxSweeps = this->MaximumSweeps;
   options.shapeFloor = this->ShapeFloor;
-  const crossvol::StretchingResult result = crossvol::stretchSkeleton(model, options);
+  const crossvol::StretchingResult result =
+    crossvol::stretchSkeleton(model, options, crossvol::vtkbridge::progressOf(this, 0.05, 0.95));
   this->Sweeps = result.sweeps;
   this->Moves = result.moves;
   this->Refused = result.refused;
-  return {};
+  return result.aborted ? "aborted" : std::string();
 }
 
 void vtkCrossVolStretcher::AddFieldData(vtkFieldData* fieldData) const

@@ -11,6 +11,12 @@ double orient3dadapt(double* pa, double* pb, double* pc, double* pd, double perm
 
 namespace crossvol
 {
+std::shared_mutex& libtetGlobalsLock()
+{
+  static std::shared_mutex lock;
+  return lock;
+}
+
 namespace
 {
 // Shewchuk's error bound A for orient3d with epsilon = 2^-53 (half an ulp of 1.0): if |det| exceeds
@@ -27,7 +33,12 @@ constexpr double O3dErrBoundA = (7.0 + 56.0 * Epsilon) * Epsilon;
 void ensureExactInit()
 {
   static std::once_flag once;
-  std::call_once(once, [] { exactinit(0, 0, 0, 1.0, 1.0, 1.0); });
+  std::call_once(once,
+    []
+    {
+      const std::unique_lock<std::shared_mutex> writing(libtetGlobalsLock());
+      exactinit(0, 0, 0, 1.0, 1.0, 1.0);
+    });
 }
 
 int sign(double x)
@@ -62,6 +73,7 @@ int orientation(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d)
   ensureExactInit();
   // orient3dadapt() takes non-const pointers but only reads them.
   Vec3 pa = a, pb = b, pc = c, pd = d;
+  const std::shared_lock<std::shared_mutex> noTetGenNow(libtetGlobalsLock());
   return -sign(orient3dadapt(pa.data(), pb.data(), pc.data(), pd.data(), permanent));
 }
 

@@ -4,6 +4,8 @@
 
 #include "Types.h"
 
+#include <shared_mutex>
+
 namespace crossvol
 {
 /// Sign of the signed volume of tet (a, b, c, d), computed exactly:
@@ -14,8 +16,17 @@ namespace crossvol
 /// a, b, c seen counter-clockwise); this wrapper hides that. It also does not depend on the static
 /// filter that tetrahedralize() sets up for its own bounding box, so it stays exact whatever TetGen
 /// ran before. Cost: a floating-point determinant with Shewchuk's error bound; only near-degenerate
-/// inputs take the adaptive exact stage. Thread-safe.
+/// inputs take the adaptive exact stage. Thread-safe, also while TetGen runs on another thread
+/// (see libtetGlobalsLock).
 int orientation(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);
+
+/// libtet's adaptive predicates read global constants (splitter, error bounds) that every
+/// tetrahedralize() call writes again (exactinit; splitter is 1.0 for a moment, and with it
+/// orient3dadapt gets wrong signs). TetGen runs (tetgen::run) hold this lock exclusively and
+/// orientation()'s adaptive stage holds it shared, so that two models can be decomposed on two
+/// threads at once (crossvol map; each stage verifies the template with TetGen). Found by
+/// helgrind on that command (2026-12-24).
+std::shared_mutex& libtetGlobalsLock();
 
 /// Signed volume (floating point, not exact) of tet (a, b, c, d): positive for VTK orientation.
 double signedVolume(const Vec3& a, const Vec3& b, const Vec3& c, const Vec3& d);

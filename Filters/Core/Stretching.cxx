@@ -77,7 +77,9 @@ bool tryShapeKeepingMove(TetMesh& mesh,
 }
 } // namespace
 
-StretchingResult stretchSkeleton(ModelComplex& model, const StretchingOptions& options)
+StretchingResult stretchSkeleton(ModelComplex& model,
+  const StretchingOptions& options,
+  const ProgressCallback& progress)
 {
   TetMesh& mesh = model.mesh;
   const Id n = mesh.numberOfPoints();
@@ -213,6 +215,12 @@ StretchingResult stretchSkeleton(ModelComplex& model, const StretchingOptions& o
     if (result.lastMove < options.tolerance)
     {
       ++result.sweeps;
+      break;
+    }
+    if (progress && !progress(static_cast<double>(result.sweeps + 1) / options.maxSweeps))
+    {
+      ++result.sweeps;
+      result.aborted = true;
       break;
     }
   }

@@ -93,9 +93,13 @@ struct StretchingResult
   Id refused = 0;    ///< moves refused by the orientation or the shape guard
   Id skipped = 0;    ///< visits skipped at quiet points (see above)
   double lastMove = 0; ///< largest move of the last sweep, over the diagonal
+  bool aborted = false; ///< the progress callback asked to stop (the moves so far are kept)
 };
 
 /// Stretches the interior curves and patches of a decomposed model in place (points only; the
-/// mesh connectivity and all labels stay as they are).
-StretchingResult stretchSkeleton(ModelComplex& model, const StretchingOptions& options = {});
+/// mesh connectivity and all labels stay as they are). `progress` is called after each sweep with
+/// the share of maxSweeps done; when it returns false the sweeps stop (result.aborted).
+StretchingResult stretchSkeleton(ModelComplex& model,
+  const StretchingOptions& options = {},
+  const ProgressCallback& progress = {});
 } // namespace crossvol

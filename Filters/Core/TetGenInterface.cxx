@@ -14,6 +14,7 @@
 #include <tetgen.h>
 
 #include <algorithm>
+#include <mutex>
 #include <new>
 #include <numeric>
 
@@ -87,6 +88,9 @@ std::string run(const std::string& switches, tetgenio& in, tetgenio& out)
   }
   try
   {
+    // One TetGen at a time, and no adaptive orientation meanwhile: both use libtet's globals
+    // (libtetGlobalsLock in ExactPredicates.h).
+    const std::unique_lock<std::shared_mutex> onlyTetGen(libtetGlobalsLock());
     tetrahedralize(&behavior, &in, &out);
   }
   catch (int code)

@@ -13,6 +13,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 
 using namespace crossvol;
@@ -150,4 +151,43 @@ TEST(Stretching, AModelWithoutSkeletonStaysPut)
   const StretchingResult result = stretchSkeleton(model);
   EXPECT_EQ(result.moves, 0);
   EXPECT_EQ(model.mesh.points(), before);
+}
+
+TEST(Stretching, ProgressComesAfterEachSweepAndCanStopTheSweeps)
+{
+  TemplateBuildResult built;
+  ModelComplex model = test::decomposedCentredSphere(built.psi);
+  ASSERT_FALSE(::testing::Test::HasFailure());
+  ModelComplex stopped = model;
+  // Not stopped: one call per sweep but the last (the one that converges), rising, in (0, 1].
+  std::vector<double> fractions;
+  const StretchingResult result = stretchSkeleton(model,
+    {},
+    [&](double x)
+    {
+      fractions.push_back(x);
+      return true;
+    });
+  EXPECT_FALSE(result.aborted);
+  ASSERT_GT(result.sweeps, 2);
+  EXPECT_EQ(static_cast<int>(fractions.size()), result.sweeps - 1);
+  EXPECT_TRUE(std::is_sorted(fractions.begin(), fractions.end()));
+  EXPECT_GT(fractions.front(), 0.0);
+  EXPECT_LE(fractions.back(), 1.0);
+  // Stopped after the first sweep: its moves are kept, no more sweeps run.
+  const std::vector<Vec3> before = stopped.mesh.points();
+  int calls = 0;
+  const StretchingResult aborted = stretchSkeleton(stopped,
+    {},
+    [&](double)
+    {
+      ++calls;
+      return false;
+    });
+  EXPECT_TRUE(aborted.aborted);
+  EXPECT_EQ(aborted.sweeps, 1);
+  EXPECT_EQ(calls, 1);
+  EXPECT_GT(aborted.moves, 0);
+  EXPECT_LT(aborted.moves, result.moves);
+  EXPECT_NE(stopped.mesh.points(), before);
 }

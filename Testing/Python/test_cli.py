@@ -256,6 +256,59 @@ def test_map_with_anchors_that_do_not_correspond_fails_with_its_stage(cli, bent_
     assert "do not correspond" in report["error"]
 
 
+def test_map_gives_the_same_warp_with_the_models_at_once_and_one_after_the_other(cli, mesh_dir, example_dir,
+                                                                                 tmp_path):
+    """map decomposes and stretches both models at once, one thread each; --sequential runs them
+    one after the other. The pipelines share nothing (libtet's globals are locked), so the warped
+    points are the same. The sphere with 4 anchors and its centre, bent, 8000 tets: interior curves,
+    two template cells, each stage long enough for the threads to overlap."""
+    import json
+    from vtkmodules.util.numpy_support import vtk_to_numpy
+    import numpy
+    anchors = example_dir / "sphere-4+centre.anchors.csv"
+    bent, bent_anchors = tmp_path / "bent.off", tmp_path / "bent.anchors.csv"
+    result = run(cli, "bend", mesh_dir / "sphere.off", "--anchors", anchors, "--angle", 0.6,
+                 "-o", bent, "--out-anchors", bent_anchors)
+    assert result.returncode == 0, result.stderr
+    points = {}
+    for mode in ("at-once", "sequential"):
+        mapped, report_path = tmp_path / f"{mode}.vtu", tmp_path / f"{mode}.json"
+        result = run(cli, "map", "--source", mesh_dir / "sphere.off", "--source-anchors", anchors,
+                     "--target", bent, "--target-anchors", bent_anchors, "--target-tets", 8000, "-o", mapped,
+                     "--report", report_path, *(["--sequential"] if mode == "sequential" else []))
+        assert result.returncode == 0, result.stdout + result.stderr
+        report = json.loads(report_path.read_text())
+        assert report["inputs"]["sequential"] is (mode == "sequential")
+        assert report["counts"]["template_cells"] > 1
+        assert report["mvc"]["InvertedTets"] == 0
+        points[mode] = vtk_to_numpy(read_grid(mapped).GetPoints().GetData())
+    assert points["at-once"].shape == points["sequential"].shape and len(points["at-once"]) > 1000
+    assert numpy.array_equal(points["at-once"], points["sequential"])
+
+
+@pytest.mark.parametrize("sequential", [False, True])
+def test_map_of_a_target_of_another_genus_fails_in_the_boundary_stage(cli, mesh_dir, example_dir, tmp_path,
+                                                                       sequential):
+    """The template comes from the sphere (genus 0), the target is the genus-2 eight: the target's
+    boundary decomposition says so, whether the models run at once or one after the other, and
+    the run stops there (no warp written)."""
+    import json
+    eight_anchors = tmp_path / "eight-4.csv"
+    eight_anchors.write_text("".join((example_dir / "eight-12.anchors.csv").read_text()
+                                     .splitlines(keepends=True)[:5]))  # header + ids 0..3
+    report_path = tmp_path / "report.json"
+    result = run(cli, "map", "--source", mesh_dir / "sphere.off", "--source-anchors",
+                 example_dir / "sphere-4.anchors.csv", "--target", mesh_dir / "eight.off",
+                 "--target-anchors", eight_anchors, "--target-tets", 2000, "-o", tmp_path / "x.vtu",
+                 "--report", report_path, *(["--sequential"] if sequential else []))
+    assert result.returncode == 1
+    assert "cannot decompose the target (boundary curves and patches)" in result.stderr
+    assert "genus mismatch: the model's boundary has genus 2, the template's boundary genus 0" in result.stderr
+    assert not (tmp_path / "x.vtu").exists()
+    report = json.loads(report_path.read_text())
+    assert report["ok"] is False and report["failed_stage"] == "boundary"
+
+
 @pytest.mark.parametrize("args, reason", [
     (["map", "--target", "t.off", "-o", "x.vtu"], "expected --source S and --target T"),
     (["map", "--source", "{sphere}", "--target", "{sphere}", "-o", "x.vtu"], "its anchors are needed"),
