@@ -34,6 +34,7 @@ std::string vtkCrossVolPeeler::RunStage(crossvol::ModelComplex& model, const cro
   this->NumberOfPatches = result.patchesBuilt;
   this->PatchesRebuiltForAnchors = result.patchesRebuiltForAnchors;
   this->CurvesMoved = result.profile.curvesMoved;
+  this->PatchesTakenOut = result.profile.patchesTakenOut;
   this->CurveSeconds = result.curveSeconds;
   this->PatchSeconds = result.patchSeconds;
   this->LabelSeconds = result.labelSeconds;
@@ -54,6 +55,7 @@ void vtkCrossVolPeeler::AddFieldData(vtkFieldData* fieldData) const
   bridge::addFieldValue(fieldData, "NumberOfPatches", this->NumberOfPatches);
   bridge::addFieldValue(fieldData, "PatchesRebuiltForAnchors", this->PatchesRebuiltForAnchors);
   bridge::addFieldValue(fieldData, "CurvesMoved", this->CurvesMoved);
+  bridge::addFieldValue(fieldData, "PatchesTakenOut", this->PatchesTakenOut);
   bridge::addFieldValue(fieldData, "CurveSeconds", this->CurveSeconds);
   bridge::addFieldValue(fieldData, "PatchSeconds", this->PatchSeconds);
   bridge::addFieldValue(fieldData, "LabelSeconds", this->LabelSeconds);
@@ -75,6 +77,7 @@ void vtkCrossVolPeeler::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "NumberOfPatches: " << this->NumberOfPatches << "\n";
   os << indent << "PatchesRebuiltForAnchors: " << this->PatchesRebuiltForAnchors << "\n";
   os << indent << "CurvesMoved: " << this->CurvesMoved << "\n";
+  os << indent << "PatchesTakenOut: " << this->PatchesTakenOut << "\n";
   os << indent << "CurveSeconds: " << this->CurveSeconds << "\n";
   os << indent << "PatchSeconds: " << this->PatchSeconds << "\n";
   os << indent << "LabelSeconds: " << this->LabelSeconds << "\n";

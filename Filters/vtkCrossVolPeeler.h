@@ -25,8 +25,9 @@
  * `CoarseningGrowthUsed` (that of the construction that gave the output), the coarsening's
  * `TetsBeforeCoarsening`, `NumberOfCollapses`, `CoarsenSeconds` and `CoarseningsBetweenPatches`,
  * `PatchesRebuiltForAnchors` (last patches of a cell rebuilt so that the cell encloses no
- * anchor but its corners: the paper's non-blocking, section 3.3) and `CurvesMoved` (curves taken
- * out of a patch's way and traced again around it).
+ * anchor but its corners: the paper's non-blocking, section 3.3), `CurvesMoved` (curves taken
+ * out of a patch's way and traced again around it) and `PatchesTakenOut` (built patches taken out
+ * of a later patch's way and built again after it, in a last attempt after every other failed).
  *
  * Errors (a model whose boundary is not decomposed, a curve or patch that cannot be built, a
  * C-poly that encloses a foreign anchor) are reported with the core's message, which names the
@@ -52,6 +53,7 @@ public:
   vtkGetMacro(NumberOfPatches, vtkIdType);
   vtkGetMacro(PatchesRebuiltForAnchors, vtkIdType);
   vtkGetMacro(CurvesMoved, vtkIdType);
+  vtkGetMacro(PatchesTakenOut, vtkIdType);
   vtkGetMacro(CurveSeconds, double);
   vtkGetMacro(PatchSeconds, double);
   vtkGetMacro(LabelSeconds, double);
@@ -100,6 +102,7 @@ protected:
   vtkIdType NumberOfPatches = 0;
   vtkIdType PatchesRebuiltForAnchors = 0;
   vtkIdType CurvesMoved = 0;
+  vtkIdType PatchesTakenOut = 0;
   double CurveSeconds = 0;
   double PatchSeconds = 0;
   double LabelSeconds = 0;

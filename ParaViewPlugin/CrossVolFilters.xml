@@ -141,7 +141,8 @@
         CurvesTracedFirst (1 when the paper's cell-by-cell curve order failed and every curve was traced first), FailedOrderSeconds,
         CoarseningGrowthUsed, TetsBeforeCoarsening, NumberOfCollapses, CoarsenSeconds, CoarseningsBetweenPatches,
         PatchesRebuiltForAnchors (a cell's last patch rebuilt so that the cell encloses no anchor but its corners),
-        CurvesMoved (curves taken out of a patch's way and traced again around it).
+        CurvesMoved (curves taken out of a patch's way and traced again around it), PatchesTakenOut (built patches
+        taken out of a later patch's way and built again after it, in a last attempt).
       </Documentation>
       <InputProperty name="Input" port_index="0" command="SetInputConnection">
         <ProxyGroupDomain name="groups"><Group name="sources"/><Group name="filters"/></ProxyGroupDomain>

@@ -183,6 +183,11 @@ bool runCase(const std::string& meshDir, const Case& c, bool boundaryOnly)
       std::printf(
         "    %d curves taken out of a patch's way and traced again\n", volume.profile.curvesMoved);
     }
+    if (volume.profile.patchesTakenOut > 0)
+    {
+      std::printf("    %d patches taken out of a later patch's way and built again\n",
+        volume.profile.patchesTakenOut);
+    }
     if (volume.patchesRebuiltForAnchors > 0)
     {
       std::printf("    %d patches rebuilt so as not to enclose an anchor (paper section 3.3)\n",

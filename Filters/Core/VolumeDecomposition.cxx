@@ -576,8 +576,29 @@ enum class PatchMethods
   GrowOnly ///< the cut and span already failed on this very mesh
 };
 
-std::string attemptPatch(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton,
-  std::unique_ptr<PatchRegion>& region, Id f, PatchMethods methods, PatchResult& patch, ConstructionProfile& profile);
+/// How many built patches the last construction may take out of later spans' way
+/// (spanWithoutAPatch): each is built again later, so the bound keeps the front advancing.
+constexpr int MaxPatchesTakenOut = 8;
+
+/// The construction's record of the patches taken out (spanWithoutAPatch).
+struct PatchesTakenOut
+{
+  int left = 0; ///< how many more may be taken out (ConstructionSettings::patchesToTakeOut)
+  /// Per template face: its patch is not taken out, because it was built by taking out another
+  /// (two faces could otherwise take each other out until the bound) or rebuilt so as not to
+  /// enclose an anchor (built again, it would likely enclose it again).
+  std::vector<char> pinned;
+};
+
+std::string attemptPatch(ModelComplex& model,
+  const TemplateComplex& psi,
+  Skeleton& skeleton,
+  std::unique_ptr<PatchRegion>& region,
+  Id f,
+  PatchMethods methods,
+  PatchResult& patch,
+  ConstructionProfile& profile,
+  PatchesTakenOut& takenOut);
 
 /// How often the stars at loop edges that could not be closed are refined before f is given up.
 constexpr int MaxClosingRefinements = 2;
@@ -591,16 +612,25 @@ constexpr int MaxClosingRefinements = 2;
 /// that is not needed: on the hand (21 anchors) nine faces failed their first cut and span, each
 /// grew in vain for seconds (13 s in all), and each was then spanned or cut on the full skeleton;
 /// no benchmark case has a grown patch.
-std::string buildPatch(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton,
-  std::unique_ptr<PatchRegion>& region, Id f, bool allowGrowth, int closingRefinements, Id& patchesCut,
-  Id& patchesSpanned, ConstructionProfile& profile)
+std::string buildPatch(ModelComplex& model,
+  const TemplateComplex& psi,
+  Skeleton& skeleton,
+  std::unique_ptr<PatchRegion>& region,
+  Id f,
+  bool allowGrowth,
+  int closingRefinements,
+  Id& patchesCut,
+  Id& patchesSpanned,
+  ConstructionProfile& profile,
+  PatchesTakenOut& takenOut)
 {
   bool everywhere = false;
   PatchMethods methods = PatchMethods::CutOrSpan;
   for (int round = 0;; ++round)
   {
     PatchResult patch;
-    const std::string error = attemptPatch(model, psi, skeleton, region, f, methods, patch, profile);
+    const std::string error =
+      attemptPatch(model, psi, skeleton, region, f, methods, patch, profile, takenOut);
     if (error.empty() && patch.stats.growthStrategy == CutStrategy)
     {
       ++patchesCut;
@@ -726,6 +756,46 @@ std::string spanWithRoom(ModelComplex& model, const TemplateComplex& psi, Skelet
   }
 }
 
+/// f's least-area span on the skeleton as it is now (after a curve or patch was taken out): its
+/// face classes again, then the span. `error` is set when the classes cannot be told.
+PatchResult spanOnSkeleton(const ModelComplex& model,
+  const TemplateComplex& psi,
+  const Skeleton& skeleton,
+  Id f,
+  const std::vector<Id>& loop,
+  ConstructionProfile& profile,
+  std::string& error)
+{
+  std::vector<CutFace> classes;
+  error = patchFaceClasses(model, psi, skeleton, f, loop, classes);
+  if (!error.empty())
+  {
+    return {};
+  }
+  const Stopwatch spanning;
+  PatchResult span = spanPatch(model.mesh, loop, classes);
+  profile.spanSeconds += spanning.seconds();
+  return span;
+}
+
+/// Per point: 1 on one of `faces` or an edge away from one (where a rejected span ran).
+std::vector<char> pointsOnOrNextTo(const TetMesh& mesh, const std::vector<Id>& faces)
+{
+  std::vector<char> near(static_cast<std::size_t>(mesh.numberOfPoints()), 0);
+  for (Id face : faces)
+  {
+    for (Id v : mesh.faceVertices(face))
+    {
+      near[v] = 1;
+      for (Id e : mesh.vertexEdges(v))
+      {
+        near[mesh.otherVertex(e, v)] = 1;
+      }
+    }
+  }
+  return near;
+}
+
 /// How many curves near a failed span are taken out, one at a time, before the span is given up
 /// (spanWithoutACurve).
 constexpr int MaxCurvesToMove = 3;
@@ -770,17 +840,8 @@ std::string spanWithoutACurve(ModelComplex& model,
   std::vector<double> weight(static_cast<std::size_t>(mesh.numberOfPoints()), 0.0);
   if (!patch.rejectedFaces.empty())
   {
-    for (Id face : patch.rejectedFaces)
-    {
-      for (Id v : mesh.faceVertices(face))
-      {
-        weight[v] = 1;
-        for (Id e : mesh.vertexEdges(v))
-        {
-          weight[mesh.otherVertex(e, v)] = 1;
-        }
-      }
-    }
+    const std::vector<char> nearSpan = pointsOnOrNextTo(mesh, patch.rejectedFaces);
+    std::copy(nearSpan.begin(), nearSpan.end(), weight.begin());
   }
   else
   {
@@ -847,11 +908,8 @@ std::string spanWithoutACurve(ModelComplex& model,
     skeleton.meshEdgeOfCurveEdge.clear(); // a guess per entry: the entries moved
     std::string error = buildSkeleton(model, psi, skeleton);
     error = error.empty() ? collectCurvePaths(model, psi, skeleton) : error;
-    std::vector<CutFace> classes;
-    error = error.empty() ? patchFaceClasses(model, psi, skeleton, f, loop, classes) : error;
-    Stopwatch spanning;
-    PatchResult moved = error.empty() ? spanPatch(mesh, loop, classes) : PatchResult{};
-    profile.spanSeconds += spanning.seconds();
+    PatchResult moved =
+      error.empty() ? spanOnSkeleton(model, psi, skeleton, f, loop, profile, error) : PatchResult{};
     if (error.empty() && moved.ok() && foreignContacts(mesh, skeleton, loop, moved.faces).empty())
     {
       patch = std::move(moved);
@@ -891,8 +949,129 @@ std::string spanWithoutACurve(ModelComplex& model,
   return {};
 }
 
-std::string attemptPatch(ModelComplex& model, const TemplateComplex& psi, Skeleton& skeleton,
-  std::unique_ptr<PatchRegion>& region, Id f, PatchMethods methods, PatchResult& patch, ConstructionProfile& profile)
+/// How many built patches near a span with a handle are taken out, one at a time, before the span
+/// is given up (spanWithoutAPatch).
+constexpr int MaxPatchesToTryOut = 2;
+
+/// Where f's least-area span has a handle and no curve could be moved (spanWithoutACurve), a
+/// patch built earlier may be in the way: the region left between f's loop and the patches of
+/// f's cells is no ball, so every surface spanning the loop there wraps around something. On
+/// the hand's random seed 6 (30 anchors) face 136's span had a handle (Euler -1) with every
+/// curve near it in built patches, and the construction failed in all three attempts; without
+/// patch 135, one of the faces of 136's cells, the span is a disk, 135 is built again later
+/// around it, and the model passes the oracle (benchmark). Candidates: the built interior patches
+/// of f's cells other than f, most faces on or next to the rejected span first, not pinned (built
+/// by taking out another); at most MaxPatchesToTryOut tried, each alone, and MaxPatchesTakenOut
+/// taken out per construction. The patch taken out becomes a missing face again, and f's new
+/// patch is pinned. Returns a fatal error (the skeleton could not be rebuilt), else empty;
+/// `patch` is f's span when it is ok.
+std::string spanWithoutAPatch(ModelComplex& model,
+  const TemplateComplex& psi,
+  Skeleton& skeleton,
+  Id f,
+  const std::vector<Id>& loop,
+  PatchResult& patch,
+  ConstructionProfile& profile,
+  PatchesTakenOut& takenOut)
+{
+  if (patch.ok() || !patch.pinchVertices.empty() || patch.rejectedFaces.empty())
+  {
+    return {};
+  }
+  const TetMesh& mesh = model.mesh;
+  const FaceSetTopology rejected = analyzeFaceSet(mesh, patch.rejectedFaces);
+  if (rejected.components != 1 || rejected.boundaryLoops != 1 ||
+      rejected.eulerCharacteristic() >= 1)
+  {
+    return {}; // no handle: other pieces, or another boundary
+  }
+  const std::vector<char> nearSpan = pointsOnOrNextTo(mesh, patch.rejectedFaces);
+  std::vector<char> removable(psi.faces.size(), 0);
+  for (Id c : psi.FaceCells[f])
+  {
+    for (Id g : psi.cellFaces[c])
+    {
+      removable[g] =
+        g != f && !psi.isBoundaryFace(g) && skeleton.faceBuilt[g] && !takenOut.pinned[g];
+    }
+  }
+  std::map<Id, Id> facesNear; // template face -> its patch faces on or next to the span
+  for (const LabeledFace& face : model.patchFaces)
+  {
+    const Triangle& v = face.vertices;
+    if (removable[face.domain] && (nearSpan[v[0]] || nearSpan[v[1]] || nearSpan[v[2]]))
+    {
+      ++facesNear[face.domain];
+    }
+  }
+  std::vector<std::pair<Id, Id>> candidates; // (-faces near, template face)
+  for (const auto& [g, count] : facesNear)
+  {
+    candidates.push_back({ -count, g });
+  }
+  if (takenOut.left <= 0)
+  {
+    // Counted where none may be taken out: a construction that had no such chance would only be
+    // repeated by the attempt that takes patches out (decomposeVolume skips it then).
+    profile.patchTakeOutChances += candidates.empty() ? 0 : 1;
+    return {};
+  }
+  std::sort(candidates.begin(), candidates.end());
+  candidates.resize(std::min<std::size_t>(candidates.size(), MaxPatchesToTryOut));
+  const std::string firstError = patch.error;
+  for (const auto& [negativeCount, g] : candidates)
+  {
+    (void)negativeCount;
+    // model.patchFaces and skeleton.meshFaceOfPatchFace are parallel lists (the second a guess
+    // per entry): both lose g's entries.
+    std::vector<LabeledFace> allFaces = model.patchFaces;
+    std::vector<Id> allGuesses = skeleton.meshFaceOfPatchFace;
+    allGuesses.resize(allFaces.size(), InvalidId);
+    std::vector<LabeledFace> keptFaces;
+    std::vector<Id> keptGuesses;
+    for (std::size_t k = 0; k < allFaces.size(); ++k)
+    {
+      if (allFaces[k].domain != g)
+      {
+        keptFaces.push_back(allFaces[k]);
+        keptGuesses.push_back(allGuesses[k]);
+      }
+    }
+    model.patchFaces = std::move(keptFaces);
+    skeleton.meshFaceOfPatchFace = std::move(keptGuesses);
+    std::string error = buildSkeleton(model, psi, skeleton);
+    PatchResult without =
+      error.empty() ? spanOnSkeleton(model, psi, skeleton, f, loop, profile, error) : PatchResult{};
+    if (error.empty() && without.ok() &&
+        foreignContacts(mesh, skeleton, loop, without.faces).empty())
+    {
+      patch = std::move(without);
+      --takenOut.left;
+      takenOut.pinned[f] = 1;
+      ++profile.patchesTakenOut;
+      return {};
+    }
+    model.patchFaces = std::move(allFaces);
+    skeleton.meshFaceOfPatchFace = std::move(allGuesses);
+    error = buildSkeleton(model, psi, skeleton);
+    if (!error.empty())
+    {
+      return error; // cannot happen: the skeleton as it was
+    }
+  }
+  patch.error = firstError;
+  return {};
+}
+
+std::string attemptPatch(ModelComplex& model,
+  const TemplateComplex& psi,
+  Skeleton& skeleton,
+  std::unique_ptr<PatchRegion>& region,
+  Id f,
+  PatchMethods methods,
+  PatchResult& patch,
+  ConstructionProfile& profile,
+  PatchesTakenOut& takenOut)
 {
   {
     const std::string error = keepSkeletonFull(model, psi, skeleton, region, profile, pointsNearLoop(model.mesh, faceLoop(psi, skeleton, f)));
@@ -961,6 +1140,15 @@ std::string attemptPatch(ModelComplex& model, const TemplateComplex& psi, Skelet
           if (!moveFatal.empty())
           {
             return describeTemplateFace(psi, f) + ": " + moveFatal;
+          }
+        }
+        if (!patch.ok())
+        {
+          const std::string removeFatal =
+            spanWithoutAPatch(model, psi, skeleton, f, loop, patch, profile, takenOut);
+          if (!removeFatal.empty())
+          {
+            return describeTemplateFace(psi, f) + ": " + removeFatal;
           }
         }
         if (patch.ok())
@@ -1143,6 +1331,7 @@ struct ConstructionSettings
   double growth = 0;          ///< 0: never
   Id firstRemovablePoint = 0; ///< the input's points stay
   Id maxTets = 0;             ///< VolumeDecompositionOptions::maxTets
+  int patchesToTakeOut = 0;   ///< at most this many patches taken out (spanWithoutAPatch)
 };
 
 /// One coarsening between patches (FreeVertexCoarsening.h, on a model without C-poly ids), then
@@ -1399,8 +1588,9 @@ std::string keepAnchorsOutside(ModelComplex& model,
 
 /// Builds every missing interior patch, face by face from the front (nextFrontFace). Bounded: a
 /// face that fails is skipped until the next success, at most MaxAlternatives + 1 failures in a
-/// row, every success builds a face, at most MaxFailedGrowths growths fail, and a face gets
-/// closing refinements only the first time it is grown.
+/// row, every success builds a face (one that takes a patch out, spanWithoutAPatch, builds one
+/// and unbuilds one, at most settings.patchesToTakeOut times), at most MaxFailedGrowths growths
+/// fail, and a face gets closing refinements only the first time it is grown.
 std::string buildInteriorPatches(ModelComplex& model,
   const TemplateComplex& psi,
   Skeleton& skeleton,
@@ -1417,7 +1607,10 @@ std::string buildInteriorPatches(ModelComplex& model,
   int failures = 0;
   int failedGrowthsLeft = MaxFailedGrowths;
   Id coarsenAbove = settings.growth > 0 ? static_cast<Id>(settings.growth * startTets) : InvalidId;
-  Id curvesMovedBefore = profile.curvesMoved;
+  Id movedBefore = profile.curvesMoved + profile.patchesTakenOut;
+  PatchesTakenOut takenOut;
+  takenOut.left = settings.patchesToTakeOut;
+  takenOut.pinned.assign(psi.faces.size(), 0);
   while (true)
   {
     const auto [c, g] = nextFrontFace(psi, skeleton, failed);
@@ -1449,11 +1642,27 @@ std::string buildInteriorPatches(ModelComplex& model,
       }
     }
     const int refinements = grow && failures == 0 && !grownBefore[g] ? MaxClosingRefinements : 0;
-    const std::string error = buildPatch(model, psi, skeleton, region, g, grow, refinements, result.patchesCut, result.patchesSpanned, profile);
+    const Id takenOutBefore = profile.patchesTakenOut;
+    const std::string error = buildPatch(model,
+      psi,
+      skeleton,
+      region,
+      g,
+      grow,
+      refinements,
+      result.patchesCut,
+      result.patchesSpanned,
+      profile,
+      takenOut);
     grownBefore[g] = grownBefore[g] || grow;
     if (!error.empty())
     {
-      firstFailure = firstFailure.empty() ? describeCell(psi, c) + ", " + error : firstFailure;
+      const std::string takenOutNote = profile.patchesTakenOut > 0
+                                         ? " (after " + std::to_string(profile.patchesTakenOut) +
+                                             " patches were taken out of a later patch's way)"
+                                         : std::string();
+      firstFailure =
+        firstFailure.empty() ? describeCell(psi, c) + ", " + error + takenOutNote : firstFailure;
       failed[g] = 1;
       failedGrowthsLeft -= grow ? 1 : 0;
       if (++failures > MaxAlternatives)
@@ -1462,22 +1671,26 @@ std::string buildInteriorPatches(ModelComplex& model,
       }
       continue;
     }
-    ++result.patchesBuilt;
+    // A patch taken out of g's way (spanWithoutAPatch) is missing again: patchesBuilt counts
+    // the patches the model has, so the progress below never runs backwards or past its share.
+    result.patchesBuilt += 1 - (profile.patchesTakenOut - takenOutBefore);
     {
+      const Id rebuiltBefore = result.patchesRebuiltForAnchors;
       const std::string blocked =
         keepAnchorsOutside(model, psi, skeleton, region, g, result.patchesRebuiltForAnchors);
       if (!blocked.empty())
       {
         return blocked;
       }
+      takenOut.pinned[g] = takenOut.pinned[g] || result.patchesRebuiltForAnchors != rebuiltBefore;
     }
     profile.largestTets = std::max(profile.largestTets, model.mesh.numberOfTets());
-    if (profile.curvesMoved != curvesMovedBefore)
+    if (profile.curvesMoved + profile.patchesTakenOut != movedBefore)
     {
-      // Points of the curves taken out are free now: collapses refused before may pass, so the
-      // next coarsening tries every edge (CoarseningRecord).
+      // Points of the curves and patches taken out are free now: collapses refused before may
+      // pass, so the next coarsening tries every edge (CoarseningRecord).
       result.coarsened = CoarseningRecord{};
-      curvesMovedBefore = profile.curvesMoved;
+      movedBefore = profile.curvesMoved + profile.patchesTakenOut;
     }
     if (coarsenAbove != InvalidId && model.mesh.numberOfTets() > coarsenAbove)
     {
@@ -1640,6 +1853,8 @@ VolumeDecompositionResult decomposeVolume(ModelComplex& model,
     CurveOrder order;
     double growth;
     const char* name;
+    int patchesToTakeOut = 0;
+    bool repeatsTheFirst = false; ///< the first attempt's order and schedule, taking patches out
   };
   const double growth = options.coarsen ? options.coarsenGrowth : 0;
   std::vector<Attempt> attempts{
@@ -1655,12 +1870,33 @@ VolumeDecompositionResult decomposeVolume(ModelComplex& model,
       options.retryGrowth,
       "cell by cell with the other coarsening schedule" });
   }
+  // Last: the paper's order again, now taking patches out of later spans' way (spanWithoutAPatch).
+  // Only where everything else failed: in every attempt it changed 4 of the first 30 random-set
+  // models (benchmark, 2026-12-24; the hand's 20 and homer's seeds 1-5), passing the hand's seed
+  // 6 base, which failed, but giving the seed 9 copy 2.0M tets instead of 0.62M and the seed 1
+  // copy 0.70M instead of 0.52M (their first attempts passed with it, where they had failed).
+  using TakeOut = VolumeDecompositionOptions::PatchTakeOut;
+  if (options.patchTakeOut == TakeOut::EveryAttempt)
+  {
+    for (Attempt& attempt : attempts)
+    {
+      attempt.patchesToTakeOut = MaxPatchesTakenOut;
+    }
+  }
+  else if (options.patchTakeOut == TakeOut::LastAttempt)
+  {
+    attempts.push_back({ CurveOrder::WithTheirCells,
+      growth,
+      "cell by cell, taking patches out of later patches' way",
+      MaxPatchesTakenOut,
+      true });
+  }
   ModelComplex input = attempts.size() > 1 ? model : ModelComplex{};
   double start = 0;        // where the current attempt's progress begins
   double lastReported = 0; // an attempt goes on from where the one before stopped
   std::string errors;      // of the failed attempts, in order
   double failedSeconds = 0;
-  bool skippedSchedule = false; // the third attempt, after a first one that hit the tet bound
+  std::string skippedAtBound; // the attempts not made after a first one that hit the tet bound
   for (std::size_t k = 0; k < attempts.size(); ++k)
   {
     ModelComplex attempt;
@@ -1681,16 +1917,39 @@ VolumeDecompositionResult decomposeVolume(ModelComplex& model,
     between.growth = attempts[k].growth;
     between.firstRemovablePoint = inputPoints;
     between.maxTets = options.maxTets;
+    between.patchesToTakeOut = attempts[k].patchesToTakeOut;
     result = decomposeInOrder(attempt, psi, attempts[k].order, between, attemptProgress);
-    if (k == 0 && result.stoppedAtTetBound && attempts.size() > 1 &&
-        attempts.back().growth > attempts[0].growth)
+    if (k == 0 && result.profile.patchTakeOutChances == 0 && !result.error.empty())
+    {
+      // No span of the first attempt had a patch to take out of its way: the last attempt would
+      // repeat it step by step.
+      attempts.erase(
+        std::remove_if(
+          attempts.begin() + 1, attempts.end(), [](const Attempt& a) { return a.repeatsTheFirst; }),
+        attempts.end());
+    }
+    if (k == 0 && result.stoppedAtTetBound)
     {
       // The other schedule coarsens less often, so it would only be denser where the paper's
       // order already ran into the tet bound: on homer's seed 8 (benchmark) it did, after
       // minutes, and no random set passed that way (the one the third attempt saved, the hand's
-      // seed 9 copy, had failed at a growth).
-      attempts.pop_back();
-      skippedSchedule = true;
+      // seed 9 copy, had failed at a growth). The last attempt repeats the first one's schedule
+      // and order, so it would run into the bound too.
+      for (std::size_t a = 1; a < attempts.size();)
+      {
+        const bool denser = attempts[a].growth > attempts[0].growth;
+        const bool repeat = attempts[a].repeatsTheFirst;
+        if (denser || repeat)
+        {
+          skippedAtBound += std::string(skippedAtBound.empty() ? "" : " and ") +
+                            (denser ? "the other coarsening schedule" : "taking patches out");
+          attempts.erase(attempts.begin() + static_cast<std::ptrdiff_t>(a));
+        }
+        else
+        {
+          ++a;
+        }
+      }
     }
     const bool last = k + 1 == attempts.size();
     if (result.error.empty() || result.error == "aborted" || last)
@@ -1710,11 +1969,12 @@ VolumeDecompositionResult decomposeVolume(ModelComplex& model,
     start = lastReported;
     if (last)
     {
-      result.error = attempts.size() == 1 && !skippedSchedule ? result.error : errors;
-      if (skippedSchedule)
+      result.error = attempts.size() == 1 && skippedAtBound.empty() ? result.error : errors;
+      if (!skippedAtBound.empty())
       {
-        result.error += "; the other coarsening schedule was not tried: it coarsens less often "
-                        "than the first attempt's, which ran into the tet bound";
+        const bool both = skippedAtBound.find(" and ") != std::string::npos;
+        result.error += "; " + skippedAtBound + (both ? " were" : " was") +
+                        " not tried: the first attempt ran into the tet bound";
       }
     }
   }

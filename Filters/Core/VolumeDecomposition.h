@@ -112,6 +112,13 @@
 //   often: with every curve traced first (the CurveTracer filter's output) the sphere with 12, 16
 //   and 24 anchors and the eight with 48 failed in both coarsening schedules and now pass.
 //   Taking out a curve with a built patch would break that patch's loop, so those stay.
+// - Patches in a later patch's way: where a face's span has a handle and no curve can be moved,
+//   the region left between its loop and the patches of its cells is no ball (an earlier patch of
+//   those cells wraps around something). A built interior patch of the face's cells, the one
+//   with most faces next to the rejected span first, is taken out, the face spanned without it,
+//   and the patch built again later as a missing face (spanWithoutAPatch). On the hand's random
+//   seed 6 base model (30 anchors) every attempt failed so (spans with a handle next to
+//   patches only); with one patch taken out it passes.
 // - Non-blocking (paper section 3.3, NonBlocking.h): when a patch closes a cell (its last face),
 //   the cell's tets are flooded; an anchor that is not its corner and lies strictly inside (in the
 //   paper's order an interior anchor is no curve's end until its first cell) gets the patch
@@ -153,6 +160,12 @@ struct ConstructionProfile
   /// Curves taken out because a face's span failed around them, to be traced again around the
   /// new patch (spanWithoutACurve in VolumeDecomposition.cxx)
   Id curvesMoved = 0;
+  /// Built patches taken out because a face's span had a handle around them, to be built again
+  /// later (spanWithoutAPatch in VolumeDecomposition.cxx)
+  Id patchesTakenOut = 0;
+  /// Spans with a handle where a patch could have been taken out but the construction takes none
+  /// (decomposeVolume's attempts before the last)
+  Id patchTakeOutChances = 0;
 };
 
 /// When the interior curves are traced (VolumeDecomposition.h).
@@ -216,6 +229,18 @@ struct VolumeDecompositionOptions
   /// and over 2M; 3M without coarsening between patches). 0: the built-in bound only. A memory
   /// cap for the caller.
   Id maxTets = 0;
+  /// When built patches may be taken out of a later span's way (spanWithoutAPatch in
+  /// VolumeDecomposition.cxx): by default only in a last attempt, after every other failed, so
+  /// that a model that passes without it keeps its construction; in every attempt, which
+  /// decomposes some models faster or with fewer tets and others with many more (benchmark,
+  /// 2026-12-24); or never.
+  enum class PatchTakeOut
+  {
+    LastAttempt,
+    EveryAttempt,
+    Never
+  };
+  PatchTakeOut patchTakeOut = PatchTakeOut::LastAttempt;
 };
 
 /// Decomposes the interior of `model` after decomposeBoundary: interior curves and patches are

@@ -15,6 +15,8 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
+
 #include <cstdio>
 #include <set>
 
@@ -230,7 +232,8 @@ TEST(VolumeDecomposition, FailedConstructionsAreRetriedInTheOtherOrderAndSchedul
   EXPECT_TRUE(test::contains(skipped.error, "; with all curves traced first: ")) << skipped.error;
   EXPECT_FALSE(test::contains(skipped.error, "; cell by cell with the other coarsening schedule: "))
     << skipped.error;
-  EXPECT_TRUE(test::contains(skipped.error, "the other coarsening schedule was not tried"))
+  EXPECT_TRUE(test::contains(skipped.error,
+    "the other coarsening schedule was not tried: the first attempt ran into the tet bound"))
     << skipped.error;
   // Without the fallback schedule: two attempts.
   capped.retryGrowth = 0;
@@ -409,16 +412,24 @@ TEST(VolumeDecomposition, AnAnchorNextToTheBoundaryOfAnotherCellIsNotEnclosed)
 // with 16 anchors such curves run where later patches must be: without moving them, face 24's
 // loop bounded no surface avoiding them ("no surface spanning the loop in the region avoids the
 // faces it may not use") in both coarsening schedules; with curves moved it decomposes.
-TEST(VolumeDecomposition, CurvesTracedFirstAreMovedOutOfThePatchesWay)
+/// The sphere with 16 farthest-point anchors, its boundary decomposed and every interior curve
+/// traced (the CurveTracer filter's output), with its template.
+void sphereWithEveryCurveTraced(ModelComplex& model, TemplateBuildResult& built)
 {
   const SurfaceMesh sphere = test::loadSurface("sphere.off");
-  ModelComplex model =
-    test::meshedModel(sphere, farthestPointAnchors(sphere, 16), MeshingOptions{});
-  const TemplateBuildResult built = buildTemplate(model);
+  model = test::meshedModel(sphere, farthestPointAnchors(sphere, 16), MeshingOptions{});
+  built = buildTemplate(model);
   ASSERT_EQ(built.error, "");
   ASSERT_EQ(decomposeBoundary(model, built.psi).error, "");
-  const CurveTracingResult traced = traceMissingInteriorCurves(model, built.psi);
-  ASSERT_EQ(traced.error, "");
+  ASSERT_EQ(traceMissingInteriorCurves(model, built.psi).error, "");
+}
+
+TEST(VolumeDecomposition, CurvesTracedFirstAreMovedOutOfThePatchesWay)
+{
+  ModelComplex model;
+  TemplateBuildResult built;
+  sphereWithEveryCurveTraced(model, built);
+  ASSERT_FALSE(::testing::Test::HasFailure());
   const VolumeDecompositionResult result = decomposeVolume(model, built.psi);
   ASSERT_EQ(result.error, "");
   EXPECT_EQ(result.failedOrderError, "");
@@ -428,4 +439,44 @@ TEST(VolumeDecomposition, CurvesTracedFirstAreMovedOutOfThePatchesWay)
   // The moved curves were traced again: each template edge has its curve.
   const auto violations = validateDecomposition(model, built.psi, ValidationScope::Full);
   EXPECT_TRUE(violations.empty()) << formatViolations(violations);
+}
+
+// Patches in a later patch's way (spanWithoutAPatch): on the same sphere with every curve traced
+// first, face 58's span has a handle next to the patch of face 16 (one of 58's cells' faces).
+// Taken out in the first attempt (PatchTakeOut::EveryAttempt), 58 is spanned at once and 16
+// built again after it, and the model passes the oracle; by default the first attempt passes
+// without taking anything out (58 is built after other faces), so the last attempt, the one that
+// takes patches out, is not needed, and the result is the one of Never.
+TEST(VolumeDecomposition, PatchesInALaterSpansWayAreTakenOutAndBuiltAgain)
+{
+  ModelComplex traced;
+  TemplateBuildResult built;
+  sphereWithEveryCurveTraced(traced, built);
+  ASSERT_FALSE(::testing::Test::HasFailure());
+  using TakeOut = VolumeDecompositionOptions::PatchTakeOut;
+  std::map<TakeOut, Id> tets;
+  for (TakeOut mode : { TakeOut::EveryAttempt, TakeOut::LastAttempt, TakeOut::Never })
+  {
+    ModelComplex model = traced;
+    VolumeDecompositionOptions options;
+    options.patchTakeOut = mode;
+    const VolumeDecompositionResult result = decomposeVolume(model, built.psi, {}, options);
+    ASSERT_EQ(result.error, "");
+    EXPECT_EQ(result.failedOrderError, "");
+    if (mode == TakeOut::EveryAttempt)
+    {
+      EXPECT_GE(result.profile.patchesTakenOut, 1);
+    }
+    else
+    {
+      EXPECT_EQ(result.profile.patchesTakenOut, 0);
+    }
+    // Each taken out patch was built again: the model has every interior patch, once.
+    EXPECT_EQ(result.patchesBuilt, interiorCount(built.psi, true));
+    const auto violations = validateDecomposition(model, built.psi, ValidationScope::Full);
+    EXPECT_TRUE(violations.empty()) << formatViolations(violations);
+    tets[mode] = model.mesh.numberOfTets();
+  }
+  EXPECT_EQ(tets[TakeOut::LastAttempt], tets[TakeOut::Never]);
+  EXPECT_NE(tets[TakeOut::EveryAttempt], tets[TakeOut::Never]);
 }

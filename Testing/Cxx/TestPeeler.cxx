@@ -71,7 +71,8 @@ void expectOneCPoly(vtkAlgorithmOutput* input, vtkAlgorithmOutput* psi)
          "CurvesTracedFirst",
          "FailedOrderSeconds",
          "PatchesRebuiltForAnchors",
-         "CurvesMoved" })
+         "CurvesMoved",
+         "PatchesTakenOut" })
   {
     EXPECT_NE(output->GetFieldData()->GetArray(name), nullptr) << name;
   }

@@ -11,7 +11,8 @@ from vtkmodules.vtkCommonDataModel import VTK_TETRA
 FIGURES = ("NumberOfSplits", "NumberOfCurves", "NumberOfPatches", "CurveSeconds", "PatchSeconds",
            "LabelSeconds", "CurvesTracedFirst", "FailedOrderSeconds", "TetsBeforeCoarsening",
            "NumberOfCollapses", "CoarsenSeconds", "CoarseningsBetweenPatches",
-           "CoarseningGrowthUsed", "PatchesRebuiltForAnchors", "CurvesMoved")
+           "CoarseningGrowthUsed", "PatchesRebuiltForAnchors", "CurvesMoved",
+           "PatchesTakenOut")
 
 
 @pytest.fixture
