@@ -7,6 +7,7 @@
 // construction stopped.
 //
 //   crossvol_decomposition_benchmark MESH_DIR [--quick] [--boundary-only] [--only TEXT]
+//                                    [--take-out last|every|never]
 //
 // Peak memory is each row's own: the kernel's high-water mark is restarted before each model's run
 // (both models are in memory for both rows); where it cannot be, the process's peak so far. The
@@ -15,7 +16,7 @@
 //
 // Not a test: times are only reported. --quick runs fewer random anchor sets; --boundary-only
 // stops after the boundary stage (the oracle's boundary mode); --only runs the cases whose name
-// contains TEXT.
+// contains TEXT; --take-out sets VolumeDecompositionOptions::patchTakeOut (default: last).
 #include "AnchorSampling.h"
 #include "BoundaryDecomposition.h"
 #include "DecompositionValidator.h"
@@ -66,7 +67,10 @@ ModelComplex meshModel(const SurfaceMesh& surface, const std::vector<Anchor>& an
 }
 
 /// Runs one case; returns whether both decompositions pass the oracle.
-bool runCase(const std::string& meshDir, const Case& c, bool boundaryOnly)
+bool runCase(const std::string& meshDir,
+  const Case& c,
+  bool boundaryOnly,
+  const VolumeDecompositionOptions& options)
 {
   SurfaceMesh surface;
   std::string error = readOff(meshDir + "/" + c.surface, surface);
@@ -142,7 +146,7 @@ bool runCase(const std::string& meshDir, const Case& c, bool boundaryOnly)
     }
     if (verdict.empty() && !boundaryOnly)
     {
-      volume = decomposeVolume(*model, psi);
+      volume = decomposeVolume(*model, psi, {}, options);
       verdict = volume.error;
     }
     if (verdict.empty())
@@ -228,17 +232,34 @@ int main(int argc, char* argv[])
 {
   if (argc < 2)
   {
-    std::fprintf(stderr, "usage: %s MESH_DIR [--quick] [--boundary-only] [--only TEXT]\n", argv[0]);
+    std::fprintf(stderr,
+      "usage: %s MESH_DIR [--quick] [--boundary-only] [--only TEXT] [--take-out "
+      "last|every|never]\n",
+      argv[0]);
     return 2;
   }
   const std::string meshDir = argv[1];
   bool quick = false;
   bool boundaryOnly = false;
   std::string only;
+  VolumeDecompositionOptions options;
   for (int i = 2; i < argc; ++i)
   {
     const std::string arg = argv[i];
-    if (arg == "--quick")
+    if (arg == "--take-out" && i + 1 < argc)
+    {
+      const std::string mode = argv[++i];
+      using TakeOut = VolumeDecompositionOptions::PatchTakeOut;
+      if (mode != "last" && mode != "every" && mode != "never")
+      {
+        std::fprintf(stderr, "--take-out must be last, every or never\n");
+        return 2;
+      }
+      options.patchTakeOut = mode == "every"   ? TakeOut::EveryAttempt
+                             : mode == "never" ? TakeOut::Never
+                                               : TakeOut::LastAttempt;
+    }
+    else if (arg == "--quick")
       quick = true;
     else if (arg == "--boundary-only")
       boundaryOnly = true;
@@ -291,7 +312,7 @@ int main(int argc, char* argv[])
     if (c.name.find(only) == std::string::npos)
       continue;
     ++run;
-    passed += runCase(meshDir, c, boundaryOnly) ? 1 : 0;
+    passed += runCase(meshDir, c, boundaryOnly, options) ? 1 : 0;
   }
   std::printf("%d passed, %d failed\n", passed, run - passed);
   return passed == run ? 0 : 1;
