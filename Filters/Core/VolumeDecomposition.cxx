@@ -961,10 +961,11 @@ constexpr int MaxPatchesToTryOut = 2;
 /// patch 135, one of the faces of 136's cells, the span is a disk, 135 is built again later
 /// around it, and the model passes the oracle (benchmark). Candidates: the built interior patches
 /// of f's cells other than f, most faces on or next to the rejected span first, not pinned (built
-/// by taking out another); at most MaxPatchesToTryOut tried, each alone, and MaxPatchesTakenOut
-/// taken out per construction. The patch taken out becomes a missing face again, and f's new
-/// patch is pinned. Returns a fatal error (the skeleton could not be rebuilt), else empty;
-/// `patch` is f's span when it is ok.
+/// by taking out another, or rebuilt for an anchor: PatchesTakenOut); at most MaxPatchesToTryOut
+/// tried, each alone, and ConstructionSettings::patchesToTakeOut taken out per construction (none
+/// where that is 0: then only the chance is counted, ConstructionProfile::patchTakeOutChances).
+/// The patch taken out becomes a missing face again, and f's new patch is pinned. Returns a fatal
+/// error (the skeleton could not be rebuilt), else empty; `patch` is f's span when it is ok.
 std::string spanWithoutAPatch(ModelComplex& model,
   const TemplateComplex& psi,
   Skeleton& skeleton,
