@@ -434,9 +434,98 @@ std::string buildTemplate(const StraightLayout& layout, const std::vector<Tet>& 
   const std::string error = psi.buildFromTets(anchorIds, positions, renumbered);
   return error.empty() ? error : "the tetrahedralization is not a valid template: " + error;
 }
+
+/// The 3-2 flips of tetrahedralizeLayout's fewestCells (TemplateBuilder.h). Each flip removes a
+/// tet, so there are fewer flips than tets; the tets stay positive (checked exactly) and fill
+/// the same solid: the three tets around edge ab are its whole star, so the line through a and b
+/// meets the triangle cde of the other corners inside, and when a and b lie on opposite sides of
+/// its plane the segment does, and cdea and cdeb fill the star. Edges of the layout's triangles
+/// are never flipped (the boundary stays the layout). Returns the number of flips.
+Id flipThreeToTwo(const StraightLayout& layout, std::vector<Tet>& tets)
+{
+  std::set<EdgeVertices> boundaryEdges;
+  for (const Triangle& t : layout.triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      boundaryEdges.insert({ std::min(t[k], t[(k + 1) % 3]), std::max(t[k], t[(k + 1) % 3]) });
+    }
+  }
+  const auto orient = [&](Id a, Id b, Id c, Id d)
+  {
+    return orientation(
+      layout.positions[a], layout.positions[b], layout.positions[c], layout.positions[d]);
+  };
+  Id flips = 0;
+  for (bool flipped = true; flipped;)
+  {
+    flipped = false;
+    std::map<EdgeVertices, std::vector<std::size_t>> star; // interior edge -> its tets
+    for (std::size_t i = 0; i < tets.size(); ++i)
+    {
+      for (int a = 0; a < 4; ++a)
+      {
+        for (int b = a + 1; b < 4; ++b)
+        {
+          const EdgeVertices edge{ std::min(tets[i][a], tets[i][b]),
+            std::max(tets[i][a], tets[i][b]) };
+          if (!boundaryEdges.count(edge))
+          {
+            star[edge].push_back(i);
+          }
+        }
+      }
+    }
+    for (const auto& [edge, around] : star)
+    {
+      if (around.size() != 3)
+      {
+        continue;
+      }
+      std::set<Id> others;
+      for (std::size_t i : around)
+      {
+        for (Id v : tets[i])
+        {
+          if (v != edge[0] && v != edge[1])
+          {
+            others.insert(v);
+          }
+        }
+      }
+      const std::vector<Id> r(others.begin(), others.end());
+      if (r.size() != 3 ||
+          orient(r[0], r[1], r[2], edge[0]) * orient(r[0], r[1], r[2], edge[1]) >= 0)
+      {
+        continue;
+      }
+      // Corners ordered so that each new tet is positive (VTK's orientation, as readTets makes).
+      const int side = orient(r[0], r[1], r[2], edge[0]);
+      const Tet first =
+        side > 0 ? Tet{ r[0], r[1], r[2], edge[0] } : Tet{ r[1], r[0], r[2], edge[0] };
+      const Tet second =
+        side > 0 ? Tet{ r[1], r[0], r[2], edge[1] } : Tet{ r[0], r[1], r[2], edge[1] };
+      std::vector<Tet> kept;
+      for (std::size_t i = 0; i < tets.size(); ++i)
+      {
+        if (std::find(around.begin(), around.end(), i) == around.end())
+        {
+          kept.push_back(tets[i]);
+        }
+      }
+      kept.push_back(first);
+      kept.push_back(second);
+      tets = std::move(kept);
+      ++flips;
+      flipped = true;
+      break; // the stars changed
+    }
+  }
+  return flips;
+}
 } // namespace
 
-LayoutTetrahedralization tetrahedralizeLayout(const AnchorLayout& input)
+LayoutTetrahedralization tetrahedralizeLayout(const AnchorLayout& input, bool fewestCells)
 {
   LayoutTetrahedralization result;
   StraightLayout layout;
@@ -469,6 +558,10 @@ LayoutTetrahedralization tetrahedralizeLayout(const AnchorLayout& input)
   if (error.empty())
   {
     error = readTets(out, layout, tets);
+  }
+  if (error.empty() && fewestCells)
+  {
+    result.flips = flipThreeToTwo(layout, tets);
   }
   if (error.empty())
   {

@@ -25,6 +25,7 @@ struct LayoutTetrahedralization
 {
   std::string error; ///< empty on success; else which faces/anchors are at fault and what to do
   TemplateComplex psi;
+  Id flips = 0; ///< 3-2 flips made (fewestCells)
 };
 
 /// Straightens the layout into a triangle mesh on the anchor positions and builds its
@@ -37,7 +38,12 @@ struct LayoutTetrahedralization
 /// libtet 1.5 aborts the process on such input when it needs Steiner points. The template's
 /// points are the anchors in ascending id order, so the result does not depend on the layout's
 /// order.
-LayoutTetrahedralization tetrahedralizeLayout(const AnchorLayout& layout);
+/// With `fewestCells`, TetGen's tetrahedralization is then reduced by 3-2 flips while any interior
+/// edge has exactly three tets around it and the segment between its ends crosses the triangle
+/// of their other corners (two tets for the three: one cell fewer, and three faces fewer at each
+/// of the edge's ends). buildTemplate asks for it on a convex realization, whose dome shape TetGen
+/// tetrahedralizes with many thin cells (see TemplateFromModel.cxx).
+LayoutTetrahedralization tetrahedralizeLayout(const AnchorLayout& layout, bool fewestCells = false);
 
 /// Checks a user-given template against a model: same anchor ids; surface anchors of the model
 /// are boundary anchors of the template and interior anchors interior ones; the template's

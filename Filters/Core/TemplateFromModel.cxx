@@ -204,10 +204,19 @@ TemplateBuildResult buildTemplate(const ModelComplex& base, const ProgressCallba
   const bool sphere = layout.layout.triangles.size() + 4 == 2 * layout.layout.surfaceAnchors.size();
   if (sphere && layout.layout.interiorAnchors.empty())
   {
+    // The dome of the convex realization is flat and its anchors crowd towards the middle
+    // (Tutte), so TetGen's tetrahedralization of it has many thin cells and anchors at many
+    // faces: on homer's random seed 8 (26 anchors, benchmark, 2026-12-24) 55 cells and 45
+    // template faces at anchor 2, where the construction's refinements crowded until both models
+    // stopped at the tet bound in every attempt (about 300 s each). Reduced by 3-2 flips
+    // (tetrahedralizeLayout's fewestCells) it has 34 cells and at most 27 faces at an anchor, and
+    // both models decompose in the first attempt (1.10M and 1.26M tets, 48 s and 63 s of
+    // patches, the full oracle passing). The straight layout's tetrahedralization follows the
+    // model's shape and is kept as TetGen makes it (its effect there is not measured yet).
     AnchorLayout convex = layout.layout;
     if (realizeConvexly(convex))
     {
-      LayoutTetrahedralization convexTets = tetrahedralizeLayout(convex);
+      LayoutTetrahedralization convexTets = tetrahedralizeLayout(convex, true);
       if (convexTets.error.empty())
       {
         result.psi = std::move(convexTets.psi);

@@ -370,4 +370,36 @@ TEST(ConvexRealization, RescuesACurledHomerLayout)
   ASSERT_TRUE(realizeConvexly(convex));
   expectConvexWithOutwardFaces(convex);
   expectBoundaryDecomposed(model, built.psi);
+  // The template is TetGen's tetrahedralization of the convex realization reduced by 3-2 flips:
+  // the same boundary (the layout's triangles), far fewer cells, and no anchor at as many faces
+  // as TetGen's left at anchor 2 (where the construction's refinements crowded).
+  const LayoutTetrahedralization asTetGenMadeIt = tetrahedralizeLayout(convex);
+  const LayoutTetrahedralization flipped = tetrahedralizeLayout(convex, true);
+  ASSERT_EQ(asTetGenMadeIt.error, "");
+  ASSERT_EQ(flipped.error, "");
+  EXPECT_EQ(asTetGenMadeIt.flips, 0);
+  EXPECT_GT(flipped.flips, 0);
+  EXPECT_EQ(flipped.psi.cellFaces.size() + static_cast<std::size_t>(flipped.flips),
+    asTetGenMadeIt.psi.cellFaces.size()); // each flip: two tets for three
+  EXPECT_EQ(built.psi.cellFaces.size(), flipped.psi.cellFaces.size());
+  const auto mostFacesAtAnAnchor = [](const TemplateComplex& psi)
+  {
+    std::map<Id, int> count;
+    int most = 0;
+    for (const Triangle& face : psi.faces)
+    {
+      for (Id anchor : face)
+      {
+        most = std::max(most, ++count[anchor]);
+      }
+    }
+    return most;
+  };
+  EXPECT_LT(mostFacesAtAnAnchor(flipped.psi), mostFacesAtAnAnchor(asTetGenMadeIt.psi) - 10);
+  std::size_t boundaryFaces = 0;
+  for (Id f = 0; f < static_cast<Id>(flipped.psi.faces.size()); ++f)
+  {
+    boundaryFaces += flipped.psi.isBoundaryFace(f) ? 1 : 0;
+  }
+  EXPECT_EQ(boundaryFaces, convex.triangles.size());
 }
