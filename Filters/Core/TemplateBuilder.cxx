@@ -460,7 +460,9 @@ Id flipThreeToTwo(const StraightLayout& layout, std::vector<Tet>& tets)
   for (bool flipped = true; flipped;)
   {
     flipped = false;
-    std::map<EdgeVertices, std::vector<std::size_t>> star; // interior edge -> its tets
+    // Interior edge (by its ends' anchor ids, so that the flips visit the edges in the same
+    // order whatever the layout's order) -> its ends as points and its tets.
+    std::map<EdgeVertices, std::pair<EdgeVertices, std::vector<std::size_t>>> star;
     for (std::size_t i = 0; i < tets.size(); ++i)
     {
       for (int a = 0; a < 4; ++a)
@@ -471,13 +473,19 @@ Id flipThreeToTwo(const StraightLayout& layout, std::vector<Tet>& tets)
             std::max(tets[i][a], tets[i][b]) };
           if (!boundaryEdges.count(edge))
           {
-            star[edge].push_back(i);
+            const Id idA = layout.anchorIds[edge[0]], idB = layout.anchorIds[edge[1]];
+            auto& entry = star[{ std::min(idA, idB), std::max(idA, idB) }];
+            entry.first = edge;
+            entry.second.push_back(i);
           }
         }
       }
     }
-    for (const auto& [edge, around] : star)
+    for (const auto& [ids, entry] : star)
     {
+      (void)ids;
+      const EdgeVertices& edge = entry.first;
+      const std::vector<std::size_t>& around = entry.second;
       if (around.size() != 3)
       {
         continue;
@@ -493,7 +501,9 @@ Id flipThreeToTwo(const StraightLayout& layout, std::vector<Tet>& tets)
           }
         }
       }
-      const std::vector<Id> r(others.begin(), others.end());
+      std::vector<Id> r(others.begin(), others.end());
+      std::sort(
+        r.begin(), r.end(), [&](Id p, Id q) { return layout.anchorIds[p] < layout.anchorIds[q]; });
       if (r.size() != 3 ||
           orient(r[0], r[1], r[2], edge[0]) * orient(r[0], r[1], r[2], edge[1]) >= 0)
       {
@@ -522,6 +532,47 @@ Id flipThreeToTwo(const StraightLayout& layout, std::vector<Tet>& tets)
     }
   }
   return flips;
+}
+
+/// Every face of two cells has them on opposite sides (their fourth corners strictly on either
+/// side of its plane, exact orientation). With positive tets, at most two cells per face and a
+/// boundary equal to a crossing-free layout, that makes the tets an embedding: a flip or a
+/// TetGen output with overlapping tets would pass every other check (a 3-2 flip keeps the Euler
+/// characteristic).
+std::string checkCellsOnBothSides(const TemplateComplex& psi)
+{
+  for (Id f = 0; f < static_cast<Id>(psi.faces.size()); ++f)
+  {
+    if (psi.FaceCells[f].size() != 2)
+    {
+      continue;
+    }
+    const Triangle& t = psi.faces[f];
+    int sides[2] = { 0, 0 };
+    for (int k = 0; k < 2; ++k)
+    {
+      const Id c = psi.FaceCells[f][k];
+      for (Id g : psi.cellFaces[c])
+      {
+        for (Id anchor : psi.faces[g])
+        {
+          if (anchor != t[0] && anchor != t[1] && anchor != t[2])
+          {
+            sides[k] = orientation(psi.anchorPosition(t[0]),
+              psi.anchorPosition(t[1]),
+              psi.anchorPosition(t[2]),
+              psi.anchorPosition(anchor));
+          }
+        }
+      }
+    }
+    if (sides[0] * sides[1] >= 0)
+    {
+      return "the cells of face (" + std::to_string(t[0]) + "," + std::to_string(t[1]) + "," +
+             std::to_string(t[2]) + ") lie on the same side of it: the tetrahedralization overlaps";
+    }
+  }
+  return {};
 }
 } // namespace
 
@@ -574,6 +625,10 @@ LayoutTetrahedralization tetrahedralizeLayout(const AnchorLayout& input, bool fe
   if (error.empty())
   {
     error = checkEulerCharacteristic(result.psi, layout);
+  }
+  if (error.empty())
+  {
+    error = checkCellsOnBothSides(result.psi);
   }
   if (!error.empty())
   {

@@ -36,8 +36,10 @@ struct LayoutTetrahedralization
 /// Euler characteristic matches. Failures name the faces or anchors at fault and say what to add.
 /// A non-convex layout with (nearly) coplanar neighbouring faces is refused before TetGen runs:
 /// libtet 1.5 aborts the process on such input when it needs Steiner points. The template's
-/// points are the anchors in ascending id order, so the result does not depend on the layout's
-/// order.
+/// points are the anchors in ascending id order (TetGen's tetrahedralization of a nearly
+/// degenerate input may still depend on the layout's order). Every interior face must have its
+/// two cells on opposite sides (exact orientation): with the positive tets, the boundary equal to
+/// the layout and its straight embedding free of crossings, that makes the tets an embedding.
 /// With `fewestCells`, TetGen's tetrahedralization is then reduced by 3-2 flips while any interior
 /// edge has exactly three tets around it and the segment between its ends crosses the triangle
 /// of their other corners (two tets for the three: one cell fewer, and three faces fewer at each

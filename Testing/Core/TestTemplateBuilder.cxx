@@ -327,6 +327,58 @@ TEST(TetrahedralizeLayout, CubeCorners)
   EXPECT_LE(result.psi.cellFaces.size(), 6u);
 }
 
+/// A double pyramid over a triangle at z = 0 with apexes at z = `bottom` (index 0) and z = `top`
+/// (index 1), outward faces; ids 0..4 (the ring is 2, 3, 4).
+AnchorLayout triangularBipyramid(double bottom, double top)
+{
+  std::vector<Vec3> points = { { 0, 0, bottom }, { 0, 0, top } };
+  std::vector<Triangle> faces;
+  for (Id k = 0; k < 3; ++k)
+  {
+    points.push_back({ std::cos(2 * Pi * k / 3), std::sin(2 * Pi * k / 3), 0 });
+    faces.push_back({ 1, 2 + k, 2 + (k + 1) % 3 });
+    faces.push_back({ 0, 2 + (k + 1) % 3, 2 + k });
+  }
+  return layoutOf(points, faces);
+}
+
+// fewestCells' 3-2 flips (TemplateBuilder.h): the flat double pyramid is three tets around its
+// axis as TetGen makes it (the apexes are close); one flip leaves the two pyramids, and the
+// result is still a template of the layout (positive tets, boundary = layout, cells on both sides
+// of every interior face).
+TEST(TetrahedralizeLayout, FewestCellsFlipsTheFlatBipyramidsAxisAway)
+{
+  const AnchorLayout layout = triangularBipyramid(-0.5, 0.5);
+  const LayoutTetrahedralization asMade = tetrahedralizeLayout(layout);
+  expectTemplateOf(layout, asMade);
+  ASSERT_EQ(asMade.psi.cellFaces.size(), 3u);
+  EXPECT_NE(asMade.psi.edgeId(0, 1), InvalidId); // the axis
+  const LayoutTetrahedralization flipped = tetrahedralizeLayout(layout, true);
+  expectTemplateOf(layout, flipped);
+  EXPECT_EQ(flipped.flips, 1);
+  EXPECT_EQ(flipped.psi.cellFaces.size(), 2u);
+  EXPECT_EQ(flipped.psi.edgeId(0, 1), InvalidId);
+  EXPECT_NE(flipped.psi.faceId(2, 3, 4), InvalidId); // the ring triangle, now inside
+}
+
+// An edge with three tets around it is not flipped when its ends lie on the same side of the
+// triangle of the other corners: here the top apex (0, 0, 2) and an interior anchor (0, 0, 1)
+// above the ring, the bottom apex below. Flipped anyway, the two new tets would overlap the
+// others (the check of cells on both sides of every face refuses that).
+TEST(TetrahedralizeLayout, FewestCellsKeepsAnEdgeWhoseEndsAreOnOneSide)
+{
+  AnchorLayout layout = triangularBipyramid(-1.0, 2.0);
+  layout.interiorAnchors.push_back({ 5, { 0, 0, 1 } });
+  const LayoutTetrahedralization asMade = tetrahedralizeLayout(layout);
+  expectTemplateOf(layout, asMade);
+  ASSERT_NE(asMade.psi.edgeId(1, 5), InvalidId);
+  EXPECT_EQ(asMade.psi.facesAroundEdge(asMade.psi.edgeId(1, 5)).size(), 3u);
+  const LayoutTetrahedralization flipped = tetrahedralizeLayout(layout, true);
+  expectTemplateOf(layout, flipped);
+  EXPECT_EQ(flipped.flips, 0);
+  EXPECT_EQ(flipped.psi.cellFaces.size(), asMade.psi.cellFaces.size());
+}
+
 TEST(TetrahedralizeLayout, CubeCornersWithCentreAnchor)
 {
   AnchorLayout layout = cubeLayout();
