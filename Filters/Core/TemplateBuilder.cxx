@@ -551,18 +551,14 @@ std::string checkCellsOnBothSides(const TemplateComplex& psi)
     int sides[2] = { 0, 0 };
     for (int k = 0; k < 2; ++k)
     {
-      const Id c = psi.FaceCells[f][k];
-      for (Id g : psi.cellFaces[c])
+      for (Id anchor : psi.cellAnchors[psi.FaceCells[f][k]]) // its four corners
       {
-        for (Id anchor : psi.faces[g])
+        if (anchor != t[0] && anchor != t[1] && anchor != t[2])
         {
-          if (anchor != t[0] && anchor != t[1] && anchor != t[2])
-          {
-            sides[k] = orientation(psi.anchorPosition(t[0]),
-              psi.anchorPosition(t[1]),
-              psi.anchorPosition(t[2]),
-              psi.anchorPosition(anchor));
-          }
+          sides[k] = orientation(psi.anchorPosition(t[0]),
+            psi.anchorPosition(t[1]),
+            psi.anchorPosition(t[2]),
+            psi.anchorPosition(anchor));
         }
       }
     }
