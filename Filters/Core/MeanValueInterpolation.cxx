@@ -201,6 +201,10 @@ void MeanValueInterpolator::computeMoments(Node& node) const
   {
     channel.fill(0.0);
   }
+  // T[channel][i][jk], jk over the symmetric pairs 00 01 02 11 12 22.
+  std::array<std::array<std::array<double, 6>, 3>, 4> third{};
+  constexpr int PairRow[6] = { 0, 0, 0, 1, 1, 2 };
+  constexpr int PairColumn[6] = { 0, 1, 2, 1, 2, 2 };
   for (Id k = node.firstTriangle; k < node.firstTriangle + node.triangleCount; ++k)
   {
     const Triangle& v = this->Triangles[this->Order[k]];
@@ -226,6 +230,32 @@ void MeanValueInterpolator::computeMoments(Node& node) const
       const Vec3 fy = (1.0 / 12.0) * (f[0] * *p[0] + f[1] * *p[1] + f[2] * *p[2] + fSum * pointSum);
       const Vec3 fOffset = fy - (fSum / 3.0) * node.centre; // mean of f (y - centre)
       m.first[channel] = m.first[channel] + (fSum / 3.0) * areaNormal;
+      // Per unit area, the mean of f d_j d_k (three linear functions, d = y - centre) from
+      // the integrals of the barycentric monomials, int l_a l_b l_c = A / 60 (1 + [a = b] +
+      // [b = c] + [a = c] + 2 [a = b = c]): with D = sum d_a, G = sum f_a d_a it is
+      // (fSum D_j D_k + G_j D_k + D_j G_k + fSum sum d_aj d_ak + 2 sum f_a d_aj d_ak) / 60.
+      std::array<Vec3, 3> d;
+      Vec3 dSum{ 0, 0, 0 }, fd{ 0, 0, 0 };
+      for (int i = 0; i < 3; ++i)
+      {
+        d[i] = *p[i] - node.centre;
+        dSum = dSum + d[i];
+        fd = fd + f[i] * d[i];
+      }
+      for (int pair = 0; pair < 6; ++pair)
+      {
+        const int j = PairRow[pair], k = PairColumn[pair];
+        double mean = fSum * dSum[j] * dSum[k] + fd[j] * dSum[k] + dSum[j] * fd[k];
+        for (int a = 0; a < 3; ++a)
+        {
+          mean += (fSum + 2.0 * f[a]) * d[a][j] * d[a][k];
+        }
+        mean /= 60.0;
+        for (int i = 0; i < 3; ++i)
+        {
+          third[channel][i][pair] += areaNormal[i] * mean;
+        }
+      }
       for (int a = 0; a < 3; ++a)
       {
         for (int b = 0; b < 3; ++b)
@@ -234,6 +264,28 @@ void MeanValueInterpolator::computeMoments(Node& node) const
         }
       }
     }
+  }
+  // The reductions the evaluation reads (see the header's Moments).
+  constexpr int PairOf[3][3] = { { 0, 1, 2 }, { 1, 3, 4 }, { 2, 4, 5 } };
+  for (int channel = 0; channel < 4; ++channel)
+  {
+    const auto& t = third[channel];
+    const auto at = [&](int i, int j, int k) { return t[i][PairOf[j][k]]; };
+    for (int k = 0; k < 3; ++k)
+    {
+      m.thirdTrace[channel][k] =
+        2.0 * (at(0, 0, k) + at(1, 1, k) + at(2, 2, k)) + (at(k, 0, 0) + at(k, 1, 1) + at(k, 2, 2));
+    }
+    m.thirdCubic[channel] = { at(0, 0, 0),
+      at(1, 1, 1),
+      at(2, 2, 2),
+      2.0 * at(0, 0, 1) + at(1, 0, 0),
+      2.0 * at(0, 0, 2) + at(2, 0, 0),
+      2.0 * at(1, 0, 1) + at(0, 1, 1),
+      2.0 * at(1, 1, 2) + at(2, 1, 1),
+      2.0 * at(2, 0, 2) + at(0, 2, 2),
+      2.0 * at(2, 1, 2) + at(1, 2, 2),
+      2.0 * (at(0, 1, 2) + at(1, 0, 2) + at(2, 0, 1)) };
   }
 }
 
@@ -254,8 +306,9 @@ bool MeanValueInterpolator::interpolate(const Vec3& x, Vec3& value, double* weig
     const double r2 = dot(r, r);
     if (node.radius * node.radius < this->OpeningRatio * this->OpeningRatio * r2)
     {
-      // Far: the kernel g(y) = (y - x) / |y - x|^4 about the centre, g(c) + J (y - c) with
-      // J = I / |r|^4 - 4 r r^T / |r|^6, integrated against n f over the cluster's triangles.
+      // Far: the kernel g(y) = (y - x) / |y - x|^4 about the centre, g(c) + J (y - c) +
+      // (1/2) H (y - c)^2 with J = I / |r|^4 - 4 r r^T / |r|^6 and H below, integrated against
+      // n f over the cluster's triangles.
       const double inverse4 = 1.0 / (r2 * r2);
       const Vec3 g = inverse4 * r;
       std::array<double, 4> channels;
@@ -269,7 +322,19 @@ bool MeanValueInterpolator::interpolate(const Vec3& x, Vec3& value, double* weig
           rPr += r[a] * (P[3 * a] * r[0] + P[3 * a + 1] * r[1] + P[3 * a + 2] * r[2]);
         }
         // Twice the integral: Ju et al.'s closed form gives twice it (measured on a far triangle).
-        channels[channel] = 2.0 * (dot(node.moments.first[channel], g) + inverse4 * (trace - 4.0 * rPr / r2));
+        // The second-order term, (1/2) H_ijk T_ijk with H_ijk the kernel's second derivatives,
+        // -4 (d_ij r_k + d_ik r_j + d_jk r_i) / |r|^6 + 24 r_i r_j r_k / |r|^8.
+        const std::array<double, 10>& c = node.moments.thirdCubic[channel];
+        const double cubic = c[0] * r[0] * r[0] * r[0] + c[1] * r[1] * r[1] * r[1] +
+                             c[2] * r[2] * r[2] * r[2] + c[3] * r[0] * r[0] * r[1] +
+                             c[4] * r[0] * r[0] * r[2] + c[5] * r[1] * r[1] * r[0] +
+                             c[6] * r[1] * r[1] * r[2] + c[7] * r[2] * r[2] * r[0] +
+                             c[8] * r[2] * r[2] * r[1] + c[9] * r[0] * r[1] * r[2];
+        const double inverse6 = inverse4 / r2;
+        channels[channel] =
+          2.0 * (dot(node.moments.first[channel], g) + inverse4 * (trace - 4.0 * rPr / r2) -
+                  2.0 * inverse6 * dot(node.moments.thirdTrace[channel], r) +
+                  12.0 * inverse6 / r2 * cubic);
       }
       denominator += channels[0];
       numerator = numerator + Vec3{ channels[1], channels[2], channels[3] };

@@ -13,9 +13,10 @@
 // Decisions:
 // - Near triangles exactly (Ju et al.'s closed form, with their cases for x on a triangle, on its
 //   plane outside it and at a vertex); a cluster of triangles seen from x under a small angle
-//   (its radius over its distance below `openingRatio`) by the first two terms of the kernel's Taylor
-//   expansion about the cluster's centre: a moment vector and a moment matrix per channel
-//   (1, f_x, f_y, f_z), whose error falls as the square of that ratio. With openingRatio = 0
+//   (its radius over its distance below `openingRatio`) by the first three terms of the
+//   kernel's Taylor expansion about the cluster's centre: per channel (1, f_x, f_y, f_z) a
+//   moment vector, a moment matrix and the third moments (reduced to a vector and a cubic
+//   form's ten coefficients), whose error falls as the cube of that ratio. With openingRatio = 0
 //   every triangle is exact, and the result agrees with vtkMeanValueCoordinatesInterpolator to
 //   rounding (tested).
 // - Why not VTK's vtkMeanValueCoordinatesInterpolator (which the issue names): it sums every
@@ -24,13 +25,27 @@
 //   eight's source image (48 anchors, 703k tets) 41-67 s; with this tree the eight's takes 8.5 s
 //   (the same machine and load). Per point on a 28,738-triangle hand surface: 3.4 ms for VTK's
 //   kind of exact sum as first written here, 2.2 ms with the sines from the half-chords (no
-//   trigonometric calls but the three arcsines), 78 us with the tree at the default ratio.
-// - Default openingRatio 0.2, measured on that hand surface with non-linear values spanning
-//   about 3 units, against the exact sum: largest error 1.5e-4 / 6.2e-4 / 1.4e-3 / 2.8e-3 at
-//   ratios 0.1 / 0.15 / 0.2 / 0.25 (mean 2e-5 to 2.5e-4), at 305 / 135 / 78 / 53 us per point.
-//   The domain image is untangled afterwards anyway; on cube -> larger sphere the counts of
-//   inverted MVC tets (903 / 252 against 904 / 253 exact) and the warp's L2 stretch (1.07765 /
-//   3.55265 against 1.07763 / 3.55264) do not change measurably.
+//   trigonometric calls but the three arcsines), 78 us with the tree at the old default ratio
+//   (0.2, first order).
+// - Default openingRatio 0.35 with the second-order term (2026-12-24). Measured on a TetGen mesh
+//   of the hand (TestMeanValueInterpolation's) with non-linear values spanning about 3 units,
+//   against the exact sum: the largest error over 1,000 inside points, and the time per point.
+//     ratio                     0.2     0.25    0.3     0.35    0.4     0.5
+//     first order (before)      7.7e-4  1.8e-3  2.8e-3  4.6e-3  7.3e-3  1.3e-2
+//     us per point              100     68      49      38      30      19
+//     with the second order     5.1e-5  1.2e-4  2.3e-4  5.1e-4  9.2e-4  2.4e-3
+//     us per point              111     75      56      42      34      22
+//   So 0.35 is both more accurate than the old default (0.2, first order) and 2.4 times
+//   faster. In the MVC warp (the hand with 21 anchors into its bent copy, 503k / 598k tets,
+//   stretched; two threads), the two domain images' mean value coordinates took 1.84 + 2.44 s
+//   before and 1.09 + 1.43 s after. Their inverted tets went 2,125 / 2,631 -> 2,127 / 2,629,
+//   and the warp's L2 stretch mean 1.05342 -> 1.05333. On the eight with 48 anchors into its
+//   copy bent by 0.6 rad (213k / 207k tets): 0.64 + 0.60 s -> 0.43 + 0.40 s, L2 mean 1.16606
+//   -> 1.16443. (The composed warp's folds, and the time its untangling takes, change by
+//   chance with any change of the images: LocalUntangling.h.) Before, with the first order at
+//   0.2 against the exact sum on cube -> larger sphere, the inverted MVC tets (903 / 252
+//   against 904 / 253 exact) and the warp's L2 stretch (1.07765 / 3.55265 against 1.07763 /
+//   3.55264) did not change measurably.
 // - Tree: a bounding-volume tree over the triangles (median split of their centroids along the
 //   longest axis, leaves of at most 8 triangles), each node with its centre (the area-weighted
 //   centroid of its triangles), its radius (the farthest triangle vertex from the centre) and
@@ -51,7 +66,7 @@ namespace crossvol
 class MeanValueInterpolator
 {
 public:
-  static constexpr double DefaultOpeningRatio = 0.2;
+  static constexpr double DefaultOpeningRatio = 0.35;
 
   /// A closed surface: `triangles` over `points`, consistently oriented (either way), and one
   /// value per point.
@@ -71,6 +86,13 @@ private:
   {
     std::array<Vec3, 4> first;                  ///< per channel: sum of n_T * integral of f over T
     std::array<std::array<double, 9>, 4> second; ///< per channel: sum of n_T (integral of f (y - c))^T, row-major
+    /// Per channel, the third moments T_ijk = sum of n_i integral of f (y - c)_j (y - c)_k,
+    /// reduced to what the kernel's second-order term reads: T_iik summed over i twice plus
+    /// T_ijj summed over j (a vector), and the ten coefficients of the cubic form r_i r_j r_k
+    /// T_ijk (order: r0^3, r1^3, r2^3, r0^2 r1, r0^2 r2, r1^2 r0, r1^2 r2, r2^2 r0, r2^2 r1,
+    /// r0 r1 r2).
+    std::array<Vec3, 4> thirdTrace;
+    std::array<std::array<double, 10>, 4> thirdCubic;
   };
   struct Node
   {

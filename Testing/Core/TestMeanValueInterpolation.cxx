@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // MeanValueInterpolator on the hand (a non-convex closed surface): the exact sum reproduces
 // linear functions (the linear precision of mean value coordinates), the tree stays within its
-// bound of the exact sum and its error falls faster than linearly with the opening ratio, and
+// bound of the exact sum and its error falls with the cube of the opening ratio, and
 // points on the surface get the surface's values.
 #include "MeanValueInterpolation.h"
 #include "TestMeshes.h"
@@ -110,24 +110,24 @@ TEST(MeanValueInterpolation, TheTreeStaysCloseToTheExactSum)
   const std::vector<Vec3> values = curvedValues(hand.surface);
   const MeanValueInterpolator tree(hand.surface.points, hand.surface.triangles, values);
   EXPECT_GT(tree.numberOfNodes(), 100u);
-  // The values span about 3 units; the default ratio keeps the tree within 2e-3 of the exact
-  // sum (measured 1.4e-3 on a finer mesh of the hand, mean 1.4e-4).
+  // The values span about 3 units; the default ratio keeps the tree within 1e-3 of the exact
+  // sum (measured 5.1e-4; 7.7e-4 with the first-order term alone at its old default, 0.2).
   const double error = largestTreeError(hand, values, MeanValueInterpolator::DefaultOpeningRatio);
-  EXPECT_LT(error, 2e-3);
+  EXPECT_LT(error, 1e-3);
   EXPECT_GT(error, 0); // the tree is used
 }
 
-TEST(MeanValueInterpolation, TheTreesErrorFallsWithTheSquareOfTheRatio)
+TEST(MeanValueInterpolation, TheTreesErrorFallsWithTheCubeOfTheRatio)
 {
-  // With the moment matrices (the kernel's first-order term) the error falls like the ratio
-  // squared: a quarter of the ratio must give well under a quarter of the error (with the
-  // moment vectors alone it would fall only linearly).
+  // With the third moments (the kernel's second-order term) the error falls like the ratio
+  // cubed: a quarter of the ratio must give under 1/150 of the error. Measured 6.0e-3 at 0.6
+  // and 1.2e-5 at 0.15 (1/508); with the first-order term alone 1.95e-2 and 3.5e-4 (1/56).
   const HandCase& hand = handCase();
   const std::vector<Vec3> values = curvedValues(hand.surface);
   const double coarse = largestTreeError(hand, values, 0.6);
   const double fine = largestTreeError(hand, values, 0.15);
   EXPECT_GT(coarse, 0);
-  EXPECT_LT(fine, coarse / 8) << "coarse " << coarse << ", fine " << fine;
+  EXPECT_LT(fine, coarse / 150) << "coarse " << coarse << ", fine " << fine;
 }
 
 TEST(MeanValueInterpolation, PointsOnTheSurfaceGetItsValues)
