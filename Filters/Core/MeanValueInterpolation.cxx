@@ -244,11 +244,12 @@ void MeanValueInterpolator::computeMoments(Node& node) const
       }
       for (int pair = 0; pair < 6; ++pair)
       {
-        const int j = PairRow[pair], k = PairColumn[pair];
-        double mean = fSum * dSum[j] * dSum[k] + fd[j] * dSum[k] + dSum[j] * fd[k];
+        const int row = PairRow[pair], column = PairColumn[pair];
+        double mean =
+          fSum * dSum[row] * dSum[column] + fd[row] * dSum[column] + dSum[row] * fd[column];
         for (int a = 0; a < 3; ++a)
         {
-          mean += (fSum + 2.0 * f[a]) * d[a][j] * d[a][k];
+          mean += (fSum + 2.0 * f[a]) * d[a][row] * d[a][column];
         }
         mean /= 60.0;
         for (int i = 0; i < 3; ++i)
@@ -330,11 +331,13 @@ bool MeanValueInterpolator::interpolate(const Vec3& x, Vec3& value, double* weig
                              c[4] * r[0] * r[0] * r[2] + c[5] * r[1] * r[1] * r[0] +
                              c[6] * r[1] * r[1] * r[2] + c[7] * r[2] * r[2] * r[0] +
                              c[8] * r[2] * r[2] * r[1] + c[9] * r[0] * r[1] * r[2];
-        const double inverse6 = inverse4 / r2;
+        // One factor 1 / |r|^4 for every term, so that the range of scales stays that of
+        // 1 / |r|^4 (about 1e-77 to 1e77 for |r|), not of 1 / |r|^8.
         channels[channel] =
-          2.0 * (dot(node.moments.first[channel], g) + inverse4 * (trace - 4.0 * rPr / r2) -
-                  2.0 * inverse6 * dot(node.moments.thirdTrace[channel], r) +
-                  12.0 * inverse6 / r2 * cubic);
+          2.0 * (dot(node.moments.first[channel], g) +
+                  inverse4 *
+                    (trace - 4.0 * rPr / r2 - 2.0 * dot(node.moments.thirdTrace[channel], r) / r2 +
+                      12.0 * cubic / (r2 * r2)));
       }
       denominator += channels[0];
       numerator = numerator + Vec3{ channels[1], channels[2], channels[3] };

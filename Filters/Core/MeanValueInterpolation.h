@@ -26,10 +26,11 @@
 //   (the same machine and load). Per point on a 28,738-triangle hand surface: 3.4 ms for VTK's
 //   kind of exact sum as first written here, 2.2 ms with the sines from the half-chords (no
 //   trigonometric calls but the three arcsines), 78 us with the tree at the old default ratio
-//   (0.2, first order).
+//   (0.2, first order; on the 17,280-triangle hand below, 100 us).
 // - Default openingRatio 0.35 with the second-order term (2026-12-24). Measured on a TetGen mesh
-//   of the hand (TestMeanValueInterpolation's) with non-linear values spanning about 3 units,
-//   against the exact sum: the largest error over 1,000 inside points, and the time per point.
+//   of the hand (TestMeanValueInterpolation's, 17,280 triangles) with non-linear values spanning
+//   about 3 units, against the exact sum: the largest error over its 1,534 inside points, and
+//   the time per point.
 //     ratio                     0.2     0.25    0.3     0.35    0.4     0.5
 //     first order (before)      7.7e-4  1.8e-3  2.8e-3  4.6e-3  7.3e-3  1.3e-2
 //     us per point              100     68      49      38      30      19
@@ -51,6 +52,10 @@
 //   centroid of its triangles), its radius (the farthest triangle vertex from the centre) and
 //   its moments. Built once per surface and read-only after that, so points are evaluated in
 //   parallel. Ju et al.'s closed form gives twice the integral above, so the moments count twice.
+//   Each node's moments are summed from its own triangles (O(n log n) for the tree): with the
+//   third moments a node takes 848 bytes instead of 432 and a tree of 88,928 triangles builds
+//   in 334 ms instead of 134 (a reviewer's measurement), which the warp's figures above
+//   include. Moments combined from the children's would build it in O(n); not worth it yet.
 // - A triangle seen edge-on from x (|det(u_0, u_1, u_2)| < 1e-12 for the unit directions to its
 //   corners, x not on it) adds nothing: there Ju et al.'s formula divides rounding noise by a
 //   vanishing s_i (on the eight one such triangle gave a weight sum of -2.8e10 where VTK's
@@ -87,8 +92,8 @@ private:
     std::array<Vec3, 4> first;                  ///< per channel: sum of n_T * integral of f over T
     std::array<std::array<double, 9>, 4> second; ///< per channel: sum of n_T (integral of f (y - c))^T, row-major
     /// Per channel, the third moments T_ijk = sum of n_i integral of f (y - c)_j (y - c)_k,
-    /// reduced to what the kernel's second-order term reads: T_iik summed over i twice plus
-    /// T_ijj summed over j (a vector), and the ten coefficients of the cubic form r_i r_j r_k
+    /// reduced to what the kernel's second-order term reads: the vector with components
+    /// 2 sum_i T_iik + sum_j T_kjj, and the ten coefficients of the cubic form r_i r_j r_k
     /// T_ijk (order: r0^3, r1^3, r2^3, r0^2 r1, r0^2 r2, r1^2 r0, r1^2 r2, r2^2 r0, r2^2 r1,
     /// r0 r1 r2).
     std::array<Vec3, 4> thirdTrace;

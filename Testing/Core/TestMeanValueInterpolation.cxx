@@ -1,7 +1,8 @@
 // SPDX-License-Identifier: AGPL-3.0-or-later
 // MeanValueInterpolator on the hand (a non-convex closed surface): the exact sum reproduces
 // linear functions (the linear precision of mean value coordinates), the tree stays within its
-// bound of the exact sum and its error falls with the cube of the opening ratio, and
+// bound of the exact sum, its error falls faster with the opening ratio than with the
+// first-order term alone, a far cluster's error falls with the cube of its distance, and
 // points on the surface get the surface's values.
 #include "MeanValueInterpolation.h"
 #include "TestMeshes.h"
@@ -117,17 +118,80 @@ TEST(MeanValueInterpolation, TheTreeStaysCloseToTheExactSum)
   EXPECT_GT(error, 0); // the tree is used
 }
 
-TEST(MeanValueInterpolation, TheTreesErrorFallsWithTheCubeOfTheRatio)
+TEST(MeanValueInterpolation, TheTreesErrorFallsFasterWithTheSecondOrderTerm)
 {
-  // With the third moments (the kernel's second-order term) the error falls like the ratio
-  // cubed: a quarter of the ratio must give under 1/150 of the error. Measured 6.0e-3 at 0.6
-  // and 1.2e-5 at 0.15 (1/508); with the first-order term alone 1.95e-2 and 3.5e-4 (1/56).
+  // With the third moments (the kernel's second-order term) the tree's error on the hand falls
+  // faster with the ratio than with the first-order term alone: a quarter of the ratio must give
+  // under 1/150 of the error. Measured 6.0e-3 at 0.6 and 1.2e-5 at 0.15 (1/508); with the
+  // first-order term alone 1.95e-2 and 3.5e-4 (1/56). (Over many clusters at once this is a
+  // threshold from those figures, not a law; AFarCurvedClustersError... checks the order.)
   const HandCase& hand = handCase();
   const std::vector<Vec3> values = curvedValues(hand.surface);
   const double coarse = largestTreeError(hand, values, 0.6);
   const double fine = largestTreeError(hand, values, 0.15);
   EXPECT_GT(coarse, 0);
   EXPECT_LT(fine, coarse / 150) << "coarse " << coarse << ", fine " << fine;
+}
+
+TEST(MeanValueInterpolation, AFarCurvedClustersErrorFallsWithTheCubeOfItsDistance)
+{
+  // One curved patch (a paraboloid over a 4 x 4 grid, 32 triangles, radius R about 0.8) seen
+  // from far away: with a ratio near 1 the whole patch is the root cluster, so the tree's value
+  // is the Taylor expansion alone. Its error against the exact sum, relative to the sum, must
+  // fall like (R / D)^3: doubling the distance D from 16 R divides it by about 8 (4 with the
+  // first-order term alone). On a curved patch every third moment counts; on the hand, where
+  // n is nearly normal to y - c, an error in the sum_i T_iik part went unseen (a reviewer's
+  // mutation: it divides by 3-4 here).
+  std::vector<Vec3> points;
+  const int n = 4;
+  for (int j = 0; j <= n; ++j)
+  {
+    for (int i = 0; i <= n; ++i)
+    {
+      const double x = -0.5 + double(i) / n, y = -0.5 + double(j) / n;
+      points.push_back({ x, y, 0.6 * (x * x + y * y) + 0.3 * x * y });
+    }
+  }
+  std::vector<Triangle> triangles;
+  for (int j = 0; j < n; ++j)
+  {
+    for (int i = 0; i < n; ++i)
+    {
+      const Id a = j * (n + 1) + i, b = a + 1, c = a + n + 1, d = c + 1;
+      triangles.push_back({ a, b, d }); // counter-clockwise seen from +z
+      triangles.push_back({ a, d, c });
+    }
+  }
+  std::vector<Vec3> values;
+  for (const Vec3& p : points)
+  {
+    values.push_back({ 1.0 + std::sin(3 * p[0]) + p[1] * p[1],
+      2.0 + std::cos(2 * p[1]) * p[2],
+      p[0] * p[2] + std::sin(p[1]) });
+  }
+  const MeanValueInterpolator exact(points, triangles, values, 0.0);
+  const MeanValueInterpolator tree(points, triangles, values, 0.99);
+  const double radius = std::sqrt(0.5) + 0.4; // a bound of the patch's radius about its centre
+  for (const Vec3& direction : { Vec3{ 0, 0, -1 }, Vec3{ 0.3, 0.2, -1 }, Vec3{ -0.6, 0.5, -1 } })
+  {
+    // Below the patch, where n . (y - x) > 0: the weights are positive.
+    std::array<double, 2> weightError{}, numeratorError{};
+    for (int k = 0; k < 2; ++k)
+    {
+      const double d = (k == 0 ? 16.0 : 32.0) * radius;
+      const Vec3 x = (d / norm(direction)) * direction;
+      Vec3 a, b;
+      double weightA = 0, weightB = 0;
+      ASSERT_TRUE(exact.interpolate(x, a, &weightA));
+      ASSERT_TRUE(tree.interpolate(x, b, &weightB));
+      weightError[k] = std::abs(weightB - weightA) / weightA;
+      numeratorError[k] = distance(weightB * b, weightA * a) / norm(weightA * a);
+    }
+    EXPECT_GT(weightError[1], 0); // the expansion is used
+    EXPECT_GT(weightError[0], 6.0 * weightError[1]) << weightError[0] << " " << weightError[1];
+    EXPECT_GT(numeratorError[0], 6.0 * numeratorError[1])
+      << numeratorError[0] << " " << numeratorError[1];
+  }
 }
 
 TEST(MeanValueInterpolation, PointsOnTheSurfaceGetItsValues)
