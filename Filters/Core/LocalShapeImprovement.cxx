@@ -75,36 +75,73 @@ public:
                                : std::numeric_limits<double>::infinity();
   }
 
-  /// The weighted energy of v's star with v at x, +inf when a star tet is not positive, with its
-  /// gradient and Hessian with respect to x (per tet by barrierEnergyOfVertex, UntanglingEnergy.h).
-  double operator()(Id v,
-    const Eigen::Vector3d& x,
+  /// One star tet of a visited point v, as a function of v's offset `delta` from where the
+  /// visit started (J = J0 + delta n^T): D = d0 + gradD . delta exactly (a rank-one update),
+  /// s = s0 + 2 b . delta + nn |delta|^2 with b = J0 n. Why: the visit's Newton steps and line
+  /// search evaluate the star five to ten times, and recomputing each J from the positions
+  /// (and its determinant twice, and its cofactors) was most of the pass's time (perf).
+  struct StarTerm
+  {
+    double weight, d0, s0, nn;
+    Eigen::Vector3d gradD, b;
+  };
+
+  /// v's star at its current position, as StarTerms (into `terms`).
+  void prepare(Id v, std::vector<StarTerm>& terms) const
+  {
+    terms.clear();
+    const Eigen::Vector3d x = vectorOf(this->Positions[v]);
+    for (Id i = this->Star.Offsets[v]; i < this->Star.Offsets[v + 1]; ++i)
+    {
+      const Id k = this->Star.Tets[i];
+      const Eigen::Matrix3d j = this->jacobian(k, v, x);
+      const TetShape& shape = this->Shapes[k];
+      const int local = static_cast<int>(
+        std::find(this->Tets[k].begin(), this->Tets[k].end(), v) - this->Tets[k].begin());
+      const Eigen::Vector3d n = shape.n.row(local).transpose();
+      Eigen::Matrix3d cofactor;
+      for (int c = 0; c < 3; ++c)
+      {
+        cofactor.col(c) = j.col((c + 1) % 3).cross(j.col((c + 2) % 3));
+      }
+      terms.push_back(
+        { shape.weight, j.determinant(), j.squaredNorm(), n.squaredNorm(), cofactor * n, j * n });
+    }
+  }
+
+  /// The weighted energy of the star in `terms` with its point moved by delta, +inf when a star
+  /// tet is not positive, with its gradient and Hessian with respect to delta (per tet by
+  /// barrierEnergyOfInvariants, UntanglingEnergy.h).
+  double operator()(const std::vector<StarTerm>& terms,
+    const Eigen::Vector3d& delta,
     Eigen::Vector3d& gradient,
     Eigen::Matrix3d& hessian) const
   {
     double energy = 0;
     gradient.setZero();
     hessian.setZero();
-    for (Id i = this->Star.Offsets[v]; i < this->Star.Offsets[v + 1]; ++i)
+    const double deltaSquared = delta.squaredNorm();
+    for (const StarTerm& term : terms)
     {
-      const Id k = this->Star.Tets[i];
-      const Eigen::Matrix3d j = this->jacobian(k, v, x);
-      if (!(j.determinant() > 0))
+      const double d = term.d0 + term.gradD.dot(delta);
+      if (!(d > 0))
       {
         return std::numeric_limits<double>::infinity();
       }
-      const TetShape& shape = this->Shapes[k];
-      const int local = static_cast<int>(
-        std::find(this->Tets[k].begin(), this->Tets[k].end(), v) - this->Tets[k].begin());
+      const double s = term.s0 + 2.0 * term.b.dot(delta) + term.nn * deltaSquared;
       Eigen::Vector3d g;
       Eigen::Matrix3d h;
       energy +=
-        shape.weight * barrierEnergyOfVertex(j, shape.n.row(local).transpose(), this->Lambda, g, h);
-      gradient += shape.weight * g;
-      hessian += shape.weight * h;
+        term.weight *
+        barrierEnergyOfInvariants(
+          { d, s, term.nn, 2.0 * (term.b + term.nn * delta), term.gradD }, this->Lambda, g, h);
+      gradient += term.weight * g;
+      hessian += term.weight * h;
     }
     return energy;
   }
+
+  Eigen::Vector3d position(Id v) const { return vectorOf(this->Positions[v]); }
 
   bool starIsPositive(Id v, const Eigen::Vector3d& x) const
   {
@@ -166,14 +203,18 @@ struct Visit
 };
 
 /// Newton steps on v's star energy from its current position (see the header).
-Visit visit(const StarEnergy& energy, Id v, const Vec3& start, const LocalShapeOptions& options)
+Visit visit(const StarEnergy& energy, Id v, const LocalShapeOptions& options)
 {
+  // Per thread: the star's terms, reused from visit to visit (no allocation per visit).
+  thread_local std::vector<StarEnergy::StarTerm> terms;
+  energy.prepare(v, terms);
   Visit result;
-  result.position = vectorOf(start);
+  Eigen::Vector3d delta = Eigen::Vector3d::Zero();
   Eigen::Vector3d gradient;
   Eigen::Matrix3d hessian;
-  result.before = energy(v, result.position, gradient, hessian);
+  result.before = energy(terms, delta, gradient, hessian);
   result.after = result.before;
+  result.position = energy.position(v);
   if (!std::isfinite(result.before))
   {
     return result;
@@ -190,13 +231,13 @@ Visit visit(const StarEnergy& energy, Id v, const Vec3& start, const LocalShapeO
     double t = 1.0;
     for (int k = 0; k < options.lineSearchSteps && !stepped; ++k, t *= 0.5)
     {
-      const Eigen::Vector3d trial = result.position + t * direction;
+      const Eigen::Vector3d trial = delta + t * direction;
       Eigen::Vector3d trialGradient;
       Eigen::Matrix3d trialHessian;
-      const double e = energy(v, trial, trialGradient, trialHessian);
+      const double e = energy(terms, trial, trialGradient, trialHessian);
       if (std::isfinite(e) && e <= result.after + 1e-4 * t * slope)
       {
-        result.position = trial;
+        delta = trial;
         result.after = e;
         gradient = trialGradient;
         hessian = trialHessian;
@@ -208,6 +249,7 @@ Visit visit(const StarEnergy& energy, Id v, const Vec3& start, const LocalShapeO
       break;
     }
   }
+  result.position = energy.position(v) + delta;
   return result;
 }
 } // namespace
@@ -242,6 +284,41 @@ LocalShapeReport improveShapeLocally(const std::vector<Tet>& tets,
     shapesOf(tets, reference, referenceScale(tets, reference, positions));
   const TetStars star(tets, positions.size());
   const StarEnergy energy(tets, shapes, star, positions, options.lambda);
+  // Each tet's f, kept up to date: after a sweep only the tets of the points it moved are
+  // evaluated again (evaluating every tet before each sweep was a sixth of the pass's time, on
+  // one thread).
+  std::vector<double> tetValues(tets.size());
+  for (std::size_t k = 0; k < tets.size(); ++k)
+  {
+    tetValues[k] = energy.tetValue(static_cast<Id>(k));
+  }
+  std::vector<char> movedPoint(positions.size(), 0), changedTet(tets.size(), 0);
+  const auto updateValuesAround = [&](const std::vector<Id>& points)
+  {
+    std::vector<Id> changed;
+    for (Id v : points)
+    {
+      if (!movedPoint[v])
+      {
+        continue;
+      }
+      movedPoint[v] = 0;
+      for (Id i = star.Offsets[v]; i < star.Offsets[v + 1]; ++i)
+      {
+        const Id k = star.Tets[i];
+        if (!changedTet[k])
+        {
+          changedTet[k] = 1;
+          changed.push_back(k);
+        }
+      }
+    }
+    for (Id k : changed)
+    {
+      changedTet[k] = 0;
+      tetValues[k] = energy.tetValue(k);
+    }
+  };
   // The worst tets and their movable vertices, found again before each sweep.
   std::vector<char> active(positions.size(), 0);
   const auto findPoor = [&](double& worst)
@@ -251,7 +328,7 @@ LocalShapeReport improveShapeLocally(const std::vector<Tet>& tets,
     std::fill(active.begin(), active.end(), 0);
     for (std::size_t k = 0; k < tets.size(); ++k)
     {
-      const double f = energy.tetValue(static_cast<Id>(k));
+      const double f = tetValues[k];
       worst = std::max(worst, f);
       if (f > options.poorEnergy)
       {
@@ -293,13 +370,14 @@ LocalShapeReport improveShapeLocally(const std::vector<Tet>& tets,
         {
           return { 0, 1 }; // skipped (see the header)
         }
-        const Visit moved = visit(energy, v, positions[v], options);
+        const Visit moved = visit(energy, v, options);
         if (!(moved.after < moved.before && energy.starIsPositive(v, moved.position)))
         {
           settled[v] = 1;
           return { 0, 0 };
         }
         positions[v] = { moved.position[0], moved.position[1], moved.position[2] };
+        movedPoint[v] = 1; // its own flag: no other thread writes it
         settled[v] = moved.after < (1.0 - options.tolerance) * moved.before ? 0 : 1;
         return { 1, 0 };
       };
@@ -323,6 +401,7 @@ LocalShapeReport improveShapeLocally(const std::vector<Tet>& tets,
         }
       }
     }
+    updateValuesAround(sweepPoints);
     report.poorAfter = findPoor(report.worstAfter);
     if (progress && !progress(static_cast<double>(report.sweeps) / options.maxSweeps))
     {

@@ -49,6 +49,17 @@
 //   nothing. Measured on the hand with 21 anchors into its bent copy (the untangled warp,
 //   426,122 tets, 164,537 poor): 30 sweeps 8.8 -> 7.2 s, poor tets after 70,071 -> 69,813, L2
 //   stretch 1.05326 / 15,112 -> 1.05326 / 15,078.
+// - A visit's star as functions of the point's offset delta (2026-12-24): each star tet's
+//   J = J0 + delta n^T, so det J is affine in delta (a rank-one update) and |J|^2 quadratic;
+//   their coefficients are computed once per visit and every evaluation of the Newton steps and
+//   line search reads them (barrierEnergyOfInvariants, UntanglingEnergy.h), instead of
+//   rebuilding each J from the positions. And each tet's f is kept, so that a sweep's worst
+//   tets are found again from the tets of the points it moved instead of from all (on one
+//   thread). Measured on the MVC warp of the hand with 21 anchors into its bent copy (503k
+//   tets, 164,310 poor, two threads): 30 sweeps 7.09 -> 6.40 s with the kept values (the same
+//   warp bit for bit), -> 3.72 s with the affine star as well (poor tets after 69,040 -> 69,012,
+//   L2 stretch mean 1.053344 -> 1.053343: rounding); the eight with 48 anchors into its copy
+//   bent by 0.6 rad (213k tets) 4.55 -> 2.68 s, L2 mean 1.16332 -> 1.16356.
 // - Bounded: `maxSweeps` sweeps, `newtonSteps` steps per visit, `lineSearchSteps` halvings per
 // step;
 //   a sweep that lowers no star's energy by more than `tolerance` (relative) ends the sweeps.

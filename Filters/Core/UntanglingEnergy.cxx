@@ -215,15 +215,30 @@ double barrierEnergyOfVertex(const Eigen::Matrix3d& j,
   {
     cofactor.col(c) = j.col((c + 1) % 3).cross(j.col((c + 2) % 3));
   }
-  const double d = j.determinant();
-  const double s = j.squaredNorm();
+  return barrierEnergyOfInvariants(
+    { j.determinant(), j.squaredNorm(), n.squaredNorm(), 2.0 * j * n, cofactor * n },
+    lambda,
+    gradient,
+    hessian);
+}
+
+double barrierEnergyOfInvariants(const BarrierInvariants& at,
+  double lambda,
+  Eigen::Vector3d& gradient,
+  Eigen::Matrix3d& hessian)
+{
+  const double d = at.d, s = at.s;
+  const Eigen::Vector3d& gradS = at.gradS;
+  const Eigen::Vector3d& gradD = at.gradD;
+  if (!(d > 0))
+  {
+    return std::numeric_limits<double>::infinity();
+  }
   const double d23 = std::cbrt(d * d);
-  const Eigen::Vector3d gradS = 2.0 * j * n;
-  const Eigen::Vector3d gradD = cofactor * n;
   gradient = gradS / d23 + (-(2.0 / 3.0) * s / (d23 * d) + lambda * (1.0 - 1.0 / (d * d))) * gradD;
   const Eigen::Matrix3d mixed = gradS * gradD.transpose();
   hessian =
-    (2.0 * n.squaredNorm() / d23) * Eigen::Matrix3d::Identity() -
+    (2.0 * at.nn / d23) * Eigen::Matrix3d::Identity() -
     (2.0 / 3.0) / (d23 * d) * (mixed + mixed.transpose()) +
     ((10.0 / 9.0) * s / (d23 * d * d) + 2.0 * lambda / (d * d * d)) * gradD * gradD.transpose();
   return s / d23 + lambda * (d + 1.0 / d);
