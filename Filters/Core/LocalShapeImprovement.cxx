@@ -205,7 +205,8 @@ struct Visit
 /// Newton steps on v's star energy from its current position (see the header).
 Visit visit(const StarEnergy& energy, Id v, const LocalShapeOptions& options)
 {
-  // Per thread: the star's terms, reused from visit to visit (no allocation per visit).
+  // Per thread: the star's terms, reused from visit to visit (allocated once per thread, and
+  // the worker threads live for one colour class).
   thread_local std::vector<StarEnergy::StarTerm> terms;
   energy.prepare(v, terms);
   Visit result;

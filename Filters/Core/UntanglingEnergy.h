@@ -31,7 +31,14 @@ double tetEnergy(const Eigen::Matrix3d& j, double eps, double lambda, Eigen::Mat
 ///   grad f = D^(-2/3) grad s - 2/3 s D^(-5/3) grad D + lambda (1 - D^-2) grad D,
 ///   Hess f = 2 |n|^2 D^(-2/3) I - 2/3 D^(-5/3) (grad s grad D^T + grad D grad s^T)
 ///            + (10/9 s D^(-8/3) + 2 lambda D^-3) grad D grad D^T.
-/// The local shape sweeps' Newton steps use it (LocalShapeImprovement.h).
+/// The local shape sweeps' Newton steps use it (LocalShapeImprovement.h) through
+/// barrierEnergyOfInvariants. +inf when det J is not positive (gradient and Hessian then unset).
+double barrierEnergyOfVertex(const Eigen::Matrix3d& j,
+  const Eigen::Vector3d& n,
+  double lambda,
+  Eigen::Vector3d& gradient,
+  Eigen::Matrix3d& hessian);
+
 /// What f_0 of a vertex's tet depends on at x: D = det J, s = |J|^2, their gradients in x and
 /// |n|^2 (a caller that keeps D and s as affine and quadratic functions of x evaluates these;
 /// barrierEnergyOfVertex computes them from J).
@@ -44,12 +51,6 @@ struct BarrierInvariants
 /// barrierEnergyOfVertex from the invariants; +inf when d is not positive (gradient and Hessian
 /// then unset).
 double barrierEnergyOfInvariants(const BarrierInvariants& at,
-  double lambda,
-  Eigen::Vector3d& gradient,
-  Eigen::Matrix3d& hessian);
-
-double barrierEnergyOfVertex(const Eigen::Matrix3d& j,
-  const Eigen::Vector3d& n,
   double lambda,
   Eigen::Vector3d& gradient,
   Eigen::Matrix3d& hessian);

@@ -44,11 +44,35 @@ double worstEnergy(const std::vector<Tet>& tets,
   return worst;
 }
 
+/// The energy the pass lowers: the sum over the tets of their reference volume times f (the
+/// reference at the current volume, eps = 0), computed from the positions alone.
+double totalEnergy(const std::vector<Tet>& tets,
+  const std::vector<Vec3>& reference,
+  const std::vector<Vec3>& positions)
+{
+  const double scale = referenceScale(tets, reference, positions);
+  double total = 0;
+  for (const Tet& t : tets)
+  {
+    Eigen::Matrix3d edges, current;
+    for (int i = 0; i < 3; ++i)
+    {
+      const Vec3 e = scale * (reference[t[i + 1]] - reference[t[0]]);
+      const Vec3 c = positions[t[i + 1]] - positions[t[0]];
+      edges.col(i) = Eigen::Vector3d(e[0], e[1], e[2]);
+      current.col(i) = Eigen::Vector3d(c[0], c[1], c[2]);
+    }
+    Eigen::Matrix3d dj;
+    total += edges.determinant() / 6.0 * tetEnergy(current * edges.inverse(), 0.0, 1.0, dj);
+  }
+  return total;
+}
+
 /// The pushed ball made valid by the local sweeps: valid, with the slivers the sweeps leave.
-std::vector<Vec3> sweptBall(const TetMesh& mesh, const std::vector<char>& fixed)
+std::vector<Vec3> sweptBall(const TetMesh& mesh, const std::vector<char>& fixed, int pushes = 20)
 {
   std::vector<Id> pushed;
-  std::vector<Vec3> points = tangled(mesh, 20, pushed);
+  std::vector<Vec3> points = tangled(mesh, pushes, pushed);
   const LocalUntanglingReport local = untangleLocally(mesh.tets(), points, freedomOfFlags(fixed));
   EXPECT_EQ(local.invertedAfter, 0);
   return points;
@@ -148,13 +172,47 @@ TEST(LocalShapeImprovement, SettledPointsWaitUntilTheirStarChanges)
   EXPECT_EQ(countNonPositive(mesh.tets(), points), 0);
 }
 
-TEST(LocalShapeImprovement, TheResultDoesNotDependOnTheThreadCount)
+TEST(LocalShapeImprovement, EverySweepLowersTheEnergyComputedFromThePositions)
 {
-  // The points of a sweep move in colour classes whose points share no tet (in parallel within
-  // a class): one thread and three must give the same positions bit for bit.
+  // Each move lowers its star's energy as the visit evaluates it (from the star's terms, which
+  // keep det J and |J|^2 as functions of the point's offset), and the other tets do not change:
+  // so the total, computed afresh from the positions, must fall with every sweep. (A move
+  // judged by a wrong star energy need not lower this one; TheResultDoesNotDependOnTheThread-
+  // Count checks where the pass ends.)
   const TetMesh mesh = ball();
   const std::vector<char> fixed = boundaryFlags(mesh);
   const std::vector<Vec3> swept = sweptBall(mesh, fixed);
+  double previous = totalEnergy(mesh.tets(), mesh.points(), swept);
+  for (int sweeps = 1; sweeps <= 4; ++sweeps)
+  {
+    std::vector<Vec3> points = swept;
+    LocalShapeOptions options;
+    options.maxSweeps = sweeps;
+    const LocalShapeReport report =
+      improveShapeLocally(mesh.tets(), mesh.points(), points, fixed, options);
+    ASSERT_TRUE(report.error.empty()) << report.error;
+    const double energy = totalEnergy(mesh.tets(), mesh.points(), points);
+    if (report.sweeps < sweeps)
+    {
+      // The pass ended by itself after the sweeps of the previous run: the same positions.
+      EXPECT_GE(report.sweeps, 2);
+      EXPECT_EQ(energy, previous);
+      break;
+    }
+    EXPECT_LT(energy, previous) << "after " << sweeps << " sweeps";
+    previous = energy;
+  }
+}
+
+TEST(LocalShapeImprovement, TheResultDoesNotDependOnTheThreadCount)
+{
+  // The points of a sweep move in colour classes whose points share no tet (in parallel within
+  // a class): one thread and three must give the same positions bit for bit. The ball has
+  // about 58k tets and 400 pushed points, so that classes have the 64 points and more that
+  // start a thread (IndependentPoints.h); the 4,000-tet ball's never did (a reviewer's strace).
+  const TetMesh mesh = test::meshedModel(test::loadSurface("sphere.off"), {}, 60000).mesh;
+  const std::vector<char> fixed = boundaryFlags(mesh);
+  const std::vector<Vec3> swept = sweptBall(mesh, fixed, 400);
   std::vector<Vec3> one = swept, three = swept;
   LocalShapeOptions options;
   options.threads = 1;
@@ -169,6 +227,10 @@ TEST(LocalShapeImprovement, TheResultDoesNotDependOnTheThreadCount)
   EXPECT_EQ(first.skipped, second.skipped);
   EXPECT_EQ(first.sweeps, second.sweeps);
   EXPECT_EQ(first.poorAfter, second.poorAfter);
+  // And the pass takes every poor tet out of this ball: with a wrong term in the visit's
+  // evaluation it does not (the sign of |J|^2's linear part flipped left 2,599 of 8,616).
+  EXPECT_GT(first.poorBefore, 1000);
+  EXPECT_EQ(first.poorAfter, 0);
   EXPECT_EQ(one, three);
   EXPECT_EQ(countNonPositive(mesh.tets(), three), 0);
 }
