@@ -21,49 +21,53 @@ using namespace crossvol::test;
 
 namespace
 {
-/// The largest f over the tets of the map (reference shapes at the current volume).
+/// Per tet of the map: its reference volume and f (reference shapes at the current volume,
+/// eps = 0), computed from the positions alone.
+std::vector<std::pair<double, double>> weightedEnergies(const std::vector<Tet>& tets,
+  const std::vector<Vec3>& reference,
+  const std::vector<Vec3>& positions)
+{
+  const double scale = referenceScale(tets, reference, positions);
+  std::vector<std::pair<double, double>> result;
+  for (const Tet& t : tets)
+  {
+    Eigen::Matrix3d edges, current;
+    for (int i = 0; i < 3; ++i)
+    {
+      const Vec3 e = scale * (reference[t[i + 1]] - reference[t[0]]);
+      const Vec3 c = positions[t[i + 1]] - positions[t[0]];
+      edges.col(i) = Eigen::Vector3d(e[0], e[1], e[2]);
+      current.col(i) = Eigen::Vector3d(c[0], c[1], c[2]);
+    }
+    Eigen::Matrix3d dj;
+    result.emplace_back(
+      edges.determinant() / 6.0, tetEnergy(current * edges.inverse(), 0.0, 1.0, dj));
+  }
+  return result;
+}
+
+/// The largest f over the tets of the map.
 double worstEnergy(const std::vector<Tet>& tets,
   const std::vector<Vec3>& reference,
   const std::vector<Vec3>& positions)
 {
-  const double scale = referenceScale(tets, reference, positions);
   double worst = 0;
-  for (const Tet& t : tets)
+  for (const auto& [weight, f] : weightedEnergies(tets, reference, positions))
   {
-    Eigen::Matrix3d edges, current;
-    for (int i = 0; i < 3; ++i)
-    {
-      const Vec3 e = scale * (reference[t[i + 1]] - reference[t[0]]);
-      const Vec3 c = positions[t[i + 1]] - positions[t[0]];
-      edges.col(i) = Eigen::Vector3d(e[0], e[1], e[2]);
-      current.col(i) = Eigen::Vector3d(c[0], c[1], c[2]);
-    }
-    Eigen::Matrix3d dj;
-    worst = std::max(worst, tetEnergy(current * edges.inverse(), 0.0, 1.0, dj));
+    worst = std::max(worst, f);
   }
   return worst;
 }
 
-/// The energy the pass lowers: the sum over the tets of their reference volume times f (the
-/// reference at the current volume, eps = 0), computed from the positions alone.
+/// The energy the pass lowers: the sum over the tets of their reference volume times f.
 double totalEnergy(const std::vector<Tet>& tets,
   const std::vector<Vec3>& reference,
   const std::vector<Vec3>& positions)
 {
-  const double scale = referenceScale(tets, reference, positions);
   double total = 0;
-  for (const Tet& t : tets)
+  for (const auto& [weight, f] : weightedEnergies(tets, reference, positions))
   {
-    Eigen::Matrix3d edges, current;
-    for (int i = 0; i < 3; ++i)
-    {
-      const Vec3 e = scale * (reference[t[i + 1]] - reference[t[0]]);
-      const Vec3 c = positions[t[i + 1]] - positions[t[0]];
-      edges.col(i) = Eigen::Vector3d(e[0], e[1], e[2]);
-      current.col(i) = Eigen::Vector3d(c[0], c[1], c[2]);
-    }
-    Eigen::Matrix3d dj;
-    total += edges.determinant() / 6.0 * tetEnergy(current * edges.inverse(), 0.0, 1.0, dj);
+    total += weight * f;
   }
   return total;
 }
