@@ -15,6 +15,7 @@ vtkStandardNewMacro(vtkCrossVolStretcher);
 // The core's default, in one place (Stretching.h has its reason).
 vtkCrossVolStretcher::vtkCrossVolStretcher()
   : MaximumSweeps(crossvol::StretchingOptions{}.maxSweeps)
+  , Tolerance(crossvol::StretchingOptions{}.tolerance)
   , ShapeFloor(crossvol::StretchingOptions{}.shapeFloor)
 {
 }
@@ -33,6 +34,7 @@ std::string vtkCrossVolStretcher::RunStage(crossvol::ModelComplex& model, const 
   crossvol::StretchingOptions options;
   options.lambda = this->Lambda;
   options.maxSweeps = this->MaximumSweeps;
+  options.tolerance = this->Tolerance;
   options.shapeFloor = this->ShapeFloor;
   const crossvol::StretchingResult result =
     crossvol::stretchSkeleton(model, options, crossvol::vtkbridge::progressOf(this, 0.05, 0.95));
@@ -55,6 +57,7 @@ void vtkCrossVolStretcher::PrintSelf(ostream& os, vtkIndent indent)
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Lambda: " << this->Lambda << "\n";
   os << indent << "MaximumSweeps: " << this->MaximumSweeps << "\n";
+  os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "ShapeFloor: " << this->ShapeFloor << "\n";
   os << indent << "Sweeps: " << this->Sweeps << "\n";
   os << indent << "Moves: " << this->Moves << "\n";

@@ -32,9 +32,16 @@ public:
   ///@}
   ///@{
   /// Upper bound on the sweeps (default 1000); sweeps stop earlier once the largest move is below
-  /// 1e-5 of the bounding-box diagonal (the hand with 21 anchors: after 324).
+  /// Tolerance (the hand with 21 anchors: after about 180).
   vtkSetClampMacro(MaximumSweeps, int, 0, 100000);
   vtkGetMacro(MaximumSweeps, int);
+  ///@}
+  ///@{
+  /// A sweep whose largest move is below this fraction of the bounding-box diagonal ends the
+  /// sweeps: the moves are trivial. Default: crossvol::StretchingOptions' (1e-4; Stretching.h
+  /// has the measured choice).
+  vtkSetClampMacro(Tolerance, double, 0.0, 1.0);
+  vtkGetMacro(Tolerance, double);
   ///@}
   ///@{
   /// The shape guard: a move may not leave a tet around the vertex with a shape (6 sqrt(2) V /
@@ -60,6 +67,7 @@ protected:
 
   double Lambda = 0.25;
   int MaximumSweeps; ///< set from crossvol::StretchingOptions by the constructor
+  double Tolerance;  ///< the same
   double ShapeFloor; ///< set from crossvol::StretchingOptions by the constructor
   int Sweeps = 0;
   vtkIdType Moves = 0;

@@ -187,6 +187,10 @@
         <IntRangeDomain name="range" min="0" max="100000"/>
         <Documentation>Upper bound on the sweeps (they stop earlier once the moves are trivial).</Documentation>
       </IntVectorProperty>
+      <DoubleVectorProperty name="Tolerance" command="SetTolerance" number_of_elements="1" default_values="1e-4" panel_visibility="advanced">
+        <DoubleRangeDomain name="range" min="0" max="1"/>
+        <Documentation>A sweep whose largest move is below this fraction of the bounding-box diagonal ends the sweeps.</Documentation>
+      </DoubleVectorProperty>
       <DoubleVectorProperty name="ShapeFloor" command="SetShapeFloor" number_of_elements="1" default_values="0.05" panel_visibility="advanced">
         <DoubleRangeDomain name="range" min="0" max="1"/>
         <Documentation>Shape guard: a move may not leave a tet around the vertex with a shape (1 regular, 0 flat) below the smaller of its shape before and this floor. 0 refuses only inverted tets.</Documentation>

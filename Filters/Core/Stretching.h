@@ -16,6 +16,20 @@
 //   (TetMesh::tryMovePoint), which also keeps curves and patches from crossing (paper).
 // - Sweeps alternate curves, patches and free vertices until the largest move of a sweep is below
 //   `tolerance` times the bounding-box diagonal, or `maxSweeps` sweeps: every loop is bounded.
+// - Tolerance 1e-4 since 2026-12-24 (1e-5 before): the sweeps after that change nothing the map
+//   measures. Measured with the MVC warp (vtkCrossVolStretcher, then vtkCrossVolMVCWarp; L2
+//   stretch mean of the warp, its composed folds before untangling, stretching seconds per model):
+//     hand, 21 anchors into its bent copy (503k / 598k tets)
+//       1e-5: 327 / 330 sweeps, 10.6 / 11.1 s, L2 1.05334, 26,491 folds
+//       1e-4: 181 / 179 sweeps,  5.6 /  5.9 s, L2 1.05337, 27,086 folds
+//       (3e-5: 1.05344; at most 100 sweeps: 1.05306; no stretching: 1.08397, 40,167 folds)
+//     eight, 48 anchors into its copy bent by 0.6 rad (213k / 207k tets)
+//       1e-5: 274 / 560 sweeps, 3.6 / 5.1 s, L2 1.16356, 15,707 folds
+//       1e-4: 168 / 249 sweeps, 2.3 / 2.6 s, L2 1.16083, 15,935 folds
+//       (no stretching: 1.20591, 27,524 folds)
+//   Every warp had 0 inverted tets after its untangling. On the hand, 1e-4 of the diagonal
+//   (1.55) is 0.75 % of the input mesh's median edge (0.0207). (The 324 sweeps below were needed
+//   when the warp's untangling was Garanzha's regions, before the kicks: LocalUntangling.h.)
 // - A move is also refused when it leaves a tet around the vertex with a shape below min(its
 //   shape before the move, shapeFloor = 0.05) (MeshQuality.h: 6 sqrt(2) V / l_rms^3). Without it
 //   the stretching flattened tets into slivers (source volumes 1e-13 where tets are 6e-5): they
@@ -80,7 +94,7 @@ struct StretchingOptions
   /// keeps 799 folds after the untangling instead of 2,396 with 200 sweeps (9,492 -> 5,320
   /// after the local sweeps).
   int maxSweeps = 1000;
-  double tolerance = 1e-5; ///< of the bounding-box diagonal
+  double tolerance = 1e-4; ///< of the bounding-box diagonal (see above)
   /// A move may not leave a tet around the vertex with a shape (MeshQuality.h: 1 regular, 0
   /// flat) below min(its shape before, shapeFloor).
   double shapeFloor = 0.05;

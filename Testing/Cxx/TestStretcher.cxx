@@ -93,6 +93,16 @@ TEST(Stretcher, MovesOnlyInteriorPointsOfTheCentredSphere)
   ASSERT_TRUE(updateCollectingErrors(stretcher).empty());
   EXPECT_LT(stretcher->GetMoves(), movesByDefault);
   EXPECT_EQ(countNonPositiveTets(stretcher->GetOutput()), 0);
+
+  // Tolerance reaches the core's stopping rule: a tenth of the default (1e-4) sweeps longer.
+  stretcher->SetShapeFloor(0.05);
+  ASSERT_TRUE(updateCollectingErrors(stretcher).empty());
+  const int sweepsByDefault = stretcher->GetSweeps();
+  EXPECT_DOUBLE_EQ(stretcher->GetTolerance(), 1e-4);
+  stretcher->SetTolerance(1e-5);
+  ASSERT_TRUE(updateCollectingErrors(stretcher).empty());
+  EXPECT_GT(stretcher->GetSweeps(), sweepsByDefault);
+  EXPECT_EQ(countNonPositiveTets(stretcher->GetOutput()), 0);
 }
 
 TEST(Stretcher, AModelWithoutCPolysIsAnError)
