@@ -77,11 +77,12 @@
 //   full where it is, so the room made near the loops stays, and every later cut, span and
 //   refinement pass works on the smaller mesh. Measured (benchmark, hand 125k, 21 anchors, base /
 //   bent copy: tets, patch stage, peak; another benchmark beside it):
-//     never (only at the end)  561k / 673k, 22.2 s / 127 s (the bent copy's first order failed),
-//     402 / 711 MB growth 2                 485k / 460k, 14.3 s / 12.6 s, 300 / 353 MB growth 1.5
-//     476k / 432k, 15.7 s / 11.3 s, 283 / 335 MB growth 1.25              427k / 398k, 14.2 s
-//     /  9.8 s, 254 / 309 MB (8 and 7 coarsenings) growth 1.1               412k / 364k, 13.7 s
-//     / 10.8 s, 277 / 312 MB (12 and 17)
+//     never (only at the end): 561k / 673k tets, 22.2 / 127 s (the bent copy's first
+//       order failed), 402 / 711 MB
+//     growth 2:    485k / 460k, 14.3 / 12.6 s, 300 / 353 MB
+//     growth 1.5:  476k / 432k, 15.7 / 11.3 s, 283 / 335 MB
+//     growth 1.25: 427k / 398k, 14.2 /  9.8 s, 254 / 309 MB (8 and 7 coarsenings)
+//     growth 1.1:  412k / 364k, 13.7 / 10.8 s, 277 / 312 MB (12 and 17)
 // - Before a patch, its loop is made a tube (loopContactsToSplit): consecutive loop vertex stars
 //   meet exactly in their edge's ring and other stars not at all, which the growing's sweep needs
 //   (PatchGrowth.h). Spokes are split, never loop edges (that only moves a pinch along the loop).
