@@ -395,6 +395,10 @@ LocalUntanglingReport untangleLocally(const std::vector<Tet>& tets,
   int lastBest = 0;   // the sweep of the latest new best
   int roundStart = 0; // the sweep the current round (the first, or a kick's) started after
   int keptKick = 0;   // the latest kick whose round found a new best
+  // A kick's round: the fewest inverted tets it has had, and the sweep that reached them.
+  Id roundLeast = count;
+  int roundLastLeast = 0;
+
   std::mt19937 random(options.kickSeed);
   const double sweepBound =
     static_cast<double>(options.maxSweeps) * (1 + std::max(options.kicks, 0));
@@ -437,8 +441,16 @@ LocalUntanglingReport untangleLocally(const std::vector<Tet>& tets,
   {
     const int inRound = report.sweeps - roundStart;
     if (inRound >= options.maxSweeps ||
-        report.sweeps - std::max(lastBest, roundStart) >= options.stallSweeps)
+        report.sweeps - std::max(lastBest, roundStart) >= options.stallSweeps ||
+        (options.roundStallSweeps > 0 && report.kicks > 0 &&
+          report.sweeps - roundLastLeast >= options.roundStallSweeps))
     {
+      const bool endedBySelfStall =
+        report.kicks > 0 && options.roundStallSweeps > 0 &&
+        report.sweeps - roundLastLeast >= options.roundStallSweeps &&
+        report.sweeps - std::max(lastBest, roundStart) < options.stallSweeps &&
+        inRound < options.maxSweeps;
+      report.roundsCutShort += endedBySelfStall ? 1 : 0;
       if (report.kicks >= options.kicks)
       {
         break;
@@ -472,6 +484,8 @@ LocalUntanglingReport untangleLocally(const std::vector<Tet>& tets,
       }
       listInverted(touched);
       roundStart = report.sweeps;
+      roundLeast = count;
+      roundLastLeast = report.sweeps;
       continue;
     }
     if (progress && !progress(static_cast<double>(report.sweeps) / sweepBound))
@@ -542,6 +556,11 @@ LocalUntanglingReport untangleLocally(const std::vector<Tet>& tets,
       }
     }
     listInverted(touched);
+    if (count < roundLeast)
+    {
+      roundLeast = count;
+      roundLastLeast = report.sweeps;
+    }
     if (count < bestCount)
     {
       // A kick is kept when its round finds a new best (counted once per round).

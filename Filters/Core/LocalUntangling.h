@@ -86,8 +86,19 @@
 //   points, and the composed warp's untangling went from 13.5 s (26,569 folds, 28 kicks) to
 //   4.7 s (26,437, 9 kicks) on this machine's two cores; the eight with 48 anchors 2.3 -> 0.7 s,
 //   the cube 0.40 s.
+// - A kick's round also ends after `roundStallSweeps` (50) sweeps in which it has not lowered
+//   its own count below the fewest it has had (2026-12-24). Why: a kick shifts points of
+//   slivers, and the round starts far above the best; the rounds that beat it went down at once,
+//   the others hovered for the whole stall rule. Measured on the hand with 21 anchors into its
+//   bent copy (the composed warp, 426,122 tets, 27,086 folds; the stall rule 200, the warp's):
+//   18 kicks, 13 of them failed rounds of 200 sweeps each, whose counts never fell below 92-270
+//   against a best of 4-6 (they rose to 370-965 first), and 10.7 s of untangling; with the round
+//   rule 17 kicks and 6.6 s (30 sweeps: 6.8 s, 100: 8.6 s). Its other stretched copy (26,491
+//   folds): 5.4 -> 4.75 s. Every run ends with 0 inverted; the eight with 48 anchors and the
+//   domain images are unchanged (their rounds never stalled on their own count first).
 // - Bounded: `maxSweeps` sweeps per round (the first and each kick's), a round stops after
-//   `stallSweeps` sweeps without a new best, and at most `kicks` kicks.
+//   `stallSweeps` sweeps without a new best (a kick's round also after roundStallSweeps without
+//   a new least of its own), and at most `kicks` kicks.
 #pragma once
 
 #include "Untangling.h"
@@ -111,6 +122,9 @@ struct LocalUntanglingOptions
   int kicks = 0;
   double kickSize = 0.05; ///< a kick's largest shift per coordinate, over the mean distance
   unsigned kickSeed = 1;  ///< the kicks' random numbers (the same seed gives the same result)
+  /// A kick's round also ends after this many sweeps without fewer inverted tets than it has had
+  /// itself (0: only the stall rule above; see the header).
+  int roundStallSweeps = 50;
   /// Where a Surface point's step ends (required when there are Surface points).
   SurfaceProjection surface;
   int threads = 0; ///< threads for a sweep of ParallelSweepPoints or more (0: the machine's)
@@ -123,6 +137,7 @@ struct LocalUntanglingReport
   Id invertedAfter = 0;
   int sweeps = 0;        ///< all rounds together (the first and one per kick)
   int kicks = 0;         ///< kicks made
+  int roundsCutShort = 0; ///< kick rounds ended by roundStallSweeps before the stall rule
   int kicksKept = 0;     ///< kicks whose round found fewer inverted tets than the best before it
   Id steps = 0;          ///< vertex moves taken
   bool aborted = false;  ///< the progress callback asked to stop (the best positions are kept)

@@ -564,3 +564,40 @@ TEST(LocalUntangling, KicksKeepSlidingPointsOnTheirLinePlaneOrSurface)
     }
   }
 }
+
+TEST(LocalUntangling, AKickedRoundThatStopsImprovingItselfEndsEarly)
+{
+  // The boundary mirrored (UntanglingTestCases.h): no interior untangles it, so every kick's
+  // round fails. With the stall rule of the warp's untangling (200 sweeps without a new best)
+  // each round would sweep 200 times; a round that has not lowered its own count for
+  // roundStallSweeps (50) sweeps ends then (the composed warp's failed rounds never came back
+  // near the best: LocalUntangling.h). The first round keeps the stall rule alone.
+  const TetMesh mesh = ball();
+  const std::vector<char> fixed = boundaryFlags(mesh);
+  const std::vector<Vec3> mirrored = mirroredBoundary(mesh, fixed);
+  LocalUntanglingOptions options;
+  options.stallSweeps = 200;
+  options.kicks = 4;
+  options.roundStallSweeps = 0;
+  std::vector<Vec3> plain = mirrored;
+  const LocalUntanglingReport full =
+    untangleLocally(mesh.tets(), plain, freedomOfFlags(fixed), options);
+  options.roundStallSweeps = 50;
+  std::vector<Vec3> cut = mirrored;
+  const LocalUntanglingReport early =
+    untangleLocally(mesh.tets(), cut, freedomOfFlags(fixed), options);
+  std::printf(
+    "mirrored boundary, 4 kicks: %d sweeps with rounds to the stall rule, %d with the round rule "
+    "(%d rounds cut short)\n",
+    full.sweeps,
+    early.sweeps,
+    early.roundsCutShort);
+  EXPECT_GT(full.invertedAfter, 0);
+  EXPECT_EQ(full.kicks, 4);
+  EXPECT_EQ(early.kicks, 4);
+  EXPECT_EQ(full.roundsCutShort, 0);
+  EXPECT_EQ(early.roundsCutShort, 4);
+  // The first round is the same in both; each kick's round then takes 50 sweeps instead of 200.
+  EXPECT_EQ(full.sweeps - early.sweeps, 4 * (200 - 50));
+  EXPECT_EQ(early.invertedAfter, full.invertedAfter); // the best of both is the first round's
+}
