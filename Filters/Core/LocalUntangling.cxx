@@ -440,17 +440,14 @@ LocalUntanglingReport untangleLocally(const std::vector<Tet>& tets,
   while (count > 0)
   {
     const int inRound = report.sweeps - roundStart;
-    if (inRound >= options.maxSweeps ||
-        report.sweeps - std::max(lastBest, roundStart) >= options.stallSweeps ||
-        (options.roundStallSweeps > 0 && report.kicks > 0 &&
-          report.sweeps - roundLastLeast >= options.roundStallSweeps))
+    const bool roundAtItsBound =
+      inRound >= options.maxSweeps ||
+      report.sweeps - std::max(lastBest, roundStart) >= options.stallSweeps;
+    const bool roundStalledOnItself = options.roundStallSweeps > 0 && report.kicks > 0 &&
+                                      report.sweeps - roundLastLeast >= options.roundStallSweeps;
+    if (roundAtItsBound || roundStalledOnItself)
     {
-      const bool endedBySelfStall =
-        report.kicks > 0 && options.roundStallSweeps > 0 &&
-        report.sweeps - roundLastLeast >= options.roundStallSweeps &&
-        report.sweeps - std::max(lastBest, roundStart) < options.stallSweeps &&
-        inRound < options.maxSweeps;
-      report.roundsCutShort += endedBySelfStall ? 1 : 0;
+      report.roundsCutShort += roundAtItsBound ? 0 : 1;
       if (report.kicks >= options.kicks)
       {
         break;
@@ -567,6 +564,9 @@ LocalUntanglingReport untangleLocally(const std::vector<Tet>& tets,
       report.kicksKept += report.kicks > keptKick ? 1 : 0;
       keptKick = report.kicks;
       bestCount = count;
+      // A new best is the round's progress too (a kick may have started it below the best).
+      roundLeast = std::min(roundLeast, count);
+      roundLastLeast = report.sweeps;
       best = positions;
       lastBest = report.sweeps;
     }

@@ -94,8 +94,9 @@
 //   18 kicks, 13 of them failed rounds of 200 sweeps each, whose counts never fell below 92-270
 //   against a best of 4-6 (they rose to 370-965 first), and 10.7 s of untangling; with the round
 //   rule 17 kicks and 6.6 s (30 sweeps: 6.8 s, 100: 8.6 s). Its other stretched copy (26,491
-//   folds): 5.4 -> 4.75 s. Every run ends with 0 inverted; the eight with 48 anchors and the
-//   domain images are unchanged (their rounds never stalled on their own count first).
+//   folds): 5.4 -> 4.75 s. Every run ends with 0 inverted; the eight with 48 anchors is
+//   unchanged. (The domain images' stall rule is 50 sweeps: there it ends a round no later than
+//   this rule, which thus changes nothing.) A new best counts as the round's progress too.
 // - Bounded: `maxSweeps` sweeps per round (the first and each kick's), a round stops after
 //   `stallSweeps` sweeps without a new best (a kick's round also after roundStallSweeps without
 //   a new least of its own), and at most `kicks` kicks.

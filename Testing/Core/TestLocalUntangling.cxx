@@ -600,4 +600,17 @@ TEST(LocalUntangling, AKickedRoundThatStopsImprovingItselfEndsEarly)
   // The first round is the same in both; each kick's round then takes 50 sweeps instead of 200.
   EXPECT_EQ(full.sweeps - early.sweeps, 4 * (200 - 50));
   EXPECT_EQ(early.invertedAfter, full.invertedAfter); // the best of both is the first round's
+  // Without kicks there is only the first round, which the rule leaves alone.
+  options.kicks = 0;
+  options.roundStallSweeps = 0;
+  std::vector<Vec3> firstOnly = mirrored;
+  const LocalUntanglingReport withoutRule =
+    untangleLocally(mesh.tets(), firstOnly, freedomOfFlags(fixed), options);
+  options.roundStallSweeps = 1;
+  std::vector<Vec3> firstOnlyWithRule = mirrored;
+  const LocalUntanglingReport withRule =
+    untangleLocally(mesh.tets(), firstOnlyWithRule, freedomOfFlags(fixed), options);
+  EXPECT_EQ(withRule.sweeps, withoutRule.sweeps);
+  EXPECT_EQ(withRule.roundsCutShort, 0);
+  EXPECT_EQ(firstOnlyWithRule, firstOnly);
 }
