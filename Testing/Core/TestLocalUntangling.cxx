@@ -575,17 +575,20 @@ TEST(LocalUntangling, AKickedRoundThatStopsImprovingItselfEndsEarly)
   const TetMesh mesh = ball();
   const std::vector<char> fixed = boundaryFlags(mesh);
   const std::vector<Vec3> mirrored = mirroredBoundary(mesh, fixed);
-  LocalUntanglingOptions options;
-  options.stallSweeps = 200;
-  options.kicks = 4;
-  options.roundStallSweeps = 0;
-  std::vector<Vec3> plain = mirrored;
-  const LocalUntanglingReport full =
-    untangleLocally(mesh.tets(), plain, freedomOfFlags(fixed), options);
-  options.roundStallSweeps = 50;
-  std::vector<Vec3> cut = mirrored;
-  const LocalUntanglingReport early =
-    untangleLocally(mesh.tets(), cut, freedomOfFlags(fixed), options);
+  // One run with `kicks` kicks and the round rule at `roundStall` sweeps (0: off), the warp's
+  // stall rule; its positions into `positions`.
+  const auto run = [&](int kicks, int roundStall, std::vector<Vec3>& positions)
+  {
+    LocalUntanglingOptions options;
+    options.stallSweeps = 200;
+    options.kicks = kicks;
+    options.roundStallSweeps = roundStall;
+    positions = mirrored;
+    return untangleLocally(mesh.tets(), positions, freedomOfFlags(fixed), options);
+  };
+  std::vector<Vec3> plain, cut;
+  const LocalUntanglingReport full = run(4, 0, plain);
+  const LocalUntanglingReport early = run(4, 50, cut);
   std::printf(
     "mirrored boundary, 4 kicks: %d sweeps with rounds to the stall rule, %d with the round rule "
     "(%d rounds cut short)\n",
@@ -601,15 +604,9 @@ TEST(LocalUntangling, AKickedRoundThatStopsImprovingItselfEndsEarly)
   EXPECT_EQ(full.sweeps - early.sweeps, 4 * (200 - 50));
   EXPECT_EQ(early.invertedAfter, full.invertedAfter); // the best of both is the first round's
   // Without kicks there is only the first round, which the rule leaves alone.
-  options.kicks = 0;
-  options.roundStallSweeps = 0;
-  std::vector<Vec3> firstOnly = mirrored;
-  const LocalUntanglingReport withoutRule =
-    untangleLocally(mesh.tets(), firstOnly, freedomOfFlags(fixed), options);
-  options.roundStallSweeps = 1;
-  std::vector<Vec3> firstOnlyWithRule = mirrored;
-  const LocalUntanglingReport withRule =
-    untangleLocally(mesh.tets(), firstOnlyWithRule, freedomOfFlags(fixed), options);
+  std::vector<Vec3> firstOnly, firstOnlyWithRule;
+  const LocalUntanglingReport withoutRule = run(0, 0, firstOnly);
+  const LocalUntanglingReport withRule = run(0, 1, firstOnlyWithRule);
   EXPECT_EQ(withRule.sweeps, withoutRule.sweeps);
   EXPECT_EQ(withRule.roundsCutShort, 0);
   EXPECT_EQ(firstOnlyWithRule, firstOnly);
