@@ -98,14 +98,9 @@ public:
       const TetShape& shape = this->Shapes[k];
       const int local = static_cast<int>(
         std::find(this->Tets[k].begin(), this->Tets[k].end(), v) - this->Tets[k].begin());
-      const Eigen::Vector3d n = shape.n.row(local).transpose();
-      Eigen::Matrix3d cofactor;
-      for (int c = 0; c < 3; ++c)
-      {
-        cofactor.col(c) = j.col((c + 1) % 3).cross(j.col((c + 2) % 3));
-      }
-      terms.push_back(
-        { shape.weight, j.determinant(), j.squaredNorm(), n.squaredNorm(), cofactor * n, j * n });
+      const BarrierInvariants at = barrierInvariantsOf(j, shape.n.row(local).transpose());
+      // b = J0 n is half of grad s (halving is exact in floating point).
+      terms.push_back({ shape.weight, at.d, at.s, at.nn, at.gradD, 0.5 * at.gradS });
     }
   }
 

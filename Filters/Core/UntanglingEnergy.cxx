@@ -210,16 +210,17 @@ double barrierEnergyOfVertex(const Eigen::Matrix3d& j,
   Eigen::Vector3d& gradient,
   Eigen::Matrix3d& hessian)
 {
+  return barrierEnergyOfInvariants(barrierInvariantsOf(j, n), lambda, gradient, hessian);
+}
+
+BarrierInvariants barrierInvariantsOf(const Eigen::Matrix3d& j, const Eigen::Vector3d& n)
+{
   Eigen::Matrix3d cofactor;
   for (int c = 0; c < 3; ++c)
   {
     cofactor.col(c) = j.col((c + 1) % 3).cross(j.col((c + 2) % 3));
   }
-  return barrierEnergyOfInvariants(
-    { j.determinant(), j.squaredNorm(), n.squaredNorm(), 2.0 * j * n, cofactor * n },
-    lambda,
-    gradient,
-    hessian);
+  return { j.determinant(), j.squaredNorm(), n.squaredNorm(), 2.0 * j * n, cofactor * n };
 }
 
 double barrierEnergyOfInvariants(const BarrierInvariants& at,

@@ -48,6 +48,9 @@ struct BarrierInvariants
   Eigen::Vector3d gradS, gradD;
 };
 
+/// The invariants of one tet at its current J, for the vertex whose row of the shape is n.
+BarrierInvariants barrierInvariantsOf(const Eigen::Matrix3d& j, const Eigen::Vector3d& n);
+
 /// barrierEnergyOfVertex from the invariants; +inf when d is not positive (gradient and Hessian
 /// then unset).
 double barrierEnergyOfInvariants(const BarrierInvariants& at,
