@@ -155,6 +155,8 @@ public:
   } Refused;
 
   Id patchCollapses = 0;
+  Id relocations = 0; ///< collapses that moved b too (relocateForCollapse)
+  bool Relocate = true;
   int CurrentPass = 0;
 
   /// What may be collapsed at v (see the header).
@@ -295,7 +297,14 @@ public:
     {
       return false;
     }
-    const Refusal geometry = geometryAllows(a, b, changed);
+    Refusal geometry = geometryAllows(a, b, changed);
+    const Vec3 bWasAt = Points[b];
+    const bool moved = geometry != Refusal::None && Relocate && kind(b) == k &&
+                       relocateForCollapse(a, b, k, changed);
+    if (moved)
+    {
+      geometry = Refusal::None;
+    }
     Id* const refusal = geometry == Refusal::Inverted                ? &Refused.inverted
                         : geometry == Refusal::Shape                 ? &Refused.shape
                         : !skeletonStaysFull(a, b, changed, patch)   ? &Refused.skeleton
@@ -304,7 +313,13 @@ public:
     if (refusal)
     {
       ++*refusal;
+      Points[b] = bWasAt;
       return false;
+    }
+    if (moved)
+    {
+      ++relocations;
+      markStarChanged(b);
     }
     for (Id t : VertexTets[a])
     {
@@ -339,6 +354,40 @@ public:
     }
     Removed[a] = 1;
     return true;
+  }
+
+  /// Moves each free or patch-interior removable point towards the centroid of its neighbours
+  /// (those of its star for a free point, of its patch faces for a patch point) by the first of
+  /// the steps 1, 1/2, 1/4 that keeps every tet of its star positive and makes the star's worst
+  /// shape better. Returns how many points moved.
+  Id smoothRemovablePoints()
+  {
+    Id moved = 0;
+    for (Id v = FirstRemovable; v < static_cast<Id>(Points.size()); ++v)
+    {
+      const Kind k = kind(v);
+      Vec3 centroid;
+      if (k == Kind::Kept || !centroidOfNeighbours(v, v, k, centroid))
+      {
+        continue;
+      }
+      const double worstBefore = starWorst(v);
+      const Vec3 start = Points[v];
+      bool better = false;
+      for (double step = 1.0; step > 0.2 && !better; step *= 0.5)
+      {
+        Points[v] = start + step * (centroid - start);
+        better = starAllows(v, InvalidId, {}, std::nextafter(worstBefore, 2.0));
+      }
+      if (!better)
+      {
+        Points[v] = start;
+        continue;
+      }
+      ++moved;
+      markStarChanged(v);
+    }
+    return moved;
   }
 
   /// The coarsened model: the first FirstRemovable points keep their ids, the others that remain
@@ -542,27 +591,149 @@ private:
         return Refusal::Inverted;
       }
     }
-    if (std::isnan(StarWorst[a]))
-    {
-      double worst = std::numeric_limits<double>::max();
-      for (Id t : VertexTets[a])
-      {
-        const Tet& k = Tets[t];
-        worst =
-          std::min(worst, shapeQuality(Points[k[0]], Points[k[1]], Points[k[2]], Points[k[3]]));
-      }
-      StarWorst[a] = worst;
-    }
+    const double worst = starWorst(a);
     for (Id t : changed)
     {
       Tet k = Tets[t];
       std::replace(k.begin(), k.end(), a, b);
-      if (shapeQuality(Points[k[0]], Points[k[1]], Points[k[2]], Points[k[3]]) < StarWorst[a])
+      if (shapeQuality(Points[k[0]], Points[k[1]], Points[k[2]], Points[k[3]]) < worst)
       {
         return Refusal::Shape;
       }
     }
     return Refusal::None;
+  }
+
+  /// The worst shape of v's star, cached until the star changes.
+  double starWorst(Id v)
+  {
+    if (std::isnan(StarWorst[v]))
+    {
+      double worst = std::numeric_limits<double>::max();
+      for (Id t : VertexTets[v])
+      {
+        const Tet& k = Tets[t];
+        worst =
+          std::min(worst, shapeQuality(Points[k[0]], Points[k[1]], Points[k[2]], Points[k[3]]));
+      }
+      StarWorst[v] = worst;
+    }
+    return StarWorst[v];
+  }
+
+  /// Every tet of v's star but those with `skip` positive (exact orientation) and of shape at
+  /// least `worst`, and so are the tets `changed` (of a's star) with v for a.
+  bool starAllows(Id v,
+    Id skip,
+    const std::vector<Id>& changed,
+    double worst,
+    Id a = InvalidId) const
+  {
+    const auto fine = [&](const Tet& k)
+    {
+      return orientation(Points[k[0]], Points[k[1]], Points[k[2]], Points[k[3]]) > 0 &&
+             shapeQuality(Points[k[0]], Points[k[1]], Points[k[2]], Points[k[3]]) >= worst;
+    };
+    for (Id t : changed)
+    {
+      Tet k = Tets[t];
+      std::replace(k.begin(), k.end(), a, v);
+      if (!fine(k))
+      {
+        return false;
+      }
+    }
+    for (Id t : VertexTets[v])
+    {
+      if (!contains(Tets[t], skip) && !fine(Tets[t]))
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  /// The centroid of the distinct neighbours of a and b other than themselves: all points of
+  /// their stars (free points) or of their patch faces (patch points). False when there are none.
+  bool centroidOfNeighbours(Id a, Id b, Kind k, Vec3& centroid)
+  {
+    centroid = { 0, 0, 0 };
+    int count = 0;
+    ++Stamp;
+    const auto add = [&](Id w)
+    {
+      if (w != a && w != b && StampB[w] != Stamp)
+      {
+        StampB[w] = Stamp;
+        centroid = centroid + Points[w];
+        ++count;
+      }
+    };
+    for (Id end : { a, b })
+    {
+      if (k == Kind::Free)
+      {
+        for (Id t : VertexTets[end])
+        {
+          std::for_each(Tets[t].begin(), Tets[t].end(), add);
+        }
+      }
+      else
+      {
+        for (Id f : VertexFaces[end])
+        {
+          std::for_each(Faces[f].vertices.begin(), Faces[f].vertices.end(), add);
+        }
+      }
+    }
+    if (count == 0)
+    {
+      return false;
+    }
+    centroid = (1.0 / count) * centroid;
+    return true;
+  }
+
+  /// Where moving a onto b is refused by the geometry and b is of a's kind: b moves too, to the
+  /// first of a few places (the header) where a's changed tets with b for a and b's tets without
+  /// a are all positive and no worse than the worse of the two stars' worst. Leaves b there and
+  /// returns true, or restores b and returns false.
+  bool relocateForCollapse(Id a, Id b, Kind k, const std::vector<Id>& changed)
+  {
+    const double worst = std::min(starWorst(a), starWorst(b));
+    const Vec3 start = Points[b], towardsA = Points[a] - start;
+    for (double t : { 0.5, 0.25, 0.75 })
+    {
+      Points[b] = start + t * towardsA;
+      if (starAllows(b, a, changed, worst, a))
+      {
+        return true;
+      }
+    }
+    Vec3 centroid;
+    if (centroidOfNeighbours(a, b, k, centroid))
+    {
+      Points[b] = centroid;
+      if (starAllows(b, a, changed, worst, a))
+      {
+        return true;
+      }
+    }
+    Points[b] = start;
+    return false;
+  }
+
+  /// v moved: every point of its star has a changed star (candidates(), the shape cache).
+  void markStarChanged(Id v)
+  {
+    for (Id t : VertexTets[v])
+    {
+      for (Id w : Tets[t])
+      {
+        LastChange[w] = CurrentPass;
+        StarWorst[w] = std::numeric_limits<double>::quiet_NaN();
+      }
+    }
   }
 
   /// No new edge or face of skeleton vertices that the skeleton does not hold. Only edges and
@@ -787,7 +958,10 @@ FreeVertexCoarseningResult coarsenFreeVertices(ModelComplex& model,
   // The mesh holds copies of the points and tets: the model's adjacency (the largest part of the
   // peak memory) is freed now and derived again for the result, even when nothing collapsed.
   model.mesh = TetMesh();
+  mesh.Relocate = options.relocate;
   Id lastCollapsed = 0;
+  int smoothings = 0;
+  Id roundsFirstPass = -1; // collapses of the first pass since the last smoothing
   for (int pass = 0; pass < options.maxPasses; ++pass)
   {
     if (progress && !progress(static_cast<double>(pass) / options.maxPasses))
@@ -813,6 +987,23 @@ FreeVertexCoarseningResult coarsenFreeVertices(ModelComplex& model,
     result.passes = pass + 1;
     result.collapses += collapsed;
     lastCollapsed = collapsed;
+    roundsFirstPass = roundsFirstPass < 0 ? collapsed : roundsFirstPass;
+    // A round of passes has done what it can once a pass collapses under a twentieth of its
+    // first pass (the passes after that collapsed a few each: the hand, FreeVertexCoarsening.h);
+    // then the points are smoothed, while rounds are left and a pass can follow (so that the
+    // record below sees the smoothing's changes).
+    const bool roundDone = collapsed == 0 || collapsed * 20 < roundsFirstPass;
+    if (roundDone && smoothings < options.smoothingRounds && pass + 1 < options.maxPasses)
+    {
+      ++smoothings;
+      roundsFirstPass = -1;
+      const Id moved = mesh.smoothRemovablePoints();
+      result.smoothedPoints += moved;
+      if (moved > 0 || collapsed > 0)
+      {
+        continue;
+      }
+    }
     if (collapsed == 0)
     {
       break;
@@ -824,6 +1015,7 @@ FreeVertexCoarseningResult coarsenFreeVertices(ModelComplex& model,
   result.refusedLink = mesh.Refused.link;
   result.refusedPatch = mesh.Refused.patch;
   result.patchCollapses = mesh.patchCollapses;
+  result.relocations = mesh.relocations;
   ModelComplex coarse;
   const bool stoppedAtTheBound = result.passes == options.maxPasses && lastCollapsed > 0;
   const std::string error = mesh.write(

@@ -31,6 +31,36 @@
 //   changed tets does not drop below the smallest one over a's star before;
 // - the skeleton stays full: no changed tet gets an edge between two skeleton vertices that is
 //   no curve or patch edge, or a face of three skeleton vertices that is no patch face.
+// Where moving a onto b breaks the geometry rules (an inverted or worse tet) and b is of a's kind
+// (both free, or both inside the same patch), b moves as well (`relocate`): to the middle of ab,
+// a quarter of the way from b or from a, or the centroid of both points' neighbours (of their
+// patch faces' points for patch points), the first place where a's changed tets with b for a
+// and b's tets without a are all positive and none is worse than the worse of the two stars'
+// worst (a full edge collapse, as mesh simplification does it). Input points never move, nor do
+// curve, anchor or boundary points, so the C-polys' volumes stay; a patch point moving changes
+// its patch's shape only, as a patch collapse does.
+// With `smoothingRounds`, the passes go in rounds: once a pass collapses less than a twentieth
+// of its round's first, every free and patch-interior removable point moves towards the
+// centroid of its neighbours (star, or patch faces) by the first of the steps 1, 1/2, 1/4 that
+// keeps its star positive and makes the star's worst shape better, and a new round starts.
+// Why both (measured 2026-12-24, the hand with 21 anchors, 125k TetGen tets; crossvol decompose,
+// then crossvol map into its bent copy): the half-edge collapses left 52,195 of the
+// refinements' points, 80 % of the free ones and 99 % of the patch ones with an edge under half
+// the median, refused as inverted 216k times: their stars are slivers between two patches, and
+// moving a onto b flips one whatever b is, while a point between the two often keeps them all.
+//   | rule | tets | decompose | map stage | composed folds | peak |
+//   |---|---|---|---|---|---|
+//   | half-edge collapses (before) | 426,122 | 15.6 s | 16.6 s | 27,086 | 699 MB |
+//   | b to the middle, free points | 363,736 | 12.8 s | | | |
+//   | and patch points | 349,929 | 12.9 s | | | |
+//   | and 1/4, 3/4, centroid (relocate) | 312,429 | 13.4 s | 9.9 s | 13,576 | 529 MB |
+//   | and 2 smoothing rounds between patches (default) | 287,627 | 13.6 s | 6.6 s | 7,806 | 478 MB
+//   | | and 2 at the end too | 281,187 | 14.5 s | 9.3 s | 7,199 | 469 MB | | smoothing alone (3
+//   rounds, both) | 350,345 | 16.7 s | 10.4 s | 14,219 | 603 MB |
+// (decompose: one model, idle machine; map stage, folds and peak from crossvol map, whose
+// untangling time varies chaotically with the warp: with 1 smoothing round between patches its
+// kicks failed and three Garanzha regions left 1 flat tet after 85 s.) The L2 stretch mean went
+// 1.0534 -> 1.0520, its max 13,828 -> 9,446.
 // Edges are taken shortest first, in passes over the candidates, until a pass collapses nothing
 // or maxPasses is reached. Points are renumbered at the end (the input's first
 // firstRemovablePoint ids stay), curve edges, patch faces, anchors and C-poly ids follow.
@@ -78,6 +108,10 @@ struct FreeVertexCoarseningOptions
     0.5;              ///< collapse edges shorter than this x the input's median edge length
   int maxPasses = 10; ///< passes over the candidate edges (each is O(candidates x star))
   bool patchPoints = true; ///< also collapse patch-interior points along their patch (see above)
+  bool relocate = true; ///< move b too where a onto b alone is refused by the geometry (see above)
+  /// Rounds of smoothing the removable points between rounds of passes (see above; 0: none).
+  /// The passes' bound holds for all rounds together.
+  int smoothingRounds = 0;
   /// The coarsening of this model before this one, when there was one (previous.points > 0):
   /// its first pass then tries only the edges that coarsening could not have refused against
   /// the same stars (CoarseningRecord).
@@ -97,6 +131,8 @@ struct FreeVertexCoarseningResult
   /// Collapse attempts refused, by the first rule that refused them (in the order checked).
   Id refusedPatch = 0, refusedInverted = 0, refusedShape = 0, refusedSkeleton = 0, refusedLink = 0;
   Id patchCollapses = 0; ///< of the collapses, those of patch-interior points
+  Id relocations = 0;    ///< of the collapses, those that moved b too (relocate)
+  Id smoothedPoints = 0; ///< point moves of the smoothing rounds, all rounds together
   CoarseningRecord record; ///< for a later coarsening of the coarsened model (options.previous)
 };
 

@@ -170,7 +170,7 @@ StretchingResult stretchSkeleton(ModelComplex& model,
     {
       for (Id v = 0; v < n; ++v)
       {
-        if (role[v] != pass || (quiet[v] && drift[v] < trivialMove))
+        if (role[v] != pass || (options.skipQuietPoints && quiet[v] && drift[v] < trivialMove))
         {
           result.skipped += role[v] == pass ? 1 : 0;
           continue;

@@ -48,7 +48,12 @@
 //   11.3 s; the map after it: 26,558 composed folds (26,437), 0 after the untangling, L2 stretch
 //   1.0534 mean. Only the points' own moves counted, not the sum (a quiet point woke when a
 //   neighbour moved by more than the tolerance): 6.4 s, but one full sweep after convergence
-//   moved a point of the centred sphere by 7.6 tolerances (tested: under 4 with the sum).
+//   moved a point of the centred sphere by 7.6 tolerances (under 4 with the sum). Since the
+//   coarsening's relocations (FreeVertexCoarsening.h) the sphere decomposes differently, and one
+//   full sweep after the converged run moves a point by 7.2 tolerances with the skipping and by
+//   9.1 without it (skipQuietPoints off): a point whose move the shape guard refused in the last
+//   sweep may pass in the next one after a neighbour's small move, and the tolerance rule does
+//   not see refused points. So the test compares the skipping with no skipping.
 //   Tried after it and dropped: each role's points in colour classes (IndependentPoints.h, as
 //   the shape sweeps), a class's active points on two threads: 10.7 s and 11.9 s, no faster (a
 //   class's points lie all over the mesh, so each visit misses the cache that id order hits).
@@ -98,6 +103,7 @@ struct StretchingOptions
   /// A move may not leave a tet around the vertex with a shape (MeshQuality.h: 1 regular, 0
   /// flat) below min(its shape before, shapeFloor).
   double shapeFloor = 0.05;
+  bool skipQuietPoints = true; ///< skip the quiet points' visits (see above)
 };
 
 struct StretchingResult

@@ -1333,6 +1333,7 @@ struct ConstructionSettings
   Id firstRemovablePoint = 0; ///< the input's points stay
   Id maxTets = 0;             ///< VolumeDecompositionOptions::maxTets
   int patchesToTakeOut = 0;   ///< at most this many patches taken out (spanWithoutAPatch)
+  int betweenPatchSmoothingRounds = 0; ///< VolumeDecompositionOptions::betweenPatchSmoothingRounds
 };
 
 /// One coarsening between patches (FreeVertexCoarsening.h, on a model without C-poly ids), then
@@ -1355,6 +1356,7 @@ std::string coarsenBetweenPatches(ModelComplex& model,
   FreeVertexCoarseningOptions options;
   options.firstRemovablePoint = settings.firstRemovablePoint;
   options.previous = std::move(coarsened);
+  options.smoothingRounds = settings.betweenPatchSmoothingRounds;
   FreeVertexCoarseningResult result = coarsenFreeVertices(model, options, keepAbortable);
   coarsened = std::move(result.record); // what the next coarsening need not try again
   if (!result.error.empty())
@@ -1917,6 +1919,7 @@ VolumeDecompositionResult decomposeVolume(ModelComplex& model,
     ConstructionSettings between;
     between.growth = attempts[k].growth;
     between.firstRemovablePoint = inputPoints;
+    between.betweenPatchSmoothingRounds = options.betweenPatchSmoothingRounds;
     between.maxTets = options.maxTets;
     between.patchesToTakeOut = attempts[k].patchesToTakeOut;
     result = decomposeInOrder(attempt, psi, attempts[k].order, between, attemptProgress);
@@ -1986,6 +1989,7 @@ VolumeDecompositionResult decomposeVolume(ModelComplex& model,
     Stopwatch stopwatch;
     FreeVertexCoarseningOptions coarsening;
     coarsening.firstRemovablePoint = inputPoints;
+    coarsening.smoothingRounds = options.finalSmoothingRounds;
     coarsening.previous = std::move(result.coarsened);
     // The construction's progress is where it stopped (its last step); the coarsening only
     // keeps the stage abortable, its passes are too uneven to advance a fraction by.

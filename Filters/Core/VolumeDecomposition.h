@@ -218,6 +218,12 @@ struct VolumeDecompositionOptions
   /// it ran into the construction's tet bound (Filters/Core/README.md). The collapses keep the
   /// skeleton full where it is, so the room made for the next patches stays.
   double coarsenGrowth = 1.25;
+  /// Rounds of smoothing the removable points within each coarsening between patches, and within
+  /// the one at the end (FreeVertexCoarseningOptions::smoothingRounds; with its measurements in
+  /// FreeVertexCoarsening.h: 2 between patches, none at the end, gave the hand's map the fewest
+  /// tets for the time; smoothing at the end too cost the construction a second for 2 % fewer).
+  int betweenPatchSmoothingRounds = 2;
+  int finalSmoothingRounds = 0;
   /// Where both curve orders fail, the paper's order once more with this growth instead (0 or
   /// equal to coarsenGrowth: no third try; nor when it is larger and the first try ran into the
   /// tet bound: it coarsens less often, so it would only be denser). Why: which faces fail depends

@@ -147,6 +147,35 @@ void expectKept(const ModelComplex& before,
   const SkeletonRefinementResult refined = makeSkeletonFull(copy);
   EXPECT_EQ(refined.edgeSplits + refined.faceSplits, 0);
 }
+
+/// The three rules compared below: half-edge collapses alone, moving b too, and smoothing
+/// rounds as well (FreeVertexCoarseningOptions::relocate, smoothingRounds).
+const std::pair<bool, int> CollapseRules[] = { { false, 0 }, { true, 0 }, { true, 2 } };
+
+/// Coarsens `model` with `options` and one of CollapseRules (30 passes at most), printing what
+/// it did under `what`.
+FreeVertexCoarseningResult coarsenWithRule(ModelComplex& model,
+  FreeVertexCoarseningOptions options,
+  const std::pair<bool, int>& rule,
+  const std::string& what)
+{
+  options.relocate = rule.first;
+  options.smoothingRounds = rule.second;
+  options.maxPasses = 30;
+  const FreeVertexCoarseningResult result = coarsenFreeVertices(model, options);
+  std::printf("%s, relocate %d, %d smoothing rounds: %d -> %d tets, %d collapses (%d moving b), "
+              "%d smoothing moves, %d passes\n",
+    what.c_str(),
+    rule.first ? 1 : 0,
+    rule.second,
+    result.tetsBefore,
+    result.tetsAfter,
+    result.collapses,
+    result.relocations,
+    result.smoothedPoints,
+    result.passes);
+  return result;
+}
 } // namespace
 
 // A template's own model refined at random (skeleton points from edge and face splits, free
@@ -192,6 +221,39 @@ TEST(FreeVertexCoarsening, KeepsSkeletonVolumesAndFullnessOfARefinedTemplate)
     {
       EXPECT_EQ(result.patchCollapses, 0);
       tetsWithFreeOnly = result.tetsAfter;
+    }
+  }
+}
+
+// Moving b too where a onto b alone is refused (relocate), and smoothing between rounds of
+// passes: on the refined grid every rule still holds. Input points stay, so do the C-polys'
+// volumes, and with free points alone the whole skeleton (only free points move then).
+TEST(FreeVertexCoarsening, MovingBothEndsAndSmoothingKeepTheModel)
+{
+  const TemplateComplex psi = test::kuhnGridTemplate(2);
+  ModelComplex before = test::randomlyRefinedModel(psi, 3000, 7);
+  makeSkeletonFull(before);
+  FreeVertexCoarseningOptions options;
+  options.firstRemovablePoint = static_cast<Id>(psi.positions.size());
+  options.edgeLengthFactor = 100;
+  for (bool patchPoints : { false, true })
+  {
+    options.patchPoints = patchPoints;
+    for (const auto& rule : CollapseRules)
+    {
+      const std::string what = std::string("refined Kuhn grid, ") +
+                               (patchPoints ? "free and patch points" : "free points");
+      SCOPED_TRACE(what + ", rule " + std::to_string(rule.first) + std::to_string(rule.second));
+      ModelComplex after = before;
+      const FreeVertexCoarseningResult result = coarsenWithRule(after, options, rule, what);
+      ASSERT_EQ(result.error, "");
+      EXPECT_EQ(result.relocations > 0, rule.first);
+      EXPECT_EQ(result.smoothedPoints > 0, rule.second > 0);
+      // (Here nearly every removable point goes with any rule, so the counts are not compared:
+      // the cube's test below measures what each rule adds on a real decomposition.)
+      expectKept(before, after, options.firstRemovablePoint, patchPoints);
+      const auto violations = validateDecomposition(after, psi, ValidationScope::Full);
+      EXPECT_TRUE(violations.empty()) << formatViolations(violations);
     }
   }
 }
@@ -354,11 +416,14 @@ TEST(FreeVertexCoarsening, ALaterCoarseningTriesOnlyWhatChangedAndCollapsesTheSa
     EXPECT_EQ(aborted.record.points, 0);
   }
 
-  // Run to the end, then new points.
+  // Run to the end, then new points; also with smoothing rounds (their moves mark the stars
+  // they change, as collapses do).
   options.maxPasses = 100;
-  for (double factor : { 100.0, 1.0 })
+  for (const auto& [factor, rounds] :
+    { std::pair<double, int>{ 100.0, 0 }, { 1.0, 0 }, { 1.0, 2 } })
   {
     options.edgeLengthFactor = factor;
+    options.smoothingRounds = rounds;
     ModelComplex model = refined;
     const FreeVertexCoarseningResult first = coarsenFreeVertices(model, options);
     ASSERT_EQ(first.error, "");
@@ -367,7 +432,8 @@ TEST(FreeVertexCoarsening, ALaterCoarseningTriesOnlyWhatChangedAndCollapsesTheSa
     EXPECT_EQ(first.record.points, model.mesh.numberOfPoints());
     for (unsigned seed = 1; seed <= 6; ++seed)
     {
-      SCOPED_TRACE("length factor " + std::to_string(factor) + ", seed " + std::to_string(seed));
+      SCOPED_TRACE("length factor " + std::to_string(factor) + ", smoothing rounds " +
+                   std::to_string(rounds) + ", seed " + std::to_string(seed));
       ModelComplex later = model;
       refineAtRandom(later, 12, seed);
       expectTheSameCollapses(later, options, first.record);
@@ -430,6 +496,32 @@ TEST(FreeVertexCoarsening, TheCubesDecompositionLosesItsRefinementsAndStaysValid
   const auto violations = validateDecomposition(model, psi, ValidationScope::Full);
   EXPECT_TRUE(violations.empty()) << formatViolations(violations);
   expectKept(before, model, inputPoints, true);
+}
+
+// On the cube's real decomposition each rule takes out more: half-edge collapses alone, then
+// moving b too, then smoothing rounds; the full oracle passes after each.
+TEST(FreeVertexCoarsening, OnTheCubesDecompositionMovingBothEndsAndSmoothingCollapseMore)
+{
+  TemplateComplex psi;
+  ModelComplex model = cubeWithBoundary(psi);
+  ASSERT_GT(model.mesh.numberOfTets(), 0);
+  FreeVertexCoarseningOptions options;
+  options.firstRemovablePoint = model.mesh.numberOfPoints();
+  const ModelComplex before = decomposedUncoarsened(model, psi);
+  ASSERT_GT(before.mesh.numberOfTets(), 0);
+  Id tetsBefore = before.mesh.numberOfTets();
+  for (const auto& rule : CollapseRules)
+  {
+    SCOPED_TRACE("rule " + std::to_string(rule.first) + std::to_string(rule.second));
+    ModelComplex after = before;
+    const FreeVertexCoarseningResult result = coarsenWithRule(after, options, rule, "cube");
+    ASSERT_EQ(result.error, "");
+    EXPECT_LT(result.tetsAfter, tetsBefore) << "no fewer tets than the rule before";
+    tetsBefore = result.tetsAfter;
+    const auto violations = validateDecomposition(after, psi, ValidationScope::Full);
+    EXPECT_TRUE(violations.empty()) << formatViolations(violations);
+    expectKept(before, after, options.firstRemovablePoint, true);
+  }
 }
 
 // Coarsening between the patches too (the default): the construction goes on on the coarser

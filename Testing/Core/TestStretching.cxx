@@ -90,7 +90,20 @@ TEST(Stretching, SkippingQuietPointsStillConverges)
     result.skipped,
     check.lastMove);
   EXPECT_EQ(check.skipped, 0);
-  EXPECT_LT(check.lastMove, 4 * once.tolerance);
+  // Without skipping, the same check after the converged run: the skipping may leave no more
+  // than that (a refused point can pass after a neighbour's tiny move either way, Stretching.h).
+  TemplateBuildResult builtAgain;
+  ModelComplex unskipped = test::decomposedCentredSphere(builtAgain.psi);
+  StretchingOptions everyVisit;
+  everyVisit.skipQuietPoints = false;
+  const StretchingResult full = stretchSkeleton(unskipped, everyVisit);
+  ASSERT_LT(full.lastMove, everyVisit.tolerance);
+  EXPECT_EQ(full.skipped, 0);
+  const StretchingResult fullCheck = stretchSkeleton(unskipped, once);
+  std::printf("without skipping: %d sweeps; one full sweep after it: %.2e of the diagonal\n",
+    full.sweeps,
+    fullCheck.lastMove);
+  EXPECT_LT(check.lastMove, fullCheck.lastMove + 2 * once.tolerance);
 }
 
 namespace
