@@ -263,6 +263,8 @@ public:
            !NewStar[b] && LastChange[a] < 0 && LastChange[b] < 0;
   }
 
+  double edgeLength(Id a, Id b) const { return distance(Points[a], Points[b]); }
+
   /// Collapses a onto b when every rule of the header holds; returns whether it did.
   bool tryCollapse(Id a, Id b)
   {
@@ -297,23 +299,29 @@ public:
     {
       return false;
     }
-    Refusal geometry = geometryAllows(a, b, changed);
-    const Vec3 bWasAt = Points[b];
-    const bool moved = geometry != Refusal::None && Relocate && kind(b) == k &&
-                       relocateForCollapse(a, b, k, changed);
-    if (moved)
+    const Refusal geometry = geometryAllows(a, b, changed);
+    const bool mayMoveB = geometry != Refusal::None && Relocate && kind(b) == k;
+    // The skeleton and link rules do not depend on the positions: where b may move, they are
+    // checked before its places are (the dearer part). A refusal counts for the first rule in
+    // the header's order that refuses.
+    Id* refusal = nullptr;
+    if (geometry == Refusal::None || mayMoveB)
     {
-      geometry = Refusal::None;
+      refusal = !skeletonStaysFull(a, b, changed, patch)     ? &Refused.skeleton
+                : !linkConditionHolds(a, b, shared, changed) ? &Refused.link
+                                                             : nullptr;
     }
-    Id* const refusal = geometry == Refusal::Inverted                ? &Refused.inverted
-                        : geometry == Refusal::Shape                 ? &Refused.shape
-                        : !skeletonStaysFull(a, b, changed, patch)   ? &Refused.skeleton
-                        : !linkConditionHolds(a, b, shared, changed) ? &Refused.link
-                                                                     : nullptr;
+    bool moved = false;
+    if (geometry != Refusal::None)
+    {
+      moved = refusal == nullptr && mayMoveB && relocateForCollapse(a, b, k, changed);
+      refusal = moved                           ? nullptr
+                : geometry == Refusal::Inverted ? &Refused.inverted
+                                                : &Refused.shape;
+    }
     if (refusal)
     {
       ++*refusal;
-      Points[b] = bWasAt;
       return false;
     }
     if (moved)
@@ -975,6 +983,11 @@ FreeVertexCoarseningResult coarsenFreeVertices(ModelComplex& model,
     {
       const EdgeVertices& ends = candidate.second;
       if (mesh.settledBefore(ends[0], ends[1], candidate.first))
+      {
+        continue;
+      }
+      // A collapse that moved b as well may have lengthened the edge since it was listed.
+      if (mesh.edgeLength(ends[0], ends[1]) >= result.maximumEdgeLength)
       {
         continue;
       }

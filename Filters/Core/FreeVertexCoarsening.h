@@ -37,8 +37,10 @@
 // patch faces' points for patch points), the first place where a's changed tets with b for a
 // and b's tets without a are all positive and none is worse than the worse of the two stars'
 // worst (a full edge collapse, as mesh simplification does it). Input points never move, nor do
-// curve, anchor or boundary points, so the C-polys' volumes stay; a patch point moving changes
-// its patch's shape only, as a patch collapse does.
+// curve, anchor or boundary points; a free point moving keeps every C-poly's volume, a patch
+// point moving changes its patch's shape (and the volumes of the C-polys beside it, not their
+// sum), as a patch collapse does. An edge that such a move has made as long as the bound is not
+// collapsed.
 // With `smoothingRounds`, the passes go in rounds: once a pass collapses less than a twentieth
 // of its round's first, every free and patch-interior removable point moves towards the
 // centroid of its neighbours (star, or patch faces) by the first of the steps 1, 1/2, 1/4 that
@@ -48,22 +50,25 @@
 // refinements' points, 80 % of the free ones and 99 % of the patch ones with an edge under half
 // the median, refused as inverted 216k times: their stars are slivers between two patches, and
 // moving a onto b flips one whatever b is, while a point between the two often keeps them all.
+// clang-format off
 //   | rule | tets | decompose | map stage | composed folds | peak |
 //   |---|---|---|---|---|---|
 //   | half-edge collapses (before) | 426,122 | 15.6 s | 16.6 s | 27,086 | 699 MB |
 //   | b to the middle, free points | 363,736 | 12.8 s | | | |
 //   | and patch points | 349,929 | 12.9 s | | | |
 //   | and 1/4, 3/4, centroid (relocate) | 312,429 | 13.4 s | 9.9 s | 13,576 | 529 MB |
-//   | and 2 smoothing rounds between patches (default) | 287,627 | 13.6 s | 6.6 s | 7,806 | 478 MB
-//   | | and 2 at the end too | 281,187 | 14.5 s | 9.3 s | 7,199 | 469 MB | | smoothing alone (3
-//   rounds, both) | 350,345 | 16.7 s | 10.4 s | 14,219 | 603 MB |
+//   | and 2 smoothing rounds between patches (default) | 287,627 | 13.6 s | 6.6 s | 7,806 | 478 MB |
+//   | and 2 at the end too | 281,187 | 14.5 s | 9.3 s | 7,199 | 469 MB |
+//   | smoothing alone (3 rounds, both) | 350,345 | 16.7 s | 10.4 s | 14,219 | 603 MB |
+// clang-format on
 // (decompose: one model, idle machine; map stage, folds and peak from crossvol map, whose
 // untangling time varies chaotically with the warp: with 1 smoothing round between patches its
 // kicks failed and three Garanzha regions left 1 flat tet after 85 s.) The L2 stretch mean went
 // 1.0534 -> 1.0520, its max 13,828 -> 9,446.
 // Edges are taken shortest first, in passes over the candidates, until a pass collapses nothing
-// or maxPasses is reached. Points are renumbered at the end (the input's first
-// firstRemovablePoint ids stay), curve edges, patch faces, anchors and C-poly ids follow.
+// (and no smoothing round is left or the last one moved nothing) or maxPasses is reached.
+// Points are renumbered at the end (the input's first firstRemovablePoint ids stay), curve
+// edges, patch faces, anchors and C-poly ids follow.
 //
 // Why patch points too: after the free points alone 22 % of the hand's tets are still over 100x
 // below the median volume, and 63 % of those have a tiny skeleton edge (patch triangles split
@@ -90,7 +95,9 @@ namespace crossvol
 /// bit for bit), from fewer attempts: on the hand (21 anchors) the first pass of the coarsenings
 /// between patches tried up to 290k edges to collapse 8k.
 /// The ids are the model's as that coarsening left it; later changes must only append points,
-/// patch faces and curve edges, or change entries through new points (as the splits do).
+/// patch faces and curve edges, or change entries through new points (as the splits do). Both
+/// coarsenings must run the same rules (relocate, patchPoints): with b allowed to move, an edge
+/// refused before could pass.
 struct CoarseningRecord
 {
   Id points = 0; ///< points after it (0: none, or none to go by: no pass ran or it was aborted)

@@ -392,16 +392,23 @@ TEST(FreeVertexCoarsening, ALaterCoarseningTriesOnlyWhatChangedAndCollapsesTheSa
   options.firstRemovablePoint = static_cast<Id>(psi.positions.size());
   options.edgeLengthFactor = 100; // every edge is a candidate, whatever the median
 
-  // Stopped at the pass bound with collapses still going: the unsettled points carry on.
+  // Stopped at the pass bound with collapses still going: the unsettled points carry on. Also
+  // with smoothing rounds, which may not run after the last pass (its moves would be unsettled
+  // without a pass to see them).
+  for (int rounds : { 0, 2 })
   {
+    SCOPED_TRACE("smoothing rounds " + std::to_string(rounds));
     ModelComplex stopped = refined;
     FreeVertexCoarseningOptions twoPasses = options;
     twoPasses.maxPasses = 2;
+    twoPasses.smoothingRounds = rounds;
     const FreeVertexCoarseningResult first = coarsenFreeVertices(stopped, twoPasses);
     ASSERT_EQ(first.error, "");
     ASSERT_EQ(first.passes, 2);
     EXPECT_FALSE(first.record.unsettledPoints.empty());
-    expectTheSameCollapses(stopped, options, first.record);
+    FreeVertexCoarseningOptions later = options;
+    later.smoothingRounds = rounds;
+    expectTheSameCollapses(stopped, later, first.record);
   }
 
   // No pass, or an aborted one, leaves no record to go by.
@@ -605,9 +612,11 @@ TEST(FreeVertexCoarsening, OnTheCubesDecompositionALaterCoarseningCollapsesTheSa
   FreeVertexCoarseningOptions options;
   options.firstRemovablePoint = inputPoints;
   options.maxPasses = 100;
+  options.smoothingRounds = 2; // as between the Peeler's patches: its moves must mark the stars
   const FreeVertexCoarseningResult first = coarsenFreeVertices(model, options);
   ASSERT_EQ(first.error, "");
   ASSERT_LT(first.passes, options.maxPasses);
+  EXPECT_GT(first.smoothedPoints, 1000);
   for (unsigned seed = 1; seed <= 4; ++seed)
   {
     SCOPED_TRACE("seed " + std::to_string(seed));

@@ -72,12 +72,15 @@ TEST(Stretching, StraightensCurvesAndSmoothsPatchesOfTheCentredSphere)
 
 // Quiet points (Stretching.h) are skipped until a point of their star moves by more than the
 // tolerance. The result must still be converged: one more sweep over every point (a fresh call,
-// in which no point is quiet yet) moves none by more than a few tolerances.
+// in which no point is quiet yet) moves none by more than a tolerance beyond what that sweep
+// moves after a run that skips nothing (the shape guard's refusals leave some moves to any
+// converged run, Stretching.h).
 TEST(Stretching, SkippingQuietPointsStillConverges)
 {
   TemplateBuildResult built;
   ModelComplex model = test::decomposedCentredSphere(built.psi);
   ASSERT_FALSE(::testing::Test::HasFailure());
+  ModelComplex unskipped = model;
   const StretchingResult result = stretchSkeleton(model);
   ASSERT_LT(result.lastMove, StretchingOptions{}.tolerance) << "the test needs a converged run";
   EXPECT_GT(result.skipped, 0);
@@ -92,8 +95,6 @@ TEST(Stretching, SkippingQuietPointsStillConverges)
   EXPECT_EQ(check.skipped, 0);
   // Without skipping, the same check after the converged run: the skipping may leave no more
   // than that (a refused point can pass after a neighbour's tiny move either way, Stretching.h).
-  TemplateBuildResult builtAgain;
-  ModelComplex unskipped = test::decomposedCentredSphere(builtAgain.psi);
   StretchingOptions everyVisit;
   everyVisit.skipQuietPoints = false;
   const StretchingResult full = stretchSkeleton(unskipped, everyVisit);
@@ -103,7 +104,7 @@ TEST(Stretching, SkippingQuietPointsStillConverges)
   std::printf("without skipping: %d sweeps; one full sweep after it: %.2e of the diagonal\n",
     full.sweeps,
     fullCheck.lastMove);
-  EXPECT_LT(check.lastMove, fullCheck.lastMove + 2 * once.tolerance);
+  EXPECT_LT(check.lastMove, fullCheck.lastMove + once.tolerance);
 }
 
 namespace

@@ -446,7 +446,9 @@ TEST(VolumeDecomposition, CurvesTracedFirstAreMovedOutOfThePatchesWay)
 // Taken out in the first attempt (PatchTakeOut::EveryAttempt), 58 is spanned at once and 16
 // built again after it, and the model passes the oracle; by default the first attempt passes
 // without taking anything out (58 is built after other faces), so the last attempt, the one that
-// takes patches out, is not needed, and the result is the one of Never.
+// takes patches out, is not needed, and the result is the one of Never. (Without the smoothing
+// rounds of the coarsenings between patches: with them the sphere's construction meets no such
+// handle, 2026-12-24, and the mechanism is what is tested here.)
 TEST(VolumeDecomposition, PatchesInALaterSpansWayAreTakenOutAndBuiltAgain)
 {
   ModelComplex traced;
@@ -460,6 +462,7 @@ TEST(VolumeDecomposition, PatchesInALaterSpansWayAreTakenOutAndBuiltAgain)
     ModelComplex model = traced;
     VolumeDecompositionOptions options;
     options.patchTakeOut = mode;
+    options.betweenPatchSmoothingRounds = 0; // see above
     const VolumeDecompositionResult result = decomposeVolume(model, built.psi, {}, options);
     ASSERT_EQ(result.error, "");
     EXPECT_EQ(result.failedOrderError, "");
