@@ -300,24 +300,20 @@ public:
       return false;
     }
     const Refusal geometry = geometryAllows(a, b, changed);
-    const bool mayMoveB = geometry != Refusal::None && Relocate && kind(b) == k;
-    // The skeleton and link rules do not depend on the positions: where b may move, they are
-    // checked before its places are (the dearer part). A refusal counts for the first rule in
-    // the header's order that refuses.
-    Id* refusal = nullptr;
-    if (geometry == Refusal::None || mayMoveB)
+    const Vec3 bWasAt = Points[b];
+    // Where b may move, its places are tried first (the skeleton and link rules do not depend
+    // on positions, but they cost more than the few places: measured on the hand's
+    // decomposition). A refusal counts for the first rule in the header's order that refuses.
+    const bool moved = geometry != Refusal::None && Relocate && kind(b) == k &&
+                       relocateForCollapse(a, b, k, changed);
+    Id* const refusal = (geometry == Refusal::Inverted && !moved)    ? &Refused.inverted
+                        : (geometry == Refusal::Shape && !moved)     ? &Refused.shape
+                        : !skeletonStaysFull(a, b, changed, patch)   ? &Refused.skeleton
+                        : !linkConditionHolds(a, b, shared, changed) ? &Refused.link
+                                                                     : nullptr;
+    if (refusal && moved)
     {
-      refusal = !skeletonStaysFull(a, b, changed, patch)     ? &Refused.skeleton
-                : !linkConditionHolds(a, b, shared, changed) ? &Refused.link
-                                                             : nullptr;
-    }
-    bool moved = false;
-    if (geometry != Refusal::None)
-    {
-      moved = refusal == nullptr && mayMoveB && relocateForCollapse(a, b, k, changed);
-      refusal = moved                           ? nullptr
-                : geometry == Refusal::Inverted ? &Refused.inverted
-                                                : &Refused.shape;
+      Points[b] = bWasAt;
     }
     if (refusal)
     {
