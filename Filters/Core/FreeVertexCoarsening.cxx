@@ -311,12 +311,9 @@ public:
                         : !skeletonStaysFull(a, b, changed, patch)   ? &Refused.skeleton
                         : !linkConditionHolds(a, b, shared, changed) ? &Refused.link
                                                                      : nullptr;
-    if (refusal && moved)
-    {
-      Points[b] = bWasAt;
-    }
     if (refusal)
     {
+      Points[b] = bWasAt; // (where it was not moved, the same place)
       ++*refusal;
       return false;
     }
@@ -325,14 +322,7 @@ public:
       ++relocations;
       markStarChanged(b);
     }
-    for (Id t : VertexTets[a])
-    {
-      for (Id v : Tets[t])
-      {
-        LastChange[v] = CurrentPass;
-        StarWorst[v] = std::numeric_limits<double>::quiet_NaN();
-      }
-    }
+    markStarChanged(a);
     for (Id t : shared)
     {
       Alive[t] = 0;
