@@ -66,7 +66,7 @@
 // kicks failed and three Garanzha regions left 1 flat tet after 85 s.) The L2 stretch mean went
 // 1.0534 -> 1.0520, its max 13,828 -> 9,446. With the rule that an edge lengthened to the bound
 // by a move is not collapsed (review): 287,900 tets, 7,820 composed folds, and everything in the
-// map stage but their untangling 4.4 s instead of about 10 s; the untangling took 34 s there
+// map stage but their untangling 4.6 s instead of 10.1 s; the untangling took 34 s there
 // (two dead ends left to the kicks and regions), so the stage 39 s. The eight with 48 anchors:
 // 183,860 -> 97,426 tets, map stage 5.5 -> 2.4 s (Filters/Core/README.md).
 // Edges are taken shortest first, in passes over the candidates, until a pass collapses nothing
