@@ -5,7 +5,6 @@
 
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
-#include <vtkCellLocator.h>
 #include <vtkDoubleArray.h>
 #include <vtkGenericCell.h>
 #include <vtkIdList.h>
@@ -45,6 +44,7 @@ TargetSolid::TargetSolid(const TetMesh& target, bool withInsideTest)
   for (Id f : target.boundaryFaces())
   {
     const Triangle tri = target.orientedBoundaryFace(f);
+    this->SurfaceTriangles.push_back(tri);
     const vtkIdType ids[3] = { tri[0], tri[1], tri[2] };
     triangles->InsertNextCell(3, ids);
     // Twice the area times the unit normal: area-weighted.
@@ -60,8 +60,8 @@ TargetSolid::TargetSolid(const TetMesh& target, bool withInsideTest)
   this->Surface->SetPoints(points);
   this->Surface->SetPolys(triangles);
   this->Surface->BuildLinks(); // each point's triangles, for the normals at a side or corner
-  this->Locator->SetDataSet(this->Surface);
-  this->Locator->BuildLocator();
+  this->SurfacePoints = target.points();
+  this->Grid = std::make_unique<ClosestTriangleGrid>(this->SurfacePoints, this->SurfaceTriangles);
   if (!withInsideTest)
   {
     return;
@@ -81,21 +81,14 @@ TargetSolid::~TargetSolid() = default;
 
 double TargetSolid::distanceToBoundary(const Vec3& p) const
 {
-  double closest[3];
-  vtkIdType cell = -1;
-  int subId = 0;
-  double distance2 = 0;
-  this->Locator->FindClosestPoint(p.data(), closest, cell, subId, distance2);
-  return std::sqrt(distance2);
+  return std::sqrt(this->Grid->closest(p).distance2);
 }
 
 Vec3 TargetSolid::closestBoundaryPoint(const Vec3& p, std::vector<Vec3>& normals) const
 {
-  Vec3 closest{ 0, 0, 0 };
-  vtkIdType cell = -1;
-  int subId = 0;
-  double distance2 = 0;
-  this->Locator->FindClosestPoint(p.data(), closest.data(), cell, subId, distance2);
+  const ClosestTriangleGrid::Closest found = this->Grid->closest(p);
+  const Vec3 closest = found.onTriangle.point;
+  const vtkIdType cell = found.triangle;
   normals.clear();
   if (cell < 0)
   {

@@ -5,12 +5,13 @@
 #pragma once
 
 #include "CellComplex.h"
+#include "ClosestTriangleGrid.h"
 
 #include <vtkNew.h>
 
+#include <memory>
 #include <vector>
 
-class vtkCellLocator;
 class vtkGenericCell;
 class vtkPolyData;
 class vtkStaticCellLocator;
@@ -59,7 +60,11 @@ private:
   std::vector<Vec3> VertexNormals;   ///< per target point, area-weighted (zero off the boundary)
   std::vector<Vec3> TriangleNormals; ///< per surface triangle (cell of Surface), unit
   vtkNew<vtkPolyData> Surface;
-  vtkNew<vtkCellLocator> Locator;
+  /// The surface's points and triangles (cell ids of Surface) for the grid's closest-point
+  /// queries (ClosestTriangleGrid.h: VTK's cell locator took about 36 us a query there).
+  std::vector<Vec3> SurfacePoints;
+  std::vector<Triangle> SurfaceTriangles;
+  std::unique_ptr<ClosestTriangleGrid> Grid;
   vtkNew<vtkUnstructuredGrid> Tets;
   vtkNew<vtkStaticCellLocator> TetLocator;
   vtkNew<vtkGenericCell> Cell; ///< isOutside's scratch (the class is used from one thread)

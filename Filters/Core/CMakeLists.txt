@@ -12,6 +12,7 @@ set(crossvol_core_sources
   TetGenMeshing.cxx
   AnchorAttachment.cxx
   SurfaceGeometry.cxx
+  ClosestTriangleGrid.cxx
   Lbfgs.cxx
   MapQuality.cxx
   MeshQuality.cxx

@@ -10,6 +10,7 @@ set(crossvol_core_tests
   TestExactPredicates
   TestTetMesh
   TestSurfaceMesh
+  TestClosestTriangleGrid
   TestAnchorSet
   TestTetGenMeshing
   TestDecompositionValidator

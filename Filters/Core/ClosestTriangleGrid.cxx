@@ -1,0 +1,172 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "ClosestTriangleGrid.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace crossvol
+{
+ClosestTriangleGrid::ClosestTriangleGrid(const std::vector<Vec3>& points,
+  const std::vector<Triangle>& triangles,
+  double bucketSize)
+  : Points(points)
+  , Triangles(triangles)
+{
+  if (triangles.empty())
+  {
+    Offsets.assign(2, 0);
+    return;
+  }
+  std::vector<Vec3> used;
+  double edges = 0;
+  for (const Triangle& t : triangles)
+  {
+    for (int k = 0; k < 3; ++k)
+    {
+      used.push_back(points[t[k]]);
+      edges += distance(points[t[k]], points[t[(k + 1) % 3]]);
+    }
+  }
+  const BoundingBox box = boundingBox(used);
+  Size = bucketSize > 0 ? bucketSize : 2 * edges / (3.0 * static_cast<double>(triangles.size()));
+  // At most about 2M buckets, whatever the surface (a long thin one with tiny triangles).
+  const double extent =
+    std::max({ box.max[0] - box.min[0], box.max[1] - box.min[1], box.max[2] - box.min[2], 1e-300 });
+  Size = std::max(Size, extent / 128);
+  if (!(Size > 0))
+  {
+    Size = 1;
+  }
+  Origin = box.min;
+  for (int d = 0; d < 3; ++d)
+  {
+    Count[d] = std::max<long>(1, static_cast<long>(std::ceil((box.max[d] - box.min[d]) / Size)));
+  }
+  const long buckets = Count[0] * Count[1] * Count[2];
+  std::vector<Id> counts(static_cast<std::size_t>(buckets) + 1, 0);
+  // Two passes over each triangle's overlapped buckets: count, then fill (CSR).
+  const auto forEachBucket = [&](const Triangle& t, const auto& visit)
+  {
+    std::array<long, 3> low = bucketOf(points[t[0]]), high = low;
+    for (int k = 1; k < 3; ++k)
+    {
+      const std::array<long, 3> b = bucketOf(points[t[k]]);
+      for (int d = 0; d < 3; ++d)
+      {
+        low[d] = std::min(low[d], b[d]);
+        high[d] = std::max(high[d], b[d]);
+      }
+    }
+    for (long k = low[2]; k <= high[2]; ++k)
+    {
+      for (long j = low[1]; j <= high[1]; ++j)
+      {
+        for (long i = low[0]; i <= high[0]; ++i)
+        {
+          visit((k * Count[1] + j) * Count[0] + i);
+        }
+      }
+    }
+  };
+  for (const Triangle& t : triangles)
+  {
+    forEachBucket(t, [&](long b) { ++counts[static_cast<std::size_t>(b) + 1]; });
+  }
+  for (std::size_t b = 1; b < counts.size(); ++b)
+  {
+    counts[b] += counts[b - 1];
+  }
+  Offsets = counts;
+  Entries.resize(static_cast<std::size_t>(Offsets.back()));
+  for (Id t = 0; t < static_cast<Id>(triangles.size()); ++t)
+  {
+    forEachBucket(
+      triangles[t], [&](long b) { Entries[counts[static_cast<std::size_t>(b)]++] = t; });
+  }
+}
+
+std::array<long, 3> ClosestTriangleGrid::bucketOf(const Vec3& p) const
+{
+  std::array<long, 3> b{};
+  for (int d = 0; d < 3; ++d)
+  {
+    const double x = std::floor((p[d] - Origin[d]) / Size);
+    b[d] = std::clamp<long>(static_cast<long>(std::clamp(x, -1.0, 1e9)), 0, Count[d] - 1);
+  }
+  return b;
+}
+
+void ClosestTriangleGrid::visitBucket(long i, long j, long k, const Vec3& p, Closest& best) const
+{
+  const std::size_t b = static_cast<std::size_t>((k * Count[1] + j) * Count[0] + i);
+  for (Id e = Offsets[b]; e < Offsets[b + 1]; ++e)
+  {
+    const Id t = Entries[static_cast<std::size_t>(e)];
+    if (t == best.triangle)
+    {
+      continue;
+    }
+    const Triangle& v = Triangles[t];
+    const TrianglePoint q = closestPointOnTriangle(p, Points[v[0]], Points[v[1]], Points[v[2]]);
+    const Vec3 d = q.point - p;
+    const double d2 = dot(d, d);
+    // Ties go to the lower triangle id, so the result does not depend on the visiting order.
+    if (best.triangle == InvalidId || d2 < best.distance2 ||
+        (d2 == best.distance2 && t < best.triangle))
+    {
+      best.triangle = t;
+      best.onTriangle = q;
+      best.distance2 = d2;
+    }
+  }
+}
+
+ClosestTriangleGrid::Closest ClosestTriangleGrid::closest(const Vec3& p) const
+{
+  Closest best;
+  if (Triangles.empty())
+  {
+    return best;
+  }
+  const std::array<long, 3> c = bucketOf(p);
+  // Distance from p to the grid's box (0 inside): a point outside is at least that far from
+  // every bucket, and ring r's buckets are at least (r - 1) buckets beyond p's own.
+  double outside2 = 0;
+  for (int d = 0; d < 3; ++d)
+  {
+    const double low = Origin[d], high = Origin[d] + Count[d] * Size;
+    const double gap = p[d] < low ? low - p[d] : p[d] > high ? p[d] - high : 0.0;
+    outside2 += gap * gap;
+  }
+  const long rings = std::max({ Count[0], Count[1], Count[2] });
+  for (long r = 0; r <= rings; ++r)
+  {
+    // Every bucket of ring r+1 and beyond is at least r bucket widths from p along some axis
+    // (p lies in, or is clamped to, bucket c), plus p's distance to the grid's box.
+    if (best.triangle != InvalidId)
+    {
+      const double bound = r > 0 ? (r - 1) * Size : 0.0;
+      if (bound * bound + outside2 > best.distance2)
+      {
+        break;
+      }
+    }
+    for (long k = c[2] - r; k <= c[2] + r; ++k)
+    {
+      for (long j = c[1] - r; j <= c[1] + r; ++j)
+      {
+        for (long i = c[0] - r; i <= c[0] + r; ++i)
+        {
+          const bool onRing =
+            std::abs(i - c[0]) == r || std::abs(j - c[1]) == r || std::abs(k - c[2]) == r;
+          if (onRing && i >= 0 && j >= 0 && k >= 0 && i < Count[0] && j < Count[1] && k < Count[2])
+          {
+            visitBucket(i, j, k, p, best);
+          }
+        }
+      }
+    }
+  }
+  return best;
+}
+} // namespace crossvol

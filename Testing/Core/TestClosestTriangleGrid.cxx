@@ -1,0 +1,87 @@
+// SPDX-License-Identifier: AGPL-3.0-or-later
+#include "ClosestTriangleGrid.h"
+#include "TestMeshes.h"
+
+#include <gtest/gtest.h>
+
+#include <random>
+
+using namespace crossvol;
+
+namespace
+{
+/// The closest distance over every triangle (what the grid must match).
+double bruteForceDistance2(const SurfaceMesh& s, const Vec3& p)
+{
+  double best = std::numeric_limits<double>::max();
+  for (const Triangle& t : s.triangles)
+  {
+    const Vec3 d =
+      closestPointOnTriangle(p, s.points[t[0]], s.points[t[1]], s.points[t[2]]).point - p;
+    best = std::min(best, dot(d, d));
+  }
+  return best;
+}
+} // namespace
+
+// On real surfaces (CGAL's hand and the genus-2 eight), at points near the surface (as the
+// untangling's projections query), inside and far outside the box, and with buckets far too
+// small and far too large: the grid's distance is the brute force's, and its point lies on its
+// triangle at that distance.
+TEST(ClosestTriangleGrid, FindsTheClosestTriangleLikeBruteForce)
+{
+  for (const char* name : { "hand.off", "eight.off" })
+  {
+    SCOPED_TRACE(name);
+    const SurfaceMesh surface = test::loadSurface(name);
+    ASSERT_FALSE(surface.triangles.empty());
+    const BoundingBox box = boundingBox(surface.points);
+    const double diagonal = box.diagonal();
+    std::mt19937 random(5);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    std::vector<Vec3> queries;
+    for (int q = 0; q < 300; ++q)
+    {
+      // Near the surface: a surface point shifted by up to 1 % of the diagonal.
+      const Triangle& t = surface.triangles[random() % surface.triangles.size()];
+      Vec3 p = (1.0 / 3.0) * (surface.points[t[0]] + surface.points[t[1]] + surface.points[t[2]]);
+      for (int d = 0; d < 3; ++d)
+      {
+        p[d] += (unit(random) - 0.5) * 0.02 * diagonal;
+      }
+      queries.push_back(p);
+      // Anywhere in a box twice the surface's.
+      Vec3 x;
+      for (int d = 0; d < 3; ++d)
+      {
+        x[d] = box.min[d] + (2 * unit(random) - 0.5) * (box.max[d] - box.min[d]);
+      }
+      queries.push_back(x);
+    }
+    queries.push_back(box.max + Vec3{ diagonal, 2 * diagonal, -diagonal }); // far away
+    for (double bucket : { 0.0, 1e-4 * diagonal, 0.5 * diagonal })
+    {
+      SCOPED_TRACE("bucket " + std::to_string(bucket));
+      const ClosestTriangleGrid grid(surface.points, surface.triangles, bucket);
+      for (const Vec3& p : queries)
+      {
+        const ClosestTriangleGrid::Closest c = grid.closest(p);
+        ASSERT_NE(c.triangle, InvalidId);
+        const double expected = bruteForceDistance2(surface, p);
+        ASSERT_NEAR(c.distance2, expected, 1e-12 * diagonal * diagonal);
+        const Triangle& t = surface.triangles[c.triangle];
+        const TrianglePoint on = closestPointOnTriangle(
+          p, surface.points[t[0]], surface.points[t[1]], surface.points[t[2]]);
+        EXPECT_EQ(on.point, c.onTriangle.point);
+      }
+    }
+  }
+}
+
+TEST(ClosestTriangleGrid, AnEmptySurfaceHasNoClosestTriangle)
+{
+  const std::vector<Vec3> points;
+  const std::vector<Triangle> triangles;
+  const ClosestTriangleGrid grid(points, triangles);
+  EXPECT_EQ(grid.closest({ 1, 2, 3 }).triangle, InvalidId);
+}
