@@ -43,7 +43,7 @@ ClosestTriangleGrid::ClosestTriangleGrid(const std::vector<Vec3>& points,
     Count[d] = std::max<long>(1, static_cast<long>(std::ceil((box.max[d] - box.min[d]) / Size)));
   }
   const long buckets = Count[0] * Count[1] * Count[2];
-  std::vector<Id> counts(static_cast<std::size_t>(buckets) + 1, 0);
+  std::vector<std::size_t> counts(static_cast<std::size_t>(buckets) + 1, 0);
   // Two passes over each triangle's overlapped buckets: count, then fill (CSR).
   const auto forEachBucket = [&](const Triangle& t, const auto& visit)
   {
@@ -77,7 +77,7 @@ ClosestTriangleGrid::ClosestTriangleGrid(const std::vector<Vec3>& points,
     counts[b] += counts[b - 1];
   }
   Offsets = counts;
-  Entries.resize(static_cast<std::size_t>(Offsets.back()));
+  Entries.resize(Offsets.back());
   for (Id t = 0; t < static_cast<Id>(triangles.size()); ++t)
   {
     forEachBucket(
@@ -99,9 +99,9 @@ std::array<long, 3> ClosestTriangleGrid::bucketOf(const Vec3& p) const
 void ClosestTriangleGrid::visitBucket(long i, long j, long k, const Vec3& p, Closest& best) const
 {
   const std::size_t b = static_cast<std::size_t>((k * Count[1] + j) * Count[0] + i);
-  for (Id e = Offsets[b]; e < Offsets[b + 1]; ++e)
+  for (std::size_t e = Offsets[b]; e < Offsets[b + 1]; ++e)
   {
-    const Id t = Entries[static_cast<std::size_t>(e)];
+    const Id t = Entries[e];
     if (t == best.triangle)
     {
       continue;
@@ -110,6 +110,10 @@ void ClosestTriangleGrid::visitBucket(long i, long j, long k, const Vec3& p, Clo
     const TrianglePoint q = closestPointOnTriangle(p, Points[v[0]], Points[v[1]], Points[v[2]]);
     const Vec3 d = q.point - p;
     const double d2 = dot(d, d);
+    if (!std::isfinite(d2))
+    {
+      continue; // a degenerate triangle's NaN must not become the best
+    }
     // Ties go to the lower triangle id, so the result does not depend on the visiting order.
     if (best.triangle == InvalidId || d2 < best.distance2 ||
         (d2 == best.distance2 && t < best.triangle))
@@ -124,7 +128,7 @@ void ClosestTriangleGrid::visitBucket(long i, long j, long k, const Vec3& p, Clo
 ClosestTriangleGrid::Closest ClosestTriangleGrid::closest(const Vec3& p) const
 {
   Closest best;
-  if (Triangles.empty())
+  if (Triangles.empty() || !std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
   {
     return best;
   }
@@ -141,8 +145,8 @@ ClosestTriangleGrid::Closest ClosestTriangleGrid::closest(const Vec3& p) const
   const long rings = std::max({ Count[0], Count[1], Count[2] });
   for (long r = 0; r <= rings; ++r)
   {
-    // Every bucket of ring r+1 and beyond is at least r bucket widths from p along some axis
-    // (p lies in, or is clamped to, bucket c), plus p's distance to the grid's box.
+    // Every bucket of ring r and beyond is at least r - 1 bucket widths from p along some axis
+    // (p lies in, or is clamped to, bucket c), beyond p's distance to the grid's box.
     if (best.triangle != InvalidId)
     {
       const double bound = r > 0 ? (r - 1) * Size : 0.0;
@@ -151,18 +155,29 @@ ClosestTriangleGrid::Closest ClosestTriangleGrid::closest(const Vec3& p) const
         break;
       }
     }
-    for (long k = c[2] - r; k <= c[2] + r; ++k)
+    // Ring r clipped to the grid: where j or k is on the ring every i, else only its two ends.
+    const long k0 = std::max(0L, c[2] - r), k1 = std::min(Count[2] - 1, c[2] + r);
+    const long j0 = std::max(0L, c[1] - r), j1 = std::min(Count[1] - 1, c[1] + r);
+    const long i0 = std::max(0L, c[0] - r), i1 = std::min(Count[0] - 1, c[0] + r);
+    for (long k = k0; k <= k1; ++k)
     {
-      for (long j = c[1] - r; j <= c[1] + r; ++j)
+      for (long j = j0; j <= j1; ++j)
       {
-        for (long i = c[0] - r; i <= c[0] + r; ++i)
+        if (std::abs(j - c[1]) == r || std::abs(k - c[2]) == r)
         {
-          const bool onRing =
-            std::abs(i - c[0]) == r || std::abs(j - c[1]) == r || std::abs(k - c[2]) == r;
-          if (onRing && i >= 0 && j >= 0 && k >= 0 && i < Count[0] && j < Count[1] && k < Count[2])
+          for (long i = i0; i <= i1; ++i)
           {
             visitBucket(i, j, k, p, best);
           }
+          continue;
+        }
+        if (c[0] - r >= 0)
+        {
+          visitBucket(c[0] - r, j, k, p, best);
+        }
+        if (c[0] + r < Count[0])
+        {
+          visitBucket(c[0] + r, j, k, p, best);
         }
       }
     }

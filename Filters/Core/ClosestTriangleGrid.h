@@ -38,7 +38,8 @@ public:
     TrianglePoint onTriangle;
     double distance2 = 0;
   };
-  /// The closest triangle to p and its point there. Thread-safe (no scratch state).
+  /// The closest triangle to p and its point there (none for a non-finite p). Thread-safe (no
+  /// scratch state). The grid keeps references to `points` and `triangles`: they must outlive it.
   Closest closest(const Vec3& p) const;
 
 private:
@@ -50,7 +51,8 @@ private:
   Vec3 Origin{ 0, 0, 0 };
   double Size = 1;
   std::array<long, 3> Count{ 1, 1, 1 };
-  std::vector<Id> Offsets; ///< per bucket (x fastest), into Entries
+  std::vector<std::size_t> Offsets; ///< per bucket (x fastest), into Entries (one large triangle
+                                    ///< can fill every bucket: not Id)
   std::vector<Id> Entries; ///< triangle ids
 };
 } // namespace crossvol

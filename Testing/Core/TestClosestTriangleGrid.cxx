@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <random>
 
 using namespace crossvol;
@@ -76,6 +77,40 @@ TEST(ClosestTriangleGrid, FindsTheClosestTriangleLikeBruteForce)
       }
     }
   }
+}
+
+// A flat square of two large triangles (no extent along z) and a tetrahedron's four faces, with
+// buckets much smaller than the triangles (each triangle in many buckets), queried on a lattice
+// that hits bucket planes, the box's faces and points far out: brute force's distance, and its
+// triangle where that is the only one at the distance.
+TEST(ClosestTriangleGrid, LargeTrianglesFlatSurfacesAndBucketPlanes)
+{
+  const SurfaceMesh square{ { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 } },
+    { { 0, 1, 2 }, { 0, 2, 3 } } };
+  const SurfaceMesh tetrahedron{ { { 0, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 }, { 0, 0, 1 } },
+    { { 0, 2, 1 }, { 0, 1, 3 }, { 0, 3, 2 }, { 1, 2, 3 } } };
+  for (const SurfaceMesh* surface : { &square, &tetrahedron })
+  {
+    const ClosestTriangleGrid grid(surface->points, surface->triangles, 0.125);
+    for (int x = -4; x <= 12; ++x)
+    {
+      for (int y = -4; y <= 12; ++y)
+      {
+        for (int z = -4; z <= 12; z += 2)
+        {
+          const Vec3 p{ x * 0.125, y * 0.125, z * 0.125 };
+          const ClosestTriangleGrid::Closest c = grid.closest(p);
+          ASSERT_NE(c.triangle, InvalidId);
+          ASSERT_NEAR(c.distance2, bruteForceDistance2(*surface, p), 1e-14)
+            << p[0] << " " << p[1] << " " << p[2];
+        }
+      }
+    }
+  }
+  const ClosestTriangleGrid grid(square.points, square.triangles);
+  EXPECT_EQ(grid.closest({ 0.9, 0.1, 0.5 }).triangle, 0);
+  EXPECT_EQ(grid.closest({ 0.1, 0.9, -0.5 }).triangle, 1);
+  EXPECT_EQ(grid.closest({ std::nan(""), 0, 0 }).triangle, InvalidId);
 }
 
 TEST(ClosestTriangleGrid, AnEmptySurfaceHasNoClosestTriangle)
