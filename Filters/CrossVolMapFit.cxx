@@ -94,13 +94,12 @@ Vec3 TargetSolid::closestBoundaryPoint(const Vec3& p, std::vector<Vec3>& normals
   {
     return closest;
   }
-  const vtkIdType* ids = nullptr;
-  vtkIdType count = 0;
-  this->Surface->GetCellPoints(cell, count, ids);
+  // The grid's own arrays: the same ids and coordinates as the Surface's cell (built together).
+  const Triangle& ids = this->SurfaceTriangles[cell];
   Vec3 corner[3];
   for (int k = 0; k < 3; ++k)
   {
-    this->Surface->GetPoint(ids[k], corner[k].data());
+    corner[k] = this->SurfacePoints[ids[k]];
   }
   // Barycentric coordinates of the closest point: sub-triangle areas along the normal.
   const Vec3 n = cross(corner[1] - corner[0], corner[2] - corner[0]);
