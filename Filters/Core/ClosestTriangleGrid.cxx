@@ -77,6 +77,20 @@ ClosestTriangleGrid::ClosestTriangleGrid(const std::vector<Vec3>& points,
     counts[b] += counts[b - 1];
   }
   Offsets = counts;
+  TriangleBoxes.reserve(triangles.size());
+  for (const Triangle& t : triangles)
+  {
+    BoundingBox b{ points[t[0]], points[t[0]] };
+    for (int k = 1; k < 3; ++k)
+    {
+      for (int d = 0; d < 3; ++d)
+      {
+        b.min[d] = std::min(b.min[d], points[t[k]][d]);
+        b.max[d] = std::max(b.max[d], points[t[k]][d]);
+      }
+    }
+    TriangleBoxes.push_back(b);
+  }
   Entries.resize(Offsets.back());
   for (Id t = 0; t < static_cast<Id>(triangles.size()); ++t)
   {
@@ -84,6 +98,21 @@ ClosestTriangleGrid::ClosestTriangleGrid(const std::vector<Vec3>& points,
       triangles[t], [&](long b) { Entries[counts[static_cast<std::size_t>(b)]++] = t; });
   }
 }
+
+namespace
+{
+/// Squared distance from p to the axis-aligned box [low, high] (0 inside).
+double boxDistance2(const Vec3& p, const Vec3& low, const Vec3& high)
+{
+  double d2 = 0;
+  for (int d = 0; d < 3; ++d)
+  {
+    const double gap = p[d] < low[d] ? low[d] - p[d] : p[d] > high[d] ? p[d] - high[d] : 0.0;
+    d2 += gap * gap;
+  }
+  return d2;
+}
+} // namespace
 
 std::array<long, 3> ClosestTriangleGrid::bucketOf(const Vec3& p) const
 {
@@ -98,11 +127,27 @@ std::array<long, 3> ClosestTriangleGrid::bucketOf(const Vec3& p) const
 
 void ClosestTriangleGrid::visitBucket(long i, long j, long k, const Vec3& p, Closest& best) const
 {
+  // A triangle's closest point to p lies in one of the buckets the triangle is listed in, at
+  // least that bucket's box distance from p; so a bucket, or a triangle, whose box is farther
+  // than the best so far holds nothing nearer (nor a tie: the test is strict).
+  if (best.triangle != InvalidId)
+  {
+    const Vec3 low{ Origin[0] + i * Size, Origin[1] + j * Size, Origin[2] + k * Size };
+    if (boxDistance2(p, low, low + Vec3{ Size, Size, Size }) > best.distance2)
+    {
+      return;
+    }
+  }
   const std::size_t b = static_cast<std::size_t>((k * Count[1] + j) * Count[0] + i);
   for (std::size_t e = Offsets[b]; e < Offsets[b + 1]; ++e)
   {
     const Id t = Entries[e];
     if (t == best.triangle)
+    {
+      continue;
+    }
+    if (best.triangle != InvalidId &&
+        boxDistance2(p, TriangleBoxes[t].min, TriangleBoxes[t].max) > best.distance2)
     {
       continue;
     }

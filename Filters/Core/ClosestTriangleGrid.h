@@ -16,6 +16,10 @@
 // up to rounding and ties (which triangle of a shared side), and that alone sends the
 // untangling's chaotic sweeps elsewhere (Filters/Core/LocalUntangling.h). The thin-plate
 // spline's figures stayed the same, its stage 1.8 -> 1.4 s.
+// A bucket, and a triangle, whose bounding box is farther from the query than the best
+// triangle so far is skipped (2026-12-24): a surface point near the surface found its triangle
+// in its own bucket and then tried every triangle of the 26 around it. The same warp bit for
+// bit on that pair, its sweeps and kicks 10.2 -> 4.7 s, map stage 20.0 -> 14.0 s.
 #pragma once
 
 #include "SurfaceGeometry.h"
@@ -54,5 +58,6 @@ private:
   std::vector<std::size_t> Offsets; ///< per bucket (x fastest), into Entries (one large triangle
                                     ///< can fill every bucket: not Id)
   std::vector<Id> Entries; ///< triangle ids
+  std::vector<BoundingBox> TriangleBoxes; ///< per triangle, to skip the far ones cheaply
 };
 } // namespace crossvol

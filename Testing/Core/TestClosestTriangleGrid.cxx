@@ -23,6 +23,25 @@ double bruteForceDistance2(const SurfaceMesh& s, const Vec3& p)
   }
   return best;
 }
+
+/// The lowest triangle id at the closest distance (the grid's tie rule).
+Id bruteForceTriangle(const SurfaceMesh& s, const Vec3& p)
+{
+  double best = std::numeric_limits<double>::max();
+  Id found = InvalidId;
+  for (Id i = 0; i < static_cast<Id>(s.triangles.size()); ++i)
+  {
+    const Triangle& t = s.triangles[i];
+    const Vec3 d =
+      closestPointOnTriangle(p, s.points[t[0]], s.points[t[1]], s.points[t[2]]).point - p;
+    if (dot(d, d) < best)
+    {
+      best = dot(d, d);
+      found = i;
+    }
+  }
+  return found;
+}
 } // namespace
 
 // On real surfaces (CGAL's hand and the genus-2 eight), at points near the surface (as the
@@ -70,6 +89,9 @@ TEST(ClosestTriangleGrid, FindsTheClosestTriangleLikeBruteForce)
         ASSERT_NE(c.triangle, InvalidId);
         const double expected = bruteForceDistance2(surface, p);
         ASSERT_NEAR(c.distance2, expected, 1e-12 * diagonal * diagonal);
+        // The same triangle, ties included: skipping far buckets and triangles must not
+        // change which one is returned.
+        EXPECT_EQ(c.triangle, bruteForceTriangle(surface, p));
         const Triangle& t = surface.triangles[c.triangle];
         const TrianglePoint on = closestPointOnTriangle(
           p, surface.points[t[0]], surface.points[t[1]], surface.points[t[2]]);
@@ -81,8 +103,8 @@ TEST(ClosestTriangleGrid, FindsTheClosestTriangleLikeBruteForce)
 
 // A flat square of two large triangles (no extent along z) and a tetrahedron's four faces, with
 // buckets much smaller than the triangles (each triangle in many buckets), queried on a lattice
-// that hits bucket planes, the box's faces and points far out: brute force's distance, and its
-// triangle where that is the only one at the distance.
+// that hits bucket planes, the box's faces and points far out: brute force's distance and
+// triangle (the lower id where several are equally close).
 TEST(ClosestTriangleGrid, LargeTrianglesFlatSurfacesAndBucketPlanes)
 {
   const SurfaceMesh square{ { { 0, 0, 0 }, { 1, 0, 0 }, { 1, 1, 0 }, { 0, 1, 0 } },
@@ -103,6 +125,8 @@ TEST(ClosestTriangleGrid, LargeTrianglesFlatSurfacesAndBucketPlanes)
           ASSERT_NE(c.triangle, InvalidId);
           ASSERT_NEAR(c.distance2, bruteForceDistance2(*surface, p), 1e-14)
             << p[0] << " " << p[1] << " " << p[2];
+          // Lattice points on the square's diagonal or a tetrahedron's edge tie: the lower id.
+          EXPECT_EQ(c.triangle, bruteForceTriangle(*surface, p));
         }
       }
     }
