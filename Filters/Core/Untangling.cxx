@@ -444,6 +444,7 @@ UntanglingReport untangle(const std::vector<Tet>& tets,
   // before each larger region (a region's untangling changes what they can reach). Progress
   // stays where it is during them (abort only). Returns false when aborted.
   double progressSoFar = 0;
+  int localRuns = 0;
   const auto sweepLocally = [&]() {
     if (options.localSweeps <= 0 || report.invertedAfter == 0)
     {
@@ -454,6 +455,9 @@ UntanglingReport untangle(const std::vector<Tet>& tets,
     localOptions.stallSweeps = options.localStallSweeps;
     localOptions.kicks = options.localKicks;
     localOptions.surface = options.surface;
+    // Each run its own kicks (see the header): a region whose result is not kept leaves the
+    // positions where the last run stopped, and its seed would repeat its kicks exactly.
+    localOptions.kickSeed = options.localKickSeed + static_cast<unsigned>(localRuns++);
     const ProgressCallback localProgress = [&](double) { return !progress || progress(progressSoFar); };
     const LocalUntanglingReport local = untangleLocally(tets, positions, freedom, localOptions, localProgress);
     report.localSweeps += local.sweeps;

@@ -70,7 +70,11 @@
 //   they stall, which the warp and the domain images turn on): per-vertex max-min-volume steps,
 //   with the sliding points sliding, are cheap and take most folds; the regions below get what
 //   they leave (the fixed-vertex count invertedFixed is taken after them), and the sweeps run
-//   again before each larger region, from what the smaller one left. Measured on the eight
+//   again before each larger region, from what the smaller one left. Each run's kicks have
+//   their own seed (`localKickSeed` plus the run's index): a region whose result is not kept
+//   leaves the positions where the run before it stopped, and the same seed would repeat its
+//   kicks exactly (measured on the hand's composed warp: two runs of 30 kicks, 3 -> 3 in 2,827
+//   sweeps both times). Measured on the eight
 //   with 48 anchors (source domain image, no stretching, 703k tets, 26,397 inverted): the
 //   regions alone were still untangling after 45 minutes; the sweeps leave 158-518 in 3 s. On
 //   cube -> larger sphere the two domain images go from 903 and 255 inverted to 0 and 7 in
@@ -165,6 +169,8 @@ struct UntanglingOptions
   int localStallSweeps = LocalStallSweepsDefault;
   /// Kicks of the local sweeps when they stall (LocalUntangling.h; 0: none), each time they run.
   int localKicks = 0;
+  /// The first local run's kick seed; run k (0, 1, ...) uses localKickSeed + k.
+  unsigned localKickSeed = 1;
   /// At most this many regions (2, 4, 8, ... `rings`; 0: until the region holds everything;
   /// < 0: none, the local sweeps only).
   int maxRegions = 0;

@@ -125,28 +125,41 @@
 //   rather than the lowest single figure. The boundary fit stays 1.0e-16 (hand) and 6.9e-17
 //   (eight). The boundary patches' correspondence is no longer exact where points slid
 //   (largestSkeletonMove counts the boundary patches' points too).
-// - Kicks (Local; WarpLocalKicks = 30, LocalUntangling.h): when the sweeps stall, the points of
+// - Kicks (Local; WarpLocalKicks = 200, LocalUntangling.h): when the sweeps stall, the points of
 //   the inverted tets are shifted at random by up to 5 % of their star's size and the sweeps go
-//   on, at most 30 times. What the sweeps left (the table above) were dead ends of single-point
-//   steps, not hard folds: every leftover tet of the hand was exactly flat, each of its points
-//   alone could at best make it flat (its step's linear program's optimum), and Garanzha's
-//   regions could not leave that either (their energy holds flat tets at det J of about
-//   -eps / 2 while eps shrinks, so they took 186 -> 174 in 368 s). Measured with crossvol map
-//   (2026-12-24, same pairs and settings as the table): the hand's sweeps end with **0** of
-//   50,058 composed folds after 2 kicks (1,111 sweeps, 7.5 s), the eight's with **0** of 38,654
-//   after 1 kick (487 sweeps, 7.2 s), so no region runs and the shape sweeps follow (60 s and
-//   44 s; 31 s and 21 s since they run on both cores, 15 s and 9.4 s with their exact Hessian,
-//   LocalShapeImprovement.h). Anchor error and boundary fit stay at rounding level (4.4e-17
-//   / 1.0e-16 and 5.4e-17 / 6.9e-17). On the decompositions coarsened between patches (2026-12-24,
-//   VolumeDecomposition.h): the hand 426,122 tets, 26,569 composed folds -> 0 after 28 kicks (5
-//   kept, 6,287 sweeps, 13.8 s), shape sweeps 14.3 s, map stage 39.3 s; the eight 183,860 tets,
-//   15,555 -> 0 after 1 kick (2.3 s). With the large sweeps in parallel (LocalUntangling.h): the
-//   hand 26,437 -> 0 after 9 kicks (4.7 s), the eight 15,503 -> 0 after 1 (0.7 s). Fewer folds
+//   on, at most 200 times (30 until 2026-12-24; see the end of this item). What the sweeps left
+//   (the table above) were dead ends of single-point steps, not hard folds: every leftover tet of
+//   the hand was exactly flat, each of its points alone could at best make it flat (its step's
+//   linear program's optimum), and Garanzha's regions could not leave that either (their energy
+//   holds flat tets at det J of about -eps / 2 while eps shrinks, so they took 186 -> 174 in 368
+//   s). Measured with crossvol map (2026-12-24, same pairs and settings as the table): the hand's
+//   sweeps end with **0** of 50,058 composed folds after 2 kicks (1,111 sweeps, 7.5 s), the eight's
+//   with **0** of 38,654 after 1 kick (487 sweeps, 7.2 s), so no region runs and the shape sweeps
+//   follow (60 s and 44 s; 31 s and 21 s since they run on both cores, 15 s and 9.4 s with their
+//   exact Hessian, LocalShapeImprovement.h). Anchor error and boundary fit stay at rounding level
+//   (4.4e-17 / 1.0e-16 and 5.4e-17 / 6.9e-17). On the decompositions coarsened between patches
+//   (2026-12-24, VolumeDecomposition.h): the hand 426,122 tets, 26,569 composed folds -> 0 after 28
+//   kicks (5 kept, 6,287 sweeps, 13.8 s), shape sweeps 14.3 s, map stage 39.3 s; the eight 183,860
+//   tets, 15,555 -> 0 after 1 kick (2.3 s). With the large sweeps in parallel (LocalUntangling.h):
+//   the hand 26,437 -> 0 after 9 kicks (4.7 s), the eight 15,503 -> 0 after 1 (0.7 s). Fewer folds
 //   can need more kicks: where the sweeps stall is chaotic. Tried first, on the swept warps saved
 //   with the boundary held: re-seating the points within 1-4 rings of each fold cluster by mean
 //   value interpolation of the ring's own map took the eight to 0 too but the hand from 186 to
 //   977-3,805; kicks that shift one or two rings around the folds too, or by 10-30 %, left more
 //   (16-45 and 13-24 on the hand).
+//   200 kicks instead of 30 (2026-12-24): with the decomposition coarsened by moving both ends
+//   (FreeVertexCoarsening.h; the hand 287,900 tets, stretched, about 7,820 composed folds) the
+//   30 kicks left 1-12 tets, all exactly flat (volume -1e-23 to -1e-27), in clusters of tets
+//   with edges of 1e-6 to 1e-3, each with two or three sliding surface points. Garanzha's
+//   regions never took one out: from 3 flat tets the first region's attempts ended with 10 and
+//   11 inverted (also with the surface points sliding in the retry's tangent planes and
+//   projected after it, tried and dropped), so their result was dropped and only the sweeps'
+//   next kicks went on, after 2-5 s per region. A kick's round costs 0.05-0.15 s and about one
+//   in 40 finds a new best. Measured over the kick seeds 1-9 (UntanglingOptions::localKickSeed,
+//   the same warp): with 30 kicks and 3 regions the untangling took 2.8-23.7 s and seed 4 ended
+//   with 3 flat tets after 76 s; with 200 kicks all nine end with 0 inverted and no region, in
+//   2.8-17.9 s (mean 8.5 s; seed 1, the default, 11.3 -> 5.1 s, map stage 14.0 -> 9.3 s). The
+//   eight, the cube and the unstretched hand need at most 24 kicks and are unchanged.
 // - First region (both methods): 4 vertex rings around the inverted tets instead of untangle's 2.
 //   The warp's folds lie along the whole skeleton, and a 2-ring region's held rim leaves too little
 //   room: on the centred sphere 2 rings took 15.8 s (79 eps updates), 4 rings 1.7 s (13), the same
@@ -191,7 +204,7 @@ enum class WarpUntanglingMethod
 };
 
 /// Kicks of the local sweeps when they stall (LocalUntangling.h); see above.
-constexpr int WarpLocalKicks = 30;
+constexpr int WarpLocalKicks = 200;
 
 /// Garanzha's regions after the sweeps (4, 8, 16 rings) by default; see above.
 constexpr int WarpUntanglingRegionsDefault = 3;

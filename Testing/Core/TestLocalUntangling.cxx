@@ -461,11 +461,7 @@ TEST(LocalUntangling, KicksLeaveTheDeadEndOfACollapsedInterior)
   // untangled, with its kicks counted, reproducibly, and with the fixed points where they were.
   const TetMesh mesh = ball();
   const std::vector<char> fixed = boundaryFlags(mesh);
-  std::vector<Vec3> collapsed = deformed(mesh);
-  for (Id v = 0; v < mesh.numberOfPoints(); ++v)
-  {
-    collapsed[v] = fixed[v] ? collapsed[v] : Vec3{ 0, 0, 0 };
-  }
+  const std::vector<Vec3> collapsed = collapsedInterior(mesh, fixed);
   std::vector<Vec3> plain = collapsed;
   LocalUntanglingOptions options;
   const LocalUntanglingReport stalled =

@@ -200,6 +200,33 @@ TEST(Untangling, AValidMapIsReturnedUnchanged)
   EXPECT_EQ(points, before);
 }
 
+TEST(Untangling, TheKickSeedMakesTheKicksAndTheSameSeedRepeatsThem)
+{
+  // Every interior point of the deformed ball at the centre: single-point steps stall there and
+  // the kicks take the rest (TestLocalUntangling.cxx). The same seed gives the same positions
+  // bit for bit, another seed other ones. (Each local run adds its index to the seed, so that a
+  // run after a region whose result was not kept does not repeat the run before it.)
+  const TetMesh mesh = ball();
+  const std::vector<char> fixed = boundaryFlags(mesh);
+  const std::vector<Vec3> collapsed = collapsedInterior(mesh, fixed);
+  UntanglingOptions options;
+  options.maxRegions = -1;
+  options.localKicks = 30;
+  std::vector<std::vector<Vec3>> results;
+  for (unsigned seed : { 1u, 1u, 2u })
+  {
+    std::vector<Vec3> points = collapsed;
+    options.localKickSeed = seed;
+    const UntanglingReport report = untangle(mesh, points, fixed, options);
+    EXPECT_EQ(report.error, "");
+    EXPECT_GE(report.localKicksKept, 1);
+    EXPECT_EQ(report.invertedAfter, countNonPositive(mesh.tets(), points));
+    results.push_back(points);
+  }
+  EXPECT_EQ(results[0], results[1]);
+  EXPECT_NE(results[0], results[2]);
+}
+
 TEST(Untangling, AMirroredFixedBoundaryCannotBeUntangled)
 {
   const TetMesh mesh = ball();

@@ -63,6 +63,18 @@ inline std::vector<Vec3> deformed(const TetMesh& mesh)
   return points;
 }
 
+/// The deformed ball with every interior point (not `fixed`) at the centre: every tet with two
+/// interior points is flat, and single-point steps stall there (a case for the kicks).
+inline std::vector<Vec3> collapsedInterior(const TetMesh& mesh, const std::vector<char>& fixed)
+{
+  std::vector<Vec3> points = deformed(mesh);
+  for (Id v = 0; v < mesh.numberOfPoints(); ++v)
+  {
+    points[v] = fixed[v] ? points[v] : Vec3{ 0, 0, 0 };
+  }
+  return points;
+}
+
 /// The deformed ball with up to `count` interior vertices pushed through their stars.
 inline std::vector<Vec3> tangled(const TetMesh& mesh, int count, std::vector<Id>& pushed)
 {
