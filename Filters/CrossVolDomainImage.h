@@ -31,7 +31,9 @@
 // measured with crossvol map (2026-12-24) on the eight with 48 anchors into its copy bent by 0.6
 // rad, the source image's sweeps leave 0 of 3,357 inverted tets instead of 40 and the target's 0 of
 // 2,746 instead of 13 (3 kicks each, 0.3 s), so no source point is located near an ambiguous fold;
-// the warp stays valid and its L2 stretch max falls from 1,218 to 734.
+// the warp stays valid and its L2 stretch max falls from 1,218 to 734. The default (local) image
+// untangling is one run of the sweeps with kick seed 1; with ImageUntangling::Global the runs
+// before the second and third region use seeds 2 and 3 (UntanglingOptions::localKickSeed).
 #pragma once
 
 #include "CellComplex.h"

@@ -38,6 +38,13 @@ ClosestTriangleGrid::ClosestTriangleGrid(const std::vector<Vec3>& points,
     Size = 1;
   }
   Origin = box.min;
+  // Far above the rounding of any coordinate here and of a bucket's corner (see visitBucket).
+  double largest = 0;
+  for (int d = 0; d < 3; ++d)
+  {
+    largest = std::max({ largest, std::abs(box.min[d]), std::abs(box.max[d]) });
+  }
+  Slack = 1e-9 * (largest + Size);
   for (int d = 0; d < 3; ++d)
   {
     Count[d] = std::max<long>(1, static_cast<long>(std::ceil((box.max[d] - box.min[d]) / Size)));
@@ -127,13 +134,21 @@ std::array<long, 3> ClosestTriangleGrid::bucketOf(const Vec3& p) const
 
 void ClosestTriangleGrid::visitBucket(long i, long j, long k, const Vec3& p, Closest& best) const
 {
-  // A triangle's closest point to p lies in one of the buckets the triangle is listed in, at
-  // least that bucket's box distance from p; so a bucket, or a triangle, whose box is farther
-  // than the best so far holds nothing nearer (nor a tie: the test is strict).
+  // A triangle's closest point to p lies in its bounding box and so in one of the buckets the
+  // triangle is listed in, at least that bucket's box distance from p: a bucket, or a
+  // triangle, whose box is farther than the best so far holds nothing nearer, nor a tie. In
+  // floating point a vertex's bucket (floor) and the bucket's box (Origin + i Size) can
+  // disagree by a rounding, and so can a computed closest point and its triangle's box: only
+  // boxes farther than the best by more than Slack are skipped.
+  const auto beyondBest = [&](const Vec3& low, const Vec3& high)
+  {
+    const double reach = std::sqrt(best.distance2) + Slack;
+    return boxDistance2(p, low, high) > reach * reach;
+  };
   if (best.triangle != InvalidId)
   {
     const Vec3 low{ Origin[0] + i * Size, Origin[1] + j * Size, Origin[2] + k * Size };
-    if (boxDistance2(p, low, low + Vec3{ Size, Size, Size }) > best.distance2)
+    if (beyondBest(low, low + Vec3{ Size, Size, Size }))
     {
       return;
     }
@@ -146,8 +161,7 @@ void ClosestTriangleGrid::visitBucket(long i, long j, long k, const Vec3& p, Clo
     {
       continue;
     }
-    if (best.triangle != InvalidId &&
-        boxDistance2(p, TriangleBoxes[t].min, TriangleBoxes[t].max) > best.distance2)
+    if (best.triangle != InvalidId && beyondBest(TriangleBoxes[t].min, TriangleBoxes[t].max))
     {
       continue;
     }

@@ -54,6 +54,7 @@ private:
   const std::vector<Triangle>& Triangles;
   Vec3 Origin{ 0, 0, 0 };
   double Size = 1;
+  double Slack = 0; ///< rounding allowance of the skip tests (visitBucket)
   std::array<long, 3> Count{ 1, 1, 1 };
   std::vector<std::size_t> Offsets; ///< per bucket (x fastest), into Entries (one large triangle
                                     ///< can fill every bucket: not Id)

@@ -455,8 +455,8 @@ UntanglingReport untangle(const std::vector<Tet>& tets,
     localOptions.stallSweeps = options.localStallSweeps;
     localOptions.kicks = options.localKicks;
     localOptions.surface = options.surface;
-    // Each run its own kicks (see the header): a region whose result is not kept leaves the
-    // positions where the last run stopped, and its seed would repeat its kicks exactly.
+    // Each run its own kicks (see the header): after a run that kept no kick and a region that
+    // was not kept, the same seed would repeat the same kicks from the same positions.
     localOptions.kickSeed = options.localKickSeed + static_cast<unsigned>(localRuns++);
     const ProgressCallback localProgress = [&](double) { return !progress || progress(progressSoFar); };
     const LocalUntanglingReport local = untangleLocally(tets, positions, freedom, localOptions, localProgress);

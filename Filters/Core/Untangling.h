@@ -71,10 +71,10 @@
 //   with the sliding points sliding, are cheap and take most folds; the regions below get what
 //   they leave (the fixed-vertex count invertedFixed is taken after them), and the sweeps run
 //   again before each larger region, from what the smaller one left. Each run's kicks have
-//   their own seed (`localKickSeed` plus the run's index): a region whose result is not kept
-//   leaves the positions where the run before it stopped, and the same seed would repeat its
-//   kicks exactly (measured on the hand's composed warp: two runs of 30 kicks, 3 -> 3 in 2,827
-//   sweeps both times). Measured on the eight
+//   their own seed (`localKickSeed` plus the run's index): when a run ends where it started
+//   (no kick kept) and the region after it is not kept either, the next run starts from the
+//   same positions, and the same seed would repeat its kicks exactly (measured on the hand's
+//   composed warp: two runs of 30 kicks, 3 -> 3 in 2,827 sweeps both times). Measured on the eight
 //   with 48 anchors (source domain image, no stretching, 703k tets, 26,397 inverted): the
 //   regions alone were still untangling after 45 minutes; the sweeps leave 158-518 in 3 s. On
 //   cube -> larger sphere the two domain images go from 903 and 255 inverted to 0 and 7 in

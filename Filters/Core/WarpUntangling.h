@@ -160,6 +160,11 @@
 //   with 3 flat tets after 76 s; with 200 kicks all nine end with 0 inverted and no region, in
 //   2.8-17.9 s (mean 8.5 s; seed 1, the default, 11.3 -> 5.1 s, map stage 14.0 -> 9.3 s). The
 //   eight, the cube and the unstretched hand need at most 24 kicks and are unchanged.
+//   The bound: each local run is at most 201 rounds of at most maxSweeps (1,500) sweeps, and
+//   there are at most 1 + maxRegions runs; a failed kick's round usually ends after
+//   roundStallSweeps (50) sweeps without a new least of its own. Where the sweeps leave
+//   thousands of folds (the eight bent by 2 rad left 9,555 before the kicks) 200 failing rounds
+//   would cost minutes, not seconds; no such pair decomposes at present.
 // - First region (both methods): 4 vertex rings around the inverted tets instead of untangle's 2.
 //   The warp's folds lie along the whole skeleton, and a 2-ring region's held rim leaves too little
 //   room: on the centred sphere 2 rings took 15.8 s (79 eps updates), 4 rings 1.7 s (13), the same

@@ -137,6 +137,45 @@ TEST(ClosestTriangleGrid, LargeTrianglesFlatSurfacesAndBucketPlanes)
   EXPECT_EQ(grid.closest({ std::nan(""), 0, 0 }).triangle, InvalidId);
 }
 
+// Two parallel squares equally far from the query, the lower ids on the square whose plane
+// the grid rounds into a bucket whose box starts an ulp beyond it (z = 1.7, the origin at 0,
+// buckets 0.1 wide: floor puts it into layer 17, whose box starts at 1.7000000000000002; found
+// by a review), and bucket sizes that are no powers of two: the tie still goes to the lower
+// id, as brute force's does.
+TEST(ClosestTriangleGrid, TiesAcrossBucketsSurviveRounding)
+{
+  for (double size : { 0.1, 0.07, 0.3 })
+  {
+    for (const std::array<double, 3>& z : { std::array<double, 3>{ 1.7, 1.575, 1.6375 },
+           std::array<double, 3>{ 0.3, 0.1, 0.2 },
+           std::array<double, 3>{ 0.7, 0.9, 0.8 } })
+    {
+      // A far triangle from z = 0 to 2 puts the grid's origin at 0 and the squares inside.
+      const SurfaceMesh squares{ { { 0, 0, z[0] },
+                                   { 1, 0, z[0] },
+                                   { 1, 1, z[0] },
+                                   { 0, 1, z[0] },
+                                   { 0, 0, z[1] },
+                                   { 1, 0, z[1] },
+                                   { 1, 1, z[1] },
+                                   { 0, 1, z[1] },
+                                   { 5, 5, 0 },
+                                   { 5.1, 5, 0 },
+                                   { 5, 5.1, 2 } },
+        { { 0, 1, 2 }, { 0, 2, 3 }, { 4, 6, 5 }, { 4, 7, 6 }, { 8, 9, 10 } } };
+      const ClosestTriangleGrid grid(squares.points, squares.triangles, size);
+      for (double x : { 0.25, 0.5, 0.7 })
+      {
+        const Vec3 p{ x, 0.6, z[2] };
+        SCOPED_TRACE("size " + std::to_string(size) + " z " + std::to_string(z[0]));
+        const ClosestTriangleGrid::Closest c = grid.closest(p);
+        EXPECT_DOUBLE_EQ(c.distance2, bruteForceDistance2(squares, p));
+        EXPECT_EQ(c.triangle, bruteForceTriangle(squares, p));
+      }
+    }
+  }
+}
+
 TEST(ClosestTriangleGrid, AnEmptySurfaceHasNoClosestTriangle)
 {
   const std::vector<Vec3> points;

@@ -4,6 +4,7 @@
 // back until no tet is inverted (exact orientation) and the boundary stays bit-identical; a valid map is returned unchanged; a
 // mirrored fixed boundary cannot be untangled and says so within the bounds; bad input is
 // refused. The L-BFGS minimizer alone on Rosenbrock's function.
+#include "LocalUntangling.h"
 #include "Untangling.h"
 #include "UntanglingEnergy.h"
 
@@ -225,6 +226,30 @@ TEST(Untangling, TheKickSeedMakesTheKicksAndTheSameSeedRepeatsThem)
   }
   EXPECT_EQ(results[0], results[1]);
   EXPECT_NE(results[0], results[2]);
+
+  // Rounds of at most 3 sweeps and two kicks per run leave folds, and regions of no eps update
+  // change nothing (their result is not kept), so the second run starts where the first
+  // stopped: it must be the local untangling with the next seed from there, not the same kicks
+  // again.
+  options.localSweeps = 3;
+  options.localKicks = 2;
+  options.localKickSeed = 1;
+  options.maxRegions = 2;
+  options.maxOuterIterations = 0;
+  std::vector<Vec3> twoRuns = collapsed;
+  const UntanglingReport report = untangle(mesh, twoRuns, fixed, options);
+  ASSERT_EQ(report.localKicks, 4) << "both runs must kick twice";
+  LocalUntanglingOptions local;
+  local.maxSweeps = options.localSweeps;
+  local.stallSweeps = options.localStallSweeps;
+  local.kicks = 2;
+  std::vector<Vec3> byHand = collapsed;
+  for (unsigned seed : { 1u, 2u })
+  {
+    local.kickSeed = seed;
+    untangleLocally(mesh.tets(), byHand, freedomOfFlags(fixed), local);
+  }
+  EXPECT_EQ(twoRuns, byHand);
 }
 
 TEST(Untangling, AMirroredFixedBoundaryCannotBeUntangled)
