@@ -108,6 +108,7 @@ struct Star
   Vec3 x0;                 ///< v's position
   std::vector<Id> around;  ///< the star's other points
   double meanDistance = 0; ///< from x0 to them
+  double nearestDistance = std::numeric_limits<double>::infinity(); ///< to the nearest apart
   double current = 0;      ///< 6 x the smallest volume now
 };
 
@@ -132,7 +133,10 @@ Star starOf(Id v,
   star.around.erase(std::unique(star.around.begin(), star.around.end()), star.around.end());
   for (Id u : star.around)
   {
-    star.meanDistance += norm(positions[u] - star.x0) / static_cast<double>(star.around.size());
+    const double d = norm(positions[u] - star.x0);
+    star.meanDistance += d / static_cast<double>(star.around.size());
+    // Coincident points (a dead end a kick must be able to leave) do not count.
+    star.nearestDistance = d > 0 ? std::min(star.nearestDistance, d) : star.nearestDistance;
   }
   star.current = smallestStarVolume(v, star.x0, tets, stars, positions);
   return star;
@@ -299,8 +303,9 @@ std::vector<Id> movablePointsOf(const std::vector<Id>& invertedTets,
 }
 
 /// A kick (see the header): shifts each of `points` at random, each coordinate by up to `size`
-/// times its mean distance to its star; sliding points within their line or plane, surface
-/// points in the tangent plane of their first normal and then onto the surface.
+/// times its mean distance to its star but at most `nearestShare` of its distance to the
+/// nearest point of its star; sliding points within their line or plane, surface points in the
+/// tangent plane of their first normal and then onto the surface.
 void kick(const std::vector<Id>& points,
   const std::vector<Tet>& tets,
   const TetStars& stars,
@@ -308,13 +313,15 @@ void kick(const std::vector<Id>& points,
   const std::vector<PointFreedom>& freedom,
   const SurfaceProjection& surface,
   double size,
+  double nearestShare,
   std::mt19937& random,
   std::vector<Vec3>& positions)
 {
   std::vector<Vec3> normals;
   for (Id v : points)
   {
-    const double reach = size * starOf(v, tets, stars, positions).meanDistance;
+    const Star star = starOf(v, tets, stars, positions);
+    const double reach = std::min(size * star.meanDistance, nearestShare * star.nearestDistance);
     Vec3 shift{ 0, 0, 0 };
     for (const Vec3& direction : directions[v])
     {
@@ -472,6 +479,9 @@ LocalUntanglingReport untangleLocally(const std::vector<Tet>& tets,
         freedom,
         options.surface,
         options.kickSize,
+        // Gentle and plain kicks by turns (see the header): the first, third, ... kick is capped
+        // by the nearest point's distance.
+        report.kicks % 2 == 1 ? options.kickNearestShare : std::numeric_limits<double>::infinity(),
         random,
         positions);
       touched = invertedTets;

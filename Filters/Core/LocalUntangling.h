@@ -56,14 +56,14 @@
 //   WarpUntangling.h, CrossVolDomainImage.h): when
 //   the sweeps stall, the movable points of the inverted tets of the best positions are shifted
 //   at random, each coordinate by up to `kickSize` (0.05) of the point's mean distance to its
-//   star (sliding points within their line or plane, surface points in their tangent plane and
-//   then onto the surface), and the sweeps go on from there with a stall count of their own. A
-//   round that ends with fewer inverted tets than the best gives the new best; the next kick
-//   starts from the best either way. Why: what the sweeps leave is a dead end of single-point
-//   steps, not a hard fold. On the hand with 21 anchors into its bent copy (the composed warp
-//   after the sweeps, 556,846 tets, 186 inverted) every leftover tet is exactly flat (volume
-//   -1e-24 to 0; 25 of them with two points at the same place), and each of their points alone
-//   can at best make its star's smallest volume 0 (a linear program per point, checked with
+//   star (every other kick gentler: see below; sliding points within their line or plane, surface
+//   points in their tangent plane and then onto the surface), and the sweeps go on from there with
+//   a stall count of their own. A round that ends with fewer inverted tets than the best gives the
+//   new best; the next kick starts from the best either way. Why: what the sweeps leave is a dead
+//   end of single-point steps, not a hard fold. On the hand with 21 anchors into its bent copy (the
+//   composed warp after the sweeps, 556,846 tets, 186 inverted) every leftover tet is exactly flat
+//   (volume -1e-24 to 0; 25 of them with two points at the same place), and each of their points
+//   alone can at best make its star's smallest volume 0 (a linear program per point, checked with
 //   scipy): flat tets are the program's optimum. Garanzha's regions do no better there (186 ->
 //   174 in 368 s): their energy holds the flat tets at det J of about -eps / 2 while eps shrinks.
 //   A random shift leaves the dead end. Measured on that warp with the boundary held (rings 0 =
@@ -75,6 +75,25 @@
 //   In the whole map (crossvol map, the boundary sliding) the hand's sweeps end with 0 of 50,058
 //   composed folds after 2 kicks and the eight's with 0 of 38,654 after 1 (WarpUntangling.h).
 //   The seed is fixed, so a run is reproducible.
+//   Gentle and plain kicks by turns (2026-12-24): the first, third, ... kick also caps each
+//   coordinate's shift at `kickNearestShare` (0.5) of the point's distance to the nearest other
+//   point of its star (coincident points left out), so that it stays under that distance; the
+//   others are plain. Why: where the hand's warp stalls the tets are graded steeply (edges of
+//   1e-6 to 1e-3 in one star), 5 % of the mean distance is many times the shortest edge there,
+//   and a plain kick turned the 3 folds left into about 50. Measured with crossvol map's
+//   decomposed pair (the hand with 21 anchors into its bent copy, 287,900 tets, about 7,800
+//   composed folds), kicks until 0 over the kick seeds 1-15 stretched and 1-5 unstretched:
+// clang-format off
+//   | kicks | stretched: mean (largest) kicks, mean s | unstretched | failed |
+//   |---|---|---|---|
+//   | plain (before; seeds 1-9) | 69 (132), 7.1 s | 29 (51), 3.6 s | 0 |
+//   | all gentle | 34 (89), 3.5 s | 29 (38) | 2 of 20 (1 flat tet after 600 kicks) |
+//   | by turns (kept) | 36 (158), 3.5 s | 23 (58), 2.5 s | 0 |
+// clang-format on
+//   All gentle with coincident points counted (their kick is then 0): no failure in 15, but
+//   a collapsed interior (every point at one place) can never be kicked out. Gentle shares of
+//   0.25 and 1.0 needed more kicks (0.25: 48 on average over 5 seeds, 1.0: two of 5 seeds over
+//   200). The eight and the cube need 0-3 kicks either way.
 // - Parallel (2026-12-24): a sweep of ParallelSweepPoints (256) points or more runs in colour
 //   classes (IndependentPoints.h, greedy in id order) whose points share no tet, the points of a
 //   class on `threads` threads at once; Surface points step on the calling thread after the
@@ -122,6 +141,8 @@ struct LocalUntanglingOptions
   /// of the inverted tets of the best positions and then sweeps again (see above; 0: none).
   int kicks = 0;
   double kickSize = 0.05; ///< a kick's largest shift per coordinate, over the mean distance
+  /// ... and at most this share of the distance to the star's nearest point (see the header)
+  double kickNearestShare = 0.5;
   unsigned kickSeed = 1;  ///< the kicks' random numbers (the same seed gives the same result)
   /// A kick's round also ends after this many sweeps without fewer inverted tets than it has had
   /// itself (0: only the stall rule above; see the header).

@@ -499,6 +499,25 @@ TEST(LocalUntangling, KicksLeaveTheDeadEndOfACollapsedInterior)
   std::vector<Vec3> again = collapsed;
   untangleLocally(mesh.tets(), again, freedomOfFlags(fixed), options);
   EXPECT_EQ(again, kicked) << "the same seed must give the same result";
+
+  // Gentle and plain kicks by turns: with a nearest share of 0 the first, third, ... kicks
+  // shift nothing, so one kick gives the sweeps' own result bit for bit, and the plain kicks
+  // between them still untangle the dead end.
+  options.kickNearestShare = 0;
+  const auto kickedUpTo = [&](int kicks, std::vector<Vec3>& positions)
+  {
+    options.kicks = kicks;
+    positions = collapsed;
+    return untangleLocally(mesh.tets(), positions, freedomOfFlags(fixed), options);
+  };
+  std::vector<Vec3> oneGentle, plainOnly;
+  const LocalUntanglingReport gentle = kickedUpTo(1, oneGentle);
+  EXPECT_EQ(gentle.kicks, 1);
+  EXPECT_EQ(gentle.kicksKept, 0);
+  EXPECT_EQ(oneGentle, plain);
+  const LocalUntanglingReport plainKicks = kickedUpTo(60, plainOnly);
+  EXPECT_EQ(plainKicks.invertedAfter, 0);
+  EXPECT_GE(plainKicks.kicksKept, 1);
 }
 
 TEST(LocalUntangling, KicksKeepSlidingPointsOnTheirLinePlaneOrSurface)
