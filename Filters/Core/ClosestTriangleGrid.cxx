@@ -208,8 +208,10 @@ ClosestTriangleGrid::Closest ClosestTriangleGrid::closest(const Vec3& p) const
     // (p lies in, or is clamped to, bucket c), beyond p's distance to the grid's box.
     if (best.triangle != InvalidId)
     {
+      // With the skip tests' rounding allowance (visitBucket).
       const double bound = r > 0 ? (r - 1) * Size : 0.0;
-      if (bound * bound + outside2 > best.distance2)
+      const double reach = std::sqrt(best.distance2) + Slack;
+      if (bound * bound + outside2 > reach * reach)
       {
         break;
       }

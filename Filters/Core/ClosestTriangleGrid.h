@@ -19,7 +19,10 @@
 // A bucket, and a triangle, whose bounding box is farther from the query than the best
 // triangle so far is skipped (2026-12-24): a surface point near the surface found its triangle
 // in its own bucket and then tried every triangle of the 26 around it. The same warp bit for
-// bit on that pair, its sweeps and kicks 10.2 -> 4.7 s, map stage 20.0 -> 14.0 s.
+// bit on that pair, its sweeps and kicks 10.2 -> 4.7 s, map stage 20.0 -> 14.0 s. The skip
+// tests (and the rings' end) allow a slack of 1e-9 of the largest coordinate plus a bucket:
+// a vertex's floor bucket and the bucket's computed box can disagree by a rounding, and a
+// review's probe lost a tie to the higher id without it.
 #pragma once
 
 #include "SurfaceGeometry.h"

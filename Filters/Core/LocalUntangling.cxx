@@ -357,6 +357,11 @@ LocalUntanglingReport untangleLocally(const std::vector<Tet>& tets,
       std::to_string(freedom.size()) + ") differ in size";
     return report;
   }
+  if (!(options.kickSize >= 0) || !(options.kickNearestShare >= 0))
+  {
+    report.error = "the kick size and nearest share must not be negative";
+    return report;
+  }
   for (std::size_t k = 0; k < tets.size(); ++k)
   {
     for (Id v : tets[k])

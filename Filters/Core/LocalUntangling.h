@@ -141,7 +141,8 @@ struct LocalUntanglingOptions
   /// of the inverted tets of the best positions and then sweeps again (see above; 0: none).
   int kicks = 0;
   double kickSize = 0.05; ///< a kick's largest shift per coordinate, over the mean distance
-  /// ... and at most this share of the distance to the star's nearest point (see the header)
+  /// The first, third, ... kick: also at most this share of the distance to the star's nearest
+  /// other point (see the header; >= 0)
   double kickNearestShare = 0.5;
   unsigned kickSeed = 1;  ///< the kicks' random numbers (the same seed gives the same result)
   /// A kick's round also ends after this many sweeps without fewer inverted tets than it has had

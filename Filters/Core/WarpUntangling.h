@@ -126,7 +126,8 @@
 //   (eight). The boundary patches' correspondence is no longer exact where points slid
 //   (largestSkeletonMove counts the boundary patches' points too).
 // - Kicks (Local; WarpLocalKicks = 200, LocalUntangling.h): when the sweeps stall, the points of
-//   the inverted tets are shifted at random by up to 5 % of their star's size and the sweeps go
+//   the inverted tets are shifted at random by up to 5 % of their star's size (every other kick
+//   also by at most half the distance to its nearest point, LocalUntangling.h) and the sweeps go
 //   on, at most 200 times (30 until 2026-12-24; see the end of this item). What the sweeps left
 //   (the table above) were dead ends of single-point steps, not hard folds: every leftover tet of
 //   the hand was exactly flat, each of its points alone could at best make it flat (its step's

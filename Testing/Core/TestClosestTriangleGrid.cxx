@@ -137,11 +137,12 @@ TEST(ClosestTriangleGrid, LargeTrianglesFlatSurfacesAndBucketPlanes)
   EXPECT_EQ(grid.closest({ std::nan(""), 0, 0 }).triangle, InvalidId);
 }
 
-// Two parallel squares equally far from the query, the lower ids on the square whose plane
-// the grid rounds into a bucket whose box starts an ulp beyond it (z = 1.7, the origin at 0,
-// buckets 0.1 wide: floor puts it into layer 17, whose box starts at 1.7000000000000002; found
-// by a review), and bucket sizes that are no powers of two: the tie still goes to the lower
-// id, as brute force's does.
+// Two parallel squares about equally far from the query, with bucket sizes that are no powers
+// of two. The first triple is an exact tie whose lower ids lie on the square the grid rounds
+// into a bucket whose box starts an ulp beyond it (z = 1.7, the origin at 0, buckets 0.1 wide:
+// floor puts it into layer 17, whose box starts at 1.7000000000000002; found by a review): the
+// tie still goes to the lower id, as brute force's does. The other triples are near ties in
+// floating point (brute force's triangle either way).
 TEST(ClosestTriangleGrid, TiesAcrossBucketsSurviveRounding)
 {
   for (double size : { 0.1, 0.07, 0.3 })

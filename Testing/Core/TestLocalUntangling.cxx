@@ -431,6 +431,10 @@ TEST(LocalUntangling, BadInputIsRefusedAndNothingMoves)
   const std::vector<Vec3> before = points;
   EXPECT_TRUE(test::contains(untangleLocally(tet.tets(), points, std::vector<PointFreedom>(2)).error, "differ in size"));
   EXPECT_TRUE(test::contains(untangleLocally({ { 0, 1, 2, 7 } }, points, std::vector<PointFreedom>(4)).error, "out of range"));
+  LocalUntanglingOptions negative;
+  negative.kickNearestShare = -0.5;
+  EXPECT_TRUE(test::contains(
+    untangleLocally(tet.tets(), points, std::vector<PointFreedom>(4), negative).error, "negative"));
   EXPECT_EQ(points, before);
 }
 

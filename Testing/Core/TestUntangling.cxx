@@ -227,10 +227,10 @@ TEST(Untangling, TheKickSeedMakesTheKicksAndTheSameSeedRepeatsThem)
   EXPECT_EQ(results[0], results[1]);
   EXPECT_NE(results[0], results[2]);
 
-  // Rounds of at most 3 sweeps and two kicks per run leave folds, and regions of no eps update
-  // change nothing (their result is not kept), so the second run starts where the first
-  // stopped: it must be the local untangling with the next seed from there, not the same kicks
-  // again.
+  // Rounds of at most 3 sweeps and two kicks per run leave folds after the first run, and
+  // regions of no eps update change nothing (their result is not kept), so the second run starts
+  // where the first stopped: it must be the local untangling with the next seed from there, not
+  // the same kicks again.
   options.localSweeps = 3;
   options.localKicks = 2;
   options.localKickSeed = 1;
