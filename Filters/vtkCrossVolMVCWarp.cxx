@@ -10,6 +10,7 @@
 #include "CrossVolMapScores.h"
 #include "CrossVolProgress.h"
 #include "Stopwatch.h"
+#include "TemplateBuilder.h"
 #include "WarpUntangling.h"
 
 #include <vtkCellData.h>
@@ -26,6 +27,7 @@
 #include <memory>
 #include <set>
 #include <string>
+#include <thread>
 #include <vector>
 
 vtkStandardNewMacro(vtkCrossVolMVCWarp);
@@ -59,14 +61,41 @@ std::string prepareModels(vtkUnstructuredGrid* const grids[3],
   crossvol::ModelComplex* models[2] = { &source, &target };
   DomainImage* images[2] = { &sourceImage, &targetImage };
   const char* names[2] = { "the source model: ", "the target model: " };
+  // Both models are read and checked at once, the target on a second thread: each thread reads
+  // only its own grid (a VTK array's tuple getters share a buffer per array, so the template,
+  // which both need, is read once before), and builds its own mesh. Measured on the hand with
+  // 21 anchors into its bent copy (the source 287,900 tets): 0.44 + 0.46 s one after the other,
+  // 0.44 s at once (the same warp bit for bit). The mapping onto the template stays in order:
+  // it reports progress, which VTK's observers expect on the calling thread.
+  std::string readErrors[2];
+  std::string templateError = crossvol::vtkbridge::readTemplate(grids[2], psi);
+  if (templateError.empty())
+  {
+    const auto readAndCheck = [&](int m)
+    {
+      try // an exception must not leave a thread (std::terminate)
+      {
+        std::string error = crossvol::vtkbridge::readModel(grids[m], *models[m]);
+        if (error.empty())
+        {
+          error = crossvol::verifyTemplateAgainstModel(psi, *models[m]);
+          error = error.empty() ? error : "the model does not match the template: " + error;
+        }
+        readErrors[m] =
+          error.empty() ? crossvol::vtkbridge::checkDecomposed(*models[m], psi) : error;
+      }
+      catch (const std::exception& e)
+      {
+        readErrors[m] = std::string("cannot read it: ") + e.what();
+      }
+    };
+    std::thread targetReader(readAndCheck, 1);
+    readAndCheck(0);
+    targetReader.join();
+  }
   for (int m = 0; m < 2; ++m)
   {
-    std::string error =
-      crossvol::vtkbridge::readModelAndTemplate(grids[m], grids[2], *models[m], psi);
-    if (error.empty())
-    {
-      error = crossvol::vtkbridge::checkDecomposed(*models[m], psi);
-    }
+    std::string error = templateError.empty() ? readErrors[m] : templateError;
     if (error.empty())
     {
       error = crossvol::vtkbridge::mapOntoTemplate(*models[m],
