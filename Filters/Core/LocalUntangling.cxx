@@ -85,23 +85,6 @@ int slotOf(const Tet& t, Id v)
   return slot;
 }
 
-/// 6 x the smallest signed volume of v's star with v at x.
-double smallestStarVolume(Id v,
-  const Vec3& x,
-  const std::vector<Tet>& tets,
-  const TetStars& stars,
-  const std::vector<Vec3>& positions)
-{
-  double smallest = std::numeric_limits<double>::infinity();
-  for (Id i = stars.Offsets[v]; i < stars.Offsets[v + 1]; ++i)
-  {
-    const Tet& t = tets[stars.Tets[i]];
-    const VolumeFunction f = volumeOf(t, slotOf(t, v), positions);
-    smallest = std::min(smallest, dot(f.gradient, x - f.base));
-  }
-  return smallest;
-}
-
 /// What a step at v needs to know about its star.
 struct Star
 {
@@ -110,18 +93,39 @@ struct Star
   double meanDistance = 0; ///< from x0 to them
   double nearestDistance = std::numeric_limits<double>::infinity(); ///< to the nearest apart
   double current = 0;      ///< 6 x the smallest volume now
+  /// Per star tet (in the star's order): its volume as an affine function of v's position. The
+  /// other points stay put during a step, so they are set up once per step, not per trial.
+  std::vector<VolumeFunction> volumes;
 };
 
-Star starOf(Id v,
+/// 6 x the smallest signed volume of the star with its point at x.
+double smallestStarVolume(const Star& star, const Vec3& x)
+{
+  double smallest = std::numeric_limits<double>::infinity();
+  for (const VolumeFunction& f : star.volumes)
+  {
+    smallest = std::min(smallest, dot(f.gradient, x - f.base));
+  }
+  return smallest;
+}
+
+/// Fills `star` (its vectors reused: a step runs millions of times) for point v.
+void starOf(Id v,
   const std::vector<Tet>& tets,
   const TetStars& stars,
-  const std::vector<Vec3>& positions)
+  const std::vector<Vec3>& positions,
+  Star& star)
 {
-  Star star;
   star.x0 = positions[v];
+  star.around.clear();
+  star.volumes.clear();
+  star.meanDistance = 0;
+  star.nearestDistance = std::numeric_limits<double>::infinity();
   for (Id i = stars.Offsets[v]; i < stars.Offsets[v + 1]; ++i)
   {
-    for (Id u : tets[stars.Tets[i]])
+    const Tet& t = tets[stars.Tets[i]];
+    star.volumes.push_back(volumeOf(t, slotOf(t, v), positions));
+    for (Id u : t)
     {
       if (u != v)
       {
@@ -138,18 +142,14 @@ Star starOf(Id v,
     // Coincident points (a dead end a kick must be able to leave) do not count.
     star.nearestDistance = d > 0 ? std::min(star.nearestDistance, d) : star.nearestDistance;
   }
-  star.current = smallestStarVolume(v, star.x0, tets, stars, positions);
-  return star;
+  star.current = smallestStarVolume(star, star.x0);
 }
 
-/// The max-min step of v in the span of `directions` within its box (none when it is no
-/// better), then shortened (halved, at most MaxStepHalvings times) until it ends off every other
-/// point of the star and, projected by `project`, still raises the smallest volume (see the
-/// header). Returns whether it found one: `x` and `value` (6 x the new smallest volume).
-bool candidateStep(Id v,
-  const Star& star,
-  const std::vector<Tet>& tets,
-  const TetStars& stars,
+/// The max-min step of the star's point in the span of `directions` within its box (none when
+/// it is no better), then shortened (halved, at most MaxStepHalvings times) until it ends off
+/// every other point of the star and, projected by `project`, still raises the smallest volume
+/// (see the header). Returns whether it found one: `x` and `value` (6 x the new smallest volume).
+bool candidateStep(const Star& star,
   const std::vector<Vec3>& directions,
   double box,
   const SurfaceProjection* project,
@@ -159,12 +159,10 @@ bool candidateStep(Id v,
 {
   const double h = box * star.meanDistance;
   const int k = static_cast<int>(directions.size());
-  std::vector<MaxMinRow> rows;
-  rows.reserve(stars.Offsets[v + 1] - stars.Offsets[v]);
-  for (Id i = stars.Offsets[v]; i < stars.Offsets[v + 1]; ++i)
+  thread_local std::vector<MaxMinRow> rows; // reused: a step runs millions of times
+  rows.clear();
+  for (const VolumeFunction& f : star.volumes)
   {
-    const Tet& t = tets[stars.Tets[i]];
-    const VolumeFunction f = volumeOf(t, slotOf(t, v), positions);
     MaxMinRow row;
     for (int j = 0; j < k; ++j)
     {
@@ -194,7 +192,7 @@ bool candidateStep(Id v,
     return closest;
   };
   const bool apartBefore = nearest(star.x0) > gap;
-  std::vector<Vec3> unused;
+  thread_local std::vector<Vec3> unused; // the projection's normals, not needed here
   for (int halving = 0; halving <= MaxStepHalvings; ++halving, step = 0.5 * step)
   {
     x = project ? (*project)(star.x0 + step, unused) : star.x0 + step;
@@ -203,7 +201,7 @@ bool candidateStep(Id v,
       continue;
     }
     // Without the projection any shorter step raises it too: the smallest volume is concave.
-    value = smallestStarVolume(v, x, tets, stars, positions);
+    value = smallestStarVolume(star, x);
     if (value > star.current)
     {
       return true;
@@ -224,7 +222,8 @@ bool step(Id v,
   const SurfaceProjection* project,
   std::vector<Vec3>& positions)
 {
-  const Star star = starOf(v, tets, stars, positions);
+  thread_local Star star; // reused: a step runs millions of times
+  starOf(v, tets, stars, positions, star);
   if (!(star.meanDistance > 0))
   {
     return false;
@@ -234,20 +233,16 @@ bool step(Id v,
   bool moved = false;
   if (!project)
   {
-    moved =
-      candidateStep(v, star, tets, stars, directions, box, nullptr, positions, bestX, bestValue);
+    moved = candidateStep(star, directions, box, nullptr, positions, bestX, bestValue);
   }
   else
   {
-    std::vector<Vec3> normals;
+    thread_local std::vector<Vec3> normals; // reused, as the star
     (*project)(star.x0, normals);
     for (const Vec3& normal : normals)
     {
       if (dot(normal, normal) > 0 &&
-          candidateStep(v,
-            star,
-            tets,
-            stars,
+          candidateStep(star,
             directionsOf({ PointFreedom::Surface, normal }),
             box,
             project,
@@ -320,7 +315,8 @@ void kick(const std::vector<Id>& points,
   std::vector<Vec3> normals;
   for (Id v : points)
   {
-    const Star star = starOf(v, tets, stars, positions);
+    Star star;
+    starOf(v, tets, stars, positions, star);
     const double reach = std::min(size * star.meanDistance, nearestShare * star.nearestDistance);
     Vec3 shift{ 0, 0, 0 };
     for (const Vec3& direction : directions[v])

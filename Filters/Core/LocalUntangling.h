@@ -116,6 +116,11 @@
 //   folds): 5.4 -> 4.75 s. Every run ends with 0 inverted; the eight with 48 anchors is
 //   unchanged. (The domain images' stall rule is 50 sweeps: there it ends a round no later than
 //   this rule, which thus changes nothing.) A new best counts as the round's progress too.
+// - A step sets up its star's tet volumes as affine functions of its point once and reuses them
+//   for the linear program and every trial position, and the program's pivots update only the
+//   pivot row's non-zero columns (2026-12-24): the same warp bit for bit, the hand's composed
+//   warp's sweeps and kicks (6,897 sweeps, 67 kicks) 6.1 -> 5.1 s. Inserting the star's points
+//   in order instead of sorting them was slower (5.5 s).
 // - Bounded: `maxSweeps` sweeps per round (the first and each kick's), a round stops after
 //   `stallSweeps` sweeps without a new best (a kick's round also after roundStallSweeps without
 //   a new least of its own), and at most `kicks` kicks.

@@ -64,10 +64,17 @@ public:
     {
       return false;
     }
+    // Only the pivot row's non-zero columns change anything (most of a row is its slack
+    // columns' zeros): updating just those gives the same numbers as the whole rows.
     const double p = this->at(leaving, entering);
+    this->NonZero.clear();
     for (int j = 0; j <= this->Columns; ++j)
     {
-      this->at(leaving, j) /= p;
+      if (this->at(leaving, j) != 0)
+      {
+        this->at(leaving, j) /= p;
+        this->NonZero.push_back(j);
+      }
     }
     for (int i = 0; i <= this->Rows; ++i)
     {
@@ -76,7 +83,7 @@ public:
       {
         continue;
       }
-      for (int j = 0; j <= this->Columns; ++j)
+      for (int j : this->NonZero)
       {
         this->at(i, j) -= f * this->at(leaving, j);
       }
@@ -89,6 +96,7 @@ private:
   int Rows, Columns;
   std::vector<double> Cells;
   std::vector<int> Basis;
+  std::vector<int> NonZero; ///< the pivot row's non-zero columns (pivot's scratch)
 };
 } // namespace
 
