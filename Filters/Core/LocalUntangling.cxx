@@ -94,7 +94,8 @@ struct Star
   double nearestDistance = std::numeric_limits<double>::infinity(); ///< to the nearest apart
   double current = 0;      ///< 6 x the smallest volume now
   /// Per star tet (in the star's order): its volume as an affine function of v's position. The
-  /// other points stay put during a step, so they are set up once per step, not per trial.
+  /// other points stay put during a step (a parallel sweep's colour class shares no tet), so
+  /// they are set up once per step, not per trial position.
   std::vector<VolumeFunction> volumes;
 };
 
@@ -109,7 +110,7 @@ double smallestStarVolume(const Star& star, const Vec3& x)
   return smallest;
 }
 
-/// Fills `star` (its vectors reused: a step runs millions of times) for point v.
+/// Fills `star` for point v (its vectors are reused by the caller across steps).
 void starOf(Id v,
   const std::vector<Tet>& tets,
   const TetStars& stars,
@@ -159,7 +160,7 @@ bool candidateStep(const Star& star,
 {
   const double h = box * star.meanDistance;
   const int k = static_cast<int>(directions.size());
-  thread_local std::vector<MaxMinRow> rows; // reused: a step runs millions of times
+  thread_local std::vector<MaxMinRow> rows; // scratch, reused across steps on this thread
   rows.clear();
   for (const VolumeFunction& f : star.volumes)
   {
@@ -222,7 +223,7 @@ bool step(Id v,
   const SurfaceProjection* project,
   std::vector<Vec3>& positions)
 {
-  thread_local Star star; // reused: a step runs millions of times
+  thread_local Star star; // scratch, reused across steps on this thread
   starOf(v, tets, stars, positions, star);
   if (!(star.meanDistance > 0))
   {
@@ -352,6 +353,14 @@ LocalUntanglingReport untangleLocally(const std::vector<Tet>& tets,
     report.error = "the positions (" + std::to_string(positions.size()) + ") and freedoms (" +
       std::to_string(freedom.size()) + ") differ in size";
     return report;
+  }
+  for (std::size_t v = 0; v < positions.size(); ++v)
+  {
+    if (!std::isfinite(positions[v][0] + positions[v][1] + positions[v][2]))
+    {
+      report.error = "point " + std::to_string(v) + " has a non-finite position";
+      return report;
+    }
   }
   if (!(options.kickSize >= 0) || !(options.kickNearestShare >= 0))
   {
@@ -540,8 +549,8 @@ LocalUntanglingReport untangleLocally(const std::vector<Tet>& tets,
     else
     {
       // One colour class after the other (IndependentPoints.h); the projection onto the target
-      // surface is not thread-safe (VTK's locator), so a class's Surface points step on this
-      // thread after its other points.
+      // surface need not be thread-safe (SurfaceProjection, Untangling.h), so a class's Surface
+      // points step on this thread after its other points.
       for (const std::vector<Id>& group : independentClasses(sweep, tets, stars, colour))
       {
         std::vector<Id> inside, onSurface;

@@ -97,7 +97,8 @@
 // - Parallel (2026-12-24): a sweep of ParallelSweepPoints (256) points or more runs in colour
 //   classes (IndependentPoints.h, greedy in id order) whose points share no tet, the points of a
 //   class on `threads` threads at once; Surface points step on the calling thread after the
-//   others of their class, because the projection (VTK's cell locator) is not thread-safe. A
+//   others of their class, because the projection need not be thread-safe (it was VTK's cell
+//   locator; the warp's TargetSolid::closestBoundaryPoint still reads VTK's point links). A
 //   smaller sweep, as in the kicks' rounds, stays in id order on one thread. Either way the
 //   result does not depend on the thread count (tested); the order differs from plain id order,
 //   which changes where the sweeps stall. Measured on the hand with 21 anchors into its bent copy

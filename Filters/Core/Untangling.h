@@ -135,7 +135,9 @@ struct PointFreedom
 /// The point of the surface that Surface points slide on closest to `x`, and in `normals` the
 /// normals (any length > 0) of the planes a point there may step in: on a triangulated surface
 /// the triangle's inside a triangle, and on a side or at a corner each triangle's there and
-/// their mean (a step in one triangle's plane towards another would be projected back).
+/// their mean (a step in one triangle's plane towards another would be projected back). It must
+/// replace what `normals` held (the caller reuses the vector). It is called on the calling thread
+/// only (LocalUntangling.h), so it need not be thread-safe.
 using SurfaceProjection = std::function<Vec3(const Vec3& x, std::vector<Vec3>& normals)>;
 
 /// The input checks of untangle (sizes alike, sliding axes non-zero, tet points in range,

@@ -16,6 +16,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <limits>
 #include <random>
 #include <set>
 
@@ -431,6 +432,10 @@ TEST(LocalUntangling, BadInputIsRefusedAndNothingMoves)
   const std::vector<Vec3> before = points;
   EXPECT_TRUE(test::contains(untangleLocally(tet.tets(), points, std::vector<PointFreedom>(2)).error, "differ in size"));
   EXPECT_TRUE(test::contains(untangleLocally({ { 0, 1, 2, 7 } }, points, std::vector<PointFreedom>(4)).error, "out of range"));
+  std::vector<Vec3> infinite = points;
+  infinite[1][0] = std::numeric_limits<double>::infinity();
+  EXPECT_TRUE(test::contains(
+    untangleLocally(tet.tets(), infinite, std::vector<PointFreedom>(4)).error, "non-finite"));
   LocalUntanglingOptions negative;
   negative.kickNearestShare = -0.5;
   EXPECT_TRUE(test::contains(
