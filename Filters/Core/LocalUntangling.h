@@ -94,6 +94,11 @@
 //   a collapsed interior (every point at one place) can never be kicked out. Gentle shares of
 //   0.25 and 1.0 needed more kicks (0.25: 48 on average over 5 seeds, 1.0: two of 5 seeds over
 //   200). The eight and the cube need 0-3 kicks either way.
+//   Tried and dropped: two chains of kicks on the two cores after the first round (seeds s and
+//   s + 1000, the one that untangles with fewer kicks kept, the other cut off once it cannot win,
+//   so the choice does not depend on timing). Over seeds 1-9 on the stretched hand the second
+//   chain won twice, and the untangling took 5.3 s on average against about 5 s with one chain:
+//   a chain that wins still waits for the other to reach its number of kicks.
 // - Parallel (2026-12-24): a sweep of ParallelSweepPoints (256) points or more runs in colour
 //   classes (IndependentPoints.h, greedy in id order) whose points share no tet, the points of a
 //   class on `threads` threads at once; Surface points step on the calling thread after the
