@@ -22,6 +22,23 @@ using namespace crossvol;
 
 namespace
 {
+/// A refined template grid with its skeleton full, as the coarsening expects its input.
+ModelComplex fullRefinedModel(const TemplateComplex& psi, int points, unsigned seed)
+{
+  ModelComplex model = test::randomlyRefinedModel(psi, points, seed);
+  makeSkeletonFull(model);
+  return model;
+}
+
+/// Every point but the template's removable, every edge a candidate whatever the median.
+FreeVertexCoarseningOptions everyRefinementEdge(const TemplateComplex& psi)
+{
+  FreeVertexCoarseningOptions options;
+  options.firstRemovablePoint = static_cast<Id>(psi.positions.size());
+  options.edgeLengthFactor = 100;
+  return options;
+}
+
 std::map<Id, double> volumePerDomain(const ModelComplex& model)
 {
   std::map<Id, double> volumes;
@@ -231,11 +248,8 @@ TEST(FreeVertexCoarsening, KeepsSkeletonVolumesAndFullnessOfARefinedTemplate)
 TEST(FreeVertexCoarsening, MovingBothEndsAndSmoothingKeepTheModel)
 {
   const TemplateComplex psi = test::kuhnGridTemplate(2);
-  ModelComplex before = test::randomlyRefinedModel(psi, 3000, 7);
-  makeSkeletonFull(before);
-  FreeVertexCoarseningOptions options;
-  options.firstRemovablePoint = static_cast<Id>(psi.positions.size());
-  options.edgeLengthFactor = 100;
+  ModelComplex before = fullRefinedModel(psi, 3000, 7);
+  FreeVertexCoarseningOptions options = everyRefinementEdge(psi);
   for (bool patchPoints : { false, true })
   {
     options.patchPoints = patchPoints;
@@ -292,13 +306,10 @@ TEST(FreeVertexCoarsening, CPolyIdsOfTheWrongCountAreAnError)
 TEST(FreeVertexCoarsening, AModelWithoutCPolyIdsCollapsesTheSameEdges)
 {
   const TemplateComplex psi = test::kuhnGridTemplate(2);
-  ModelComplex labelled = test::randomlyRefinedModel(psi, 2000, 11);
-  makeSkeletonFull(labelled);
+  ModelComplex labelled = fullRefinedModel(psi, 2000, 11);
   ModelComplex unlabelled = labelled;
   unlabelled.tetDomain.clear();
-  FreeVertexCoarseningOptions options;
-  options.firstRemovablePoint = static_cast<Id>(psi.positions.size());
-  options.edgeLengthFactor = 100;
+  const FreeVertexCoarseningOptions options = everyRefinementEdge(psi);
   const FreeVertexCoarseningResult withIds = coarsenFreeVertices(labelled, options);
   const FreeVertexCoarseningResult withoutIds = coarsenFreeVertices(unlabelled, options);
   ASSERT_EQ(withIds.error, "");
@@ -385,12 +396,9 @@ void refineAtRandom(ModelComplex& model, int count, unsigned seed)
 TEST(FreeVertexCoarsening, ALaterCoarseningTriesOnlyWhatChangedAndCollapsesTheSame)
 {
   const TemplateComplex psi = test::kuhnGridTemplate(2);
-  ModelComplex refined = test::randomlyRefinedModel(psi, 3000, 7);
-  makeSkeletonFull(refined);
+  ModelComplex refined = fullRefinedModel(psi, 3000, 7);
   refined.tetDomain.clear(); // as between the Peeler's patches (the splits below add tets)
-  FreeVertexCoarseningOptions options;
-  options.firstRemovablePoint = static_cast<Id>(psi.positions.size());
-  options.edgeLengthFactor = 100; // every edge is a candidate, whatever the median
+  FreeVertexCoarseningOptions options = everyRefinementEdge(psi);
 
   // Stopped at the pass bound with collapses still going: the unsettled points carry on. Also
   // with smoothing rounds, which may not run after the last pass (its moves would be unsettled
@@ -569,11 +577,8 @@ TEST(FreeVertexCoarsening, BetweenThePatchesTheCubesDecompositionStaysValidWithF
 TEST(FreeVertexCoarsening, AbortingLeavesAValidModel)
 {
   const TemplateComplex psi = test::kuhnGridTemplate(1);
-  ModelComplex before = test::randomlyRefinedModel(psi, 800, 5);
-  makeSkeletonFull(before);
-  FreeVertexCoarseningOptions options;
-  options.firstRemovablePoint = static_cast<Id>(psi.positions.size());
-  options.edgeLengthFactor = 100;
+  ModelComplex before = fullRefinedModel(psi, 800, 5);
+  FreeVertexCoarseningOptions options = everyRefinementEdge(psi);
   for (int passesAllowed : { 0, 1 })
   {
     ModelComplex after = before;
