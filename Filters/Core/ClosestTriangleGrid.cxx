@@ -194,13 +194,10 @@ ClosestTriangleGrid::Closest ClosestTriangleGrid::closest(const Vec3& p) const
   const std::array<long, 3> c = bucketOf(p);
   // Distance from p to the grid's box (0 inside): a point outside is at least that far from
   // every bucket, and ring r's buckets are at least (r - 1) buckets beyond p's own.
-  double outside2 = 0;
-  for (int d = 0; d < 3; ++d)
-  {
-    const double low = Origin[d], high = Origin[d] + Count[d] * Size;
-    const double gap = p[d] < low ? low - p[d] : p[d] > high ? p[d] - high : 0.0;
-    outside2 += gap * gap;
-  }
+  const Vec3 gridEnd{
+    Origin[0] + Count[0] * Size, Origin[1] + Count[1] * Size, Origin[2] + Count[2] * Size
+  };
+  const double outside2 = boxDistance2(p, Origin, gridEnd);
   const long rings = std::max({ Count[0], Count[1], Count[2] });
   for (long r = 0; r <= rings; ++r)
   {
