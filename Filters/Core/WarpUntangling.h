@@ -159,8 +159,16 @@
 //   in 40 finds a new best. Measured over the kick seeds 1-9 (UntanglingOptions::localKickSeed,
 //   the same warp): with 30 kicks and 3 regions the untangling took 2.8-23.7 s and seed 4 ended
 //   with 3 flat tets after 76 s; with 200 kicks all nine end with 0 inverted and no region, in
-//   2.8-17.9 s (mean 8.5 s; seed 1, the default, 11.3 -> 5.1 s, map stage 14.0 -> 9.3 s). The
-//   eight, the cube and the unstretched hand need at most 24 kicks and are unchanged.
+//   2.8-17.9 s (mean 8.5 s; seed 1, the default, 11.3 -> 5.1 s, map stage 14.0 -> 9.3 s, these
+//   two in a harness with VTK's sequential backend). The eight, the cube and the unstretched
+//   hand need at most 24 kicks and are unchanged.
+//   Where those clusters come from (measured on the warp's output): 2,382 tets within 0.005 of
+//   the stuck spot, 0.03 from anchor 18 in both models, whose source volumes are already 3e-5
+//   of the median (the warp changes them by a factor of 1.9 only); 157 of the warp's 181 most
+//   compressed tets lie there. hand.off has a surface edge of 0.003 there (its median edge is
+//   0.048), and the tets around it are refined further by the skeleton: of the 688 points
+//   there 287 are the TetGen mesh's, 356 on patches, 55 on curves, 201 on the boundary, 6
+//   C-polys and 14 patches meet. So the dead ends follow the input's short edge.
 //   The bound: each local run is at most 201 rounds of at most maxSweeps (1,500) sweeps, and
 //   there are at most 1 + maxRegions runs; a failed kick's round usually ends after
 //   roundStallSweeps (50) sweeps without a new least of its own. Where the sweeps leave
