@@ -529,6 +529,53 @@ TEST(LocalUntangling, KicksLeaveTheDeadEndOfACollapsedInterior)
   EXPECT_GE(plainKicks.kicksKept, 1);
 }
 
+// One inverted tet with two free points 1e-3 apart and two fixed points far away, no sweeps
+// (maxSweeps 0) and one kick of a huge plain size: the kick is the first, so each coordinate's
+// shift is capped by half the distance to the point's nearest other point at its kick, not by
+// the plain size times the mean distance (about 6.7). The tet stays inverted, so the kicked
+// positions are returned.
+TEST(LocalUntangling, TheFirstKickStaysWithinHalfTheNearestDistance)
+{
+  const Vec3 a{ 0.3, 0.3, -0.5 };
+  std::vector<Vec3> points{ a, a + Vec3{ 1e-3, 0, 0 }, { 1, 0, 0 }, { 0, 1, 0 } };
+  std::vector<Tet> tets{ { 0, 1, 2, 3 } };
+  if (orientation(points[0], points[1], points[2], points[3]) > 0)
+  {
+    tets = { { 0, 1, 3, 2 } };
+  }
+  std::vector<PointFreedom> freedom(4);
+  freedom[2].kind = freedom[3].kind = PointFreedom::Fixed;
+  LocalUntanglingOptions options;
+  options.maxSweeps = 0;
+  options.kicks = 1;
+  options.kickSize = 10;
+  const std::vector<Vec3> before = points;
+  for (unsigned seed : { 1u, 2u, 3u })
+  {
+    points = before;
+    options.kickSeed = seed;
+    const LocalUntanglingReport report = untangleLocally(tets, points, freedom, options);
+    ASSERT_EQ(report.error, "");
+    EXPECT_EQ(report.kicks, 1);
+    ASSERT_EQ(report.invertedAfter, 1);
+    // The points are kicked in id order: point 1's nearest is point 0 where the kick put it.
+    const double nearest[2] = { norm(before[1] - before[0]), norm(points[0] - before[1]) };
+    for (int v : { 0, 1 })
+    {
+      double largest = 0;
+      for (int d = 0; d < 3; ++d)
+      {
+        largest = std::max(largest, std::abs(points[v][d] - before[v][d]));
+      }
+      EXPECT_GT(largest, 0) << "the kick must move free point " << v;
+      EXPECT_LE(largest, 0.5 * nearest[v] * (1 + 1e-9)) << "seed " << seed << " point " << v;
+      EXPECT_LT(largest, 2e-3) << "far below the plain reach (about 6.7)";
+    }
+    EXPECT_EQ(points[2], before[2]);
+    EXPECT_EQ(points[3], before[3]);
+  }
+}
+
 TEST(LocalUntangling, KicksKeepSlidingPointsOnTheirLinePlaneOrSurface)
 {
   // The ball with its boundary on the unit sphere and sliding on it, its interior collapsed to
