@@ -132,6 +132,12 @@ std::array<long, 3> ClosestTriangleGrid::bucketOf(const Vec3& p) const
   return b;
 }
 
+double ClosestTriangleGrid::skipReach2(const Closest& best) const
+{
+  const double reach = std::sqrt(best.distance2) + Slack;
+  return reach * reach;
+}
+
 void ClosestTriangleGrid::visitBucket(long i, long j, long k, const Vec3& p, Closest& best) const
 {
   // A triangle's closest point to p lies in its bounding box and so in one of the buckets the
@@ -140,18 +146,13 @@ void ClosestTriangleGrid::visitBucket(long i, long j, long k, const Vec3& p, Clo
   // floating point a vertex's bucket (floor) and the bucket's box (Origin + i Size) can
   // disagree by a rounding, and so can a computed closest point and its triangle's box: only
   // boxes farther than the best by more than Slack are skipped.
+  double reach2 = best.triangle != InvalidId ? skipReach2(best) : 0.0; // again on a new best
   const auto beyondBest = [&](const Vec3& low, const Vec3& high)
+  { return best.triangle != InvalidId && boxDistance2(p, low, high) > reach2; };
+  const Vec3 low{ Origin[0] + i * Size, Origin[1] + j * Size, Origin[2] + k * Size };
+  if (beyondBest(low, low + Vec3{ Size, Size, Size }))
   {
-    const double reach = std::sqrt(best.distance2) + Slack;
-    return boxDistance2(p, low, high) > reach * reach;
-  };
-  if (best.triangle != InvalidId)
-  {
-    const Vec3 low{ Origin[0] + i * Size, Origin[1] + j * Size, Origin[2] + k * Size };
-    if (beyondBest(low, low + Vec3{ Size, Size, Size }))
-    {
-      return;
-    }
+    return;
   }
   const std::size_t b = static_cast<std::size_t>((k * Count[1] + j) * Count[0] + i);
   for (std::size_t e = Offsets[b]; e < Offsets[b + 1]; ++e)
@@ -161,7 +162,7 @@ void ClosestTriangleGrid::visitBucket(long i, long j, long k, const Vec3& p, Clo
     {
       continue;
     }
-    if (best.triangle != InvalidId && beyondBest(TriangleBoxes[t].min, TriangleBoxes[t].max))
+    if (beyondBest(TriangleBoxes[t].min, TriangleBoxes[t].max))
     {
       continue;
     }
@@ -180,6 +181,7 @@ void ClosestTriangleGrid::visitBucket(long i, long j, long k, const Vec3& p, Clo
       best.triangle = t;
       best.onTriangle = q;
       best.distance2 = d2;
+      reach2 = skipReach2(best);
     }
   }
 }
@@ -207,8 +209,7 @@ ClosestTriangleGrid::Closest ClosestTriangleGrid::closest(const Vec3& p) const
     {
       // With the skip tests' rounding allowance (visitBucket).
       const double bound = r > 0 ? (r - 1) * Size : 0.0;
-      const double reach = std::sqrt(best.distance2) + Slack;
-      if (bound * bound + outside2 > reach * reach)
+      if (bound * bound + outside2 > skipReach2(best))
       {
         break;
       }

@@ -52,6 +52,8 @@ public:
 private:
   std::array<long, 3> bucketOf(const Vec3& p) const;
   void visitBucket(long i, long j, long k, const Vec3& p, Closest& best) const;
+  /// The squared distance beyond which a box holds nothing as near as `best` (with Slack).
+  double skipReach2(const Closest& best) const;
 
   const std::vector<Vec3>& Points;
   const std::vector<Triangle>& Triangles;
