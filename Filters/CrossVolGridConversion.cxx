@@ -256,6 +256,23 @@ std::string readTemplate(vtkUnstructuredGrid* grid, TemplateComplex& psi)
   return psi.buildFromTets(std::move(anchorIds), readPoints(grid), tets);
 }
 
+namespace
+{
+std::string checkModelAgainst(const TemplateComplex& psi, const ModelComplex& model)
+{
+  const std::string error = verifyTemplateAgainstModel(psi, model);
+  return error.empty() ? error : "the model does not match the template: " + error;
+}
+} // namespace
+
+std::string readModelOfTemplate(vtkUnstructuredGrid* modelGrid,
+  const TemplateComplex& psi,
+  ModelComplex& model)
+{
+  const std::string error = readModel(modelGrid, model);
+  return error.empty() ? checkModelAgainst(psi, model) : error;
+}
+
 std::string readModelAndTemplate(
   vtkUnstructuredGrid* modelGrid, vtkUnstructuredGrid* templateGrid, ModelComplex& model, TemplateComplex& psi)
 {
@@ -264,12 +281,7 @@ std::string readModelAndTemplate(
   {
     error = readTemplate(templateGrid, psi);
   }
-  if (error.empty())
-  {
-    error = verifyTemplateAgainstModel(psi, model);
-    error = error.empty() ? error : "the model does not match the template: " + error;
-  }
-  return error;
+  return error.empty() ? checkModelAgainst(psi, model) : error;
 }
 
 void writeTemplate(const TemplateComplex& psi, vtkUnstructuredGrid* output)

@@ -41,6 +41,11 @@ std::string readTemplate(vtkUnstructuredGrid* grid, TemplateComplex& psi);
 /// far from its cause, as some curve or patch that cannot be built.
 std::string readModelAndTemplate(
   vtkUnstructuredGrid* modelGrid, vtkUnstructuredGrid* templateGrid, ModelComplex& model, TemplateComplex& psi);
+/// The same with the template already read (it is only read here: safe to call for two models
+/// on two threads, each with its own grid).
+std::string readModelOfTemplate(vtkUnstructuredGrid* modelGrid,
+  const TemplateComplex& psi,
+  ModelComplex& model);
 void writeTemplate(const TemplateComplex& psi, vtkUnstructuredGrid* output);
 
 /// Reads a surface from polygons (and triangle strips) of a vtkPolyData, fan-triangulating

@@ -10,7 +10,6 @@
 #include "CrossVolMapScores.h"
 #include "CrossVolProgress.h"
 #include "Stopwatch.h"
-#include "TemplateBuilder.h"
 #include "WarpUntangling.h"
 
 #include <vtkCellData.h>
@@ -75,12 +74,8 @@ std::string prepareModels(vtkUnstructuredGrid* const grids[3],
     {
       try // an exception must not leave a thread (std::terminate)
       {
-        std::string error = crossvol::vtkbridge::readModel(grids[m], *models[m]);
-        if (error.empty())
-        {
-          error = crossvol::verifyTemplateAgainstModel(psi, *models[m]);
-          error = error.empty() ? error : "the model does not match the template: " + error;
-        }
+        const std::string error =
+          crossvol::vtkbridge::readModelOfTemplate(grids[m], psi, *models[m]);
         readErrors[m] =
           error.empty() ? crossvol::vtkbridge::checkDecomposed(*models[m], psi) : error;
       }
